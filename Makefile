@@ -1,0 +1,39 @@
+# The front door: thin targets over CMake. `make run` and `make test` do all the set-up.
+BUILD      ?= build
+ASAN_BUILD ?= build-asan
+JOBS       ?= 2
+RESULTS    ?= results
+
+.PHONY: all deps build test run asan bench format clean
+
+all: build
+
+deps:
+	@bash scripts/deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j$(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+run: build
+	@bash scripts/run.sh $(BUILD) $(RESULTS)
+
+asan: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFPT_SANITIZE=ON
+	cmake --build $(ASAN_BUILD) -j$(JOBS)
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j$(JOBS) -LE slow
+
+bench: build
+	@bash scripts/bench.sh $(BUILD) $(RESULTS)
+
+format:
+	clang-format -i --style=Google $$(git ls-files '*.h' '*.cc')
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)

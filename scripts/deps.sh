@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian packages rfptbench needs, and only those that are missing.
+# Needs no network when everything is present; needs root (apt-get) otherwise.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake package needs qhull's headers
+  libeigen3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libtomlplusplus-dev libcli11-dev
+  libosmesa6-dev                      # off-screen rendering
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
+  python3-matplotlib                  # figures (tools/figures.py)
+  chromium                            # headless check of results/index.html
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "deps: all ${#packages[@]} Debian packages present"
+  exit 0
+fi
+
+echo "deps: missing Debian packages: ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  echo "deps: not root; install them with: sudo apt-get install ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq "${missing[@]}"
+echo "deps: installed ${missing[*]}"

@@ -1,0 +1,16 @@
+# rfpt_core: plant, controllers, simulation. Knows MuJoCo and Eigen, nothing of the CLI.
+add_library(rfpt_core STATIC
+  plant/vdp_params.cc
+  plant/regressor.cc
+  plant/mujoco_plant.cc
+  sim/mujoco_errors.cc
+  sim/hooks.cc
+  sim/eq1_integrator.cc
+  sim/plant_check.cc
+)
+target_include_directories(rfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rfpt_core PUBLIC mujoco::mujoco Eigen3::Eigen PRIVATE rfpt_warnings)
+target_compile_definitions(rfpt_core PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}")
+
+add_executable(rfptbench cli/main.cc)
+target_link_libraries(rfptbench PRIVATE rfpt_core CLI11::CLI11 rfpt_warnings)

@@ -1,0 +1,16 @@
+// Fixed-size linear-algebra types of the two-oscillator plant (SPEC §2).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace rfpt {
+
+inline constexpr int kDof = 2;          // two oscillators, one slide joint each
+inline constexpr int kParamsPerAxis = 6;
+inline constexpr int kParams = kDof * kParamsPerAxis;  // |Θ| = 12
+
+using Vec2 = Eigen::Matrix<double, kDof, 1>;
+using Theta = Eigen::Matrix<double, kParams, 1>;
+using Regressor = Eigen::Matrix<double, kDof, kParams>;
+
+}  // namespace rfpt
