@@ -3,10 +3,20 @@ add_library(rfpt_core STATIC
   plant/vdp_params.cc
   plant/regressor.cc
   plant/mujoco_plant.cc
+  control/inverse_dynamics_controller.cc
+  control/pd_controller.cc
+  control/slotine_li.cc
+  control/registry.cc
   sim/mujoco_errors.cc
   sim/hooks.cc
   sim/eq1_integrator.cc
   sim/plant_check.cc
+  sim/scenario.cc
+  sim/metrics.cc
+  sim/atomic_file.cc
+  sim/trace.cc
+  sim/episode.cc
+  sim/closed_loop.cc
 )
 target_include_directories(rfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rfpt_core PUBLIC mujoco::mujoco Eigen3::Eigen PRIVATE rfpt_warnings)

@@ -10,7 +10,9 @@
 namespace rfpt::testing_util {
 
 inline std::filesystem::path DataDir() { return RFPT_DEFAULT_DATA_DIR; }
-inline std::filesystem::path ShippedModel() { return DataDir() / "models/coupled_vdp.xml"; }
+inline std::filesystem::path ShippedModel() {
+  return DataDir() / "models/coupled_vdp.xml";
+}
 
 inline std::string ReadFile(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -28,7 +30,8 @@ inline std::filesystem::path ScratchDir(const std::string& name) {
   return dir;
 }
 
-inline std::filesystem::path WriteFile(const std::filesystem::path& p, const std::string& text) {
+inline std::filesystem::path WriteFile(const std::filesystem::path& p,
+                                       const std::string& text) {
   std::filesystem::create_directories(p.parent_path());
   std::ofstream out(p, std::ios::binary);
   out << text;
@@ -36,10 +39,13 @@ inline std::filesystem::path WriteFile(const std::filesystem::path& p, const std
   return p;
 }
 
-// `text` with the first occurrence of `from` replaced by `to`; throws if absent.
-inline std::string ReplaceOnce(std::string text, const std::string& from, const std::string& to) {
+// `text` with the first occurrence of `from` replaced by `to`; throws if
+// absent.
+inline std::string ReplaceOnce(std::string text, const std::string& from,
+                               const std::string& to) {
   const auto pos = text.find(from);
-  if (pos == std::string::npos) throw std::runtime_error("test fixture: no '" + from + "'");
+  if (pos == std::string::npos)
+    throw std::runtime_error("test fixture: no '" + from + "'");
   return text.replace(pos, from.size(), to);
 }
 

@@ -8,7 +8,8 @@
 namespace rfpt {
 namespace {
 
-[[noreturn]] void Fail(const std::filesystem::path& path, const std::string& problem) {
+[[noreturn]] void Fail(const std::filesystem::path& path,
+                       const std::string& problem) {
   throw ModelError(path.string() + ": " + problem);
 }
 
@@ -22,7 +23,8 @@ double ReadNumeric(const mjModel* m, const std::filesystem::path& path,
   }
   const double value = m->numeric_data[m->numeric_adr[id]];
   if (!std::isfinite(value)) {
-    Fail(path, "numeric \"" + name + "\" is not finite (" + std::to_string(value) + ")");
+    Fail(path, "numeric \"" + name + "\" is not finite (" +
+                   std::to_string(value) + ")");
   }
   return value;
 }
@@ -33,15 +35,18 @@ std::string NumericName(int oscillator, const char* what) {
   return "osc" + std::to_string(oscillator) + "_" + what;
 }
 
-std::shared_ptr<const PlantModel> PlantModel::Load(const std::filesystem::path& path) {
+std::shared_ptr<const PlantModel> PlantModel::Load(
+    const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    Fail(path, std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+    Fail(path, std::filesystem::exists(path, ec) ? "not a regular file"
+                                                 : "no such file");
   }
   char error[1024] = "";
   mjModel* raw = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   if (raw == nullptr) {
-    Fail(path, std::string("not a valid MJCF model: ") + (error[0] ? error : "unknown error"));
+    Fail(path, std::string("not a valid MJCF model: ") +
+                   (error[0] ? error : "unknown error"));
   }
   auto plant = std::shared_ptr<PlantModel>(new PlantModel());
   plant->model_.reset(raw);
@@ -49,8 +54,9 @@ std::shared_ptr<const PlantModel> PlantModel::Load(const std::filesystem::path& 
   const mjModel* m = raw;
 
   if (m->njnt != kDof || m->nv != kDof) {
-    Fail(path, "expected exactly 2 slide joints, found " + std::to_string(m->njnt) +
-                   " joints and " + std::to_string(m->nv) + " degrees of freedom");
+    Fail(path, "expected exactly 2 slide joints, found " +
+                   std::to_string(m->njnt) + " joints and " +
+                   std::to_string(m->nv) + " degrees of freedom");
   }
   for (int j = 0; j < kDof; ++j) {
     if (m->jnt_type[j] != mjJNT_SLIDE) {
@@ -58,7 +64,8 @@ std::shared_ptr<const PlantModel> PlantModel::Load(const std::filesystem::path& 
     }
   }
   if (m->nu != kDof) {
-    Fail(path, "expected 2 motors (one per joint), found " + std::to_string(m->nu));
+    Fail(path,
+         "expected 2 motors (one per joint), found " + std::to_string(m->nu));
   }
 
   for (int i = 0; i < kDof; ++i) {
@@ -66,16 +73,19 @@ std::shared_ptr<const PlantModel> PlantModel::Load(const std::filesystem::path& 
     plant->dof_adr_[i] = m->jnt_dofadr[i];
     plant->actuator_[i] = -1;
     for (int a = 0; a < m->nu; ++a) {
-      if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == i) {
+      if (m->actuator_trntype[a] == mjTRN_JOINT &&
+          m->actuator_trnid[2 * a] == i) {
         plant->actuator_[i] = a;
       }
     }
-    if (plant->actuator_[i] < 0) Fail(path, "joint " + std::to_string(i) + " has no motor");
+    if (plant->actuator_[i] < 0)
+      Fail(path, "joint " + std::to_string(i) + " has no motor");
 
     const int body = m->jnt_bodyid[i];
     const double mass = m->body_mass[body];
     if (!std::isfinite(mass) || mass <= 0) {
-      Fail(path, "oscillator " + std::to_string(i + 1) + " has a non-positive or non-finite mass (" +
+      Fail(path, "oscillator " + std::to_string(i + 1) +
+                     " has a non-positive or non-finite mass (" +
                      std::to_string(mass) + " kg)");
     }
     OscillatorParams& o = plant->params_.osc[i];
@@ -115,7 +125,8 @@ Vec2 JointVelocities(const PlantModel& plant, const mjData* d) {
 Vec2 JointAccelerations(const PlantModel& plant, const mjData* d) {
   return Vec2(d->qacc[plant.dof_adr(0)], d->qacc[plant.dof_adr(1)]);
 }
-void SetJointState(const PlantModel& plant, mjData* d, const Vec2& q, const Vec2& qd) {
+void SetJointState(const PlantModel& plant, mjData* d, const Vec2& q,
+                   const Vec2& qd) {
   for (int i = 0; i < kDof; ++i) {
     d->qpos[plant.qpos_adr(i)] = q(i);
     d->qvel[plant.dof_adr(i)] = qd(i);

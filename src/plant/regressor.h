@@ -1,4 +1,5 @@
-// The regressor of eq. 3 and the plant's non-inertial forces (pure math, no MuJoCo).
+// The regressor of eq. 3 and the plant's non-inertial forces (pure math, no
+// MuJoCo).
 #pragma once
 
 #include "plant/types.h"

@@ -5,7 +5,7 @@
 
 namespace rfpt {
 
-inline constexpr int kDof = 2;          // two oscillators, one slide joint each
+inline constexpr int kDof = 2;  // two oscillators, one slide joint each
 inline constexpr int kParamsPerAxis = 6;
 inline constexpr int kParams = kDof * kParamsPerAxis;  // |Θ| = 12
 

@@ -10,12 +10,12 @@ namespace rfpt {
 // One oscillator of eq. 1:
 //   m q̈ + μ (q1² + q2² − c) q̇ + k q + β q³ + λ q⁵ = F + Fd
 struct OscillatorParams {
-  double mass;     // m [kg]
-  double mu;       // μ [N/(m s)]
-  double c;        // c [m²]
-  double k;        // k [N/m]
-  double beta;     // β [N/m³]
-  double lambda;   // λ [N/m⁵]
+  double mass;    // m [kg]
+  double mu;      // μ [N/(m s)]
+  double c;       // c [m²]
+  double k;       // k [N/m]
+  double beta;    // β [N/m³]
+  double lambda;  // λ [N/m⁵]
 };
 
 // Column offsets of one axis's block in Θ = [m, μ, μ·c, k, β, λ] (eq. 2).

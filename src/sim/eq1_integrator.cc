@@ -18,7 +18,8 @@ Vec2 Eq1Acceleration(const VdpParams& p, const Eq1State& s, const Vec2& force) {
   return acc;
 }
 
-void Eq1EulerStep(const VdpParams& p, double h, const Vec2& force, Eq1State& s) {
+void Eq1EulerStep(const VdpParams& p, double h, const Vec2& force,
+                  Eq1State& s) {
   const Vec2 acc = Eq1Acceleration(p, s, force);
   s.qd += h * acc;
   s.q += h * s.qd;

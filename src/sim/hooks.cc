@@ -33,7 +33,8 @@ void ControlCallback(const mjModel* m, mjData* d) {
 }  // namespace
 
 void InstallHooks() {
-  // Plain stores of the same two values; MuJoCo reads them only inside mj_step/mj_forward.
+  // Plain stores of the same two values; MuJoCo reads them only inside
+  // mj_step/mj_forward.
   static const bool installed = [] {
     mjcb_passive = PassiveCallback;
     mjcb_control = ControlCallback;

@@ -1,9 +1,11 @@
-// The one module that owns MuJoCo's process-wide mjcb_passive / mjcb_control pointers.
+// The one module that owns MuJoCo's process-wide mjcb_passive / mjcb_control
+// pointers.
 //
-// The callbacks are installed once per process and dispatch to the StepHooks bound to the
-// mjData being stepped on the current thread (a thread_local table), so episodes on
-// different threads never share mutable state. Data nobody bound (e.g. the temporary mjData
-// MuJoCo steps while loading a model) is ignored.
+// The callbacks are installed once per process and dispatch to the StepHooks
+// bound to the mjData being stepped on the current thread (a thread_local
+// table), so episodes on different threads never share mutable state. Data
+// nobody bound (e.g. the temporary mjData MuJoCo steps while loading a model)
+// is ignored.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -15,12 +17,14 @@ class StepHooks {
   virtual ~StepHooks() = default;
   // mjcb_passive: add the plant's passive forces to d->qfrc_passive.
   virtual void OnPassive(const mjModel* m, mjData* d) = 0;
-  // mjcb_control: write d->ctrl. Called once or more per mj_step (RK4 stages, mj_forward).
+  // mjcb_control: write d->ctrl. Called once or more per mj_step (RK4 stages,
+  // mj_forward).
   virtual void OnControl(const mjModel* m, mjData* d) = 0;
 };
 
 // Binds `hooks` to `data` on the current thread for the binding's lifetime.
-// Several bindings may be alive on one thread (lock-step rendering of several episodes).
+// Several bindings may be alive on one thread (lock-step rendering of several
+// episodes).
 class HookBinding {
  public:
   HookBinding(const mjData* data, StepHooks* hooks);
@@ -34,7 +38,8 @@ class HookBinding {
 
 // Installs the dispatching callbacks (idempotent). HookBinding calls it.
 void InstallHooks();
-// Clears both callbacks; for the bare-step benchmark only. InstallHooks() restores them.
+// Clears both callbacks; for the bare-step benchmark only. InstallHooks()
+// restores them.
 void UninstallHooksForBenchmark();
 
 }  // namespace rfpt

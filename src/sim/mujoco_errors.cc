@@ -9,10 +9,15 @@
 namespace rfpt {
 namespace {
 
-// MuJoCo is compiled with unwind tables, so throwing through its frames is safe.
-void ThrowMujocoError(const char* msg) { throw MujocoError(std::string("MuJoCo: ") + msg); }
+// MuJoCo is compiled with unwind tables, so throwing through its frames is
+// safe.
+void ThrowMujocoError(const char* msg) {
+  throw MujocoError(std::string("MuJoCo: ") + msg);
+}
 
-void PrintMujocoWarning(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+void PrintMujocoWarning(const char* msg) {
+  std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
+}
 
 }  // namespace
 

@@ -11,14 +11,18 @@ namespace {
 class PassiveOnly final : public StepHooks {
  public:
   explicit PassiveOnly(const PlantModel& plant) : plant_(plant) {}
-  void OnPassive(const mjModel*, mjData* d) override { ApplyVdpPassiveForce(plant_, d); }
+  void OnPassive(const mjModel*, mjData* d) override {
+    ApplyVdpPassiveForce(plant_, d);
+  }
   void OnControl(const mjModel*, mjData*) override {}
 
  private:
   const PlantModel& plant_;
 };
 
-Vec2 CheckForce(double t) { return Vec2(50 * std::sin(2 * t), -30 * std::cos(3 * t)); }
+Vec2 CheckForce(double t) {
+  return Vec2(50 * std::sin(2 * t), -30 * std::cos(3 * t));
+}
 
 }  // namespace
 

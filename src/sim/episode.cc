@@ -1,0 +1,143 @@
+#include "sim/episode.h"
+
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+namespace rfpt {
+namespace {
+
+// MuJoCo's count of bad numbers it met (and reset the state for).
+int BadNumberWarnings(const mjData* d) {
+  return d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number +
+         d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADCTRL].number;
+}
+
+}  // namespace
+
+Episode::Episode(std::shared_ptr<const PlantModel> plant,
+                 const Scenario& scenario,
+                 std::unique_ptr<Controller> controller, TraceWriter* trace)
+    : plant_(std::move(plant)),
+      scenario_(scenario),
+      controller_(std::move(controller)),
+      trace_(trace),
+      data_(plant_->MakeData()),
+      h_(plant_->model()->opt.timestep),
+      total_cycles_(
+          std::lround(scenario.duration / h_)),  // SPEC §3: count cycles
+      metrics_(scenario.windows, h_, total_cycles_) {
+  controller_->Reset();
+  const NominalState start = scenario_.nominal.At(0.0);
+  SetJointState(*plant_, data_.get(), start.q, start.qd);
+  binding_ = std::make_unique<HookBinding>(data_.get(), this);
+}
+
+Episode::~Episode() = default;
+
+void Episode::OnPassive(const mjModel*, mjData* d) {
+  ApplyVdpPassiveForce(*plant_, d);
+}
+
+void Episode::OnControl(const mjModel*, mjData* d) {
+  if (awaiting_control_) {
+    // The first call of this step: the state is the step's start state q_n,
+    // q̇_n.
+    awaiting_control_ = false;
+    obs_.q = JointPositions(*plant_, d);
+    obs_.qd = JointVelocities(*plant_, d);
+    held_force_ = controller_->Compute(obs_);
+    ++computations_;
+    // MuJoCo silently zeroes a control beyond mjMAXVAL, so catch it here.
+    if (!held_force_.allFinite() ||
+        held_force_.cwiseAbs().maxCoeff() > mjMAXVAL) {
+      diverged_ = true;
+      diverged_at_ = obs_.t;
+      diverged_reason_ = "non-finite or huge control force";
+      held_force_.setZero();
+    }
+  } else {
+    ++reapplications_;
+  }
+  SetControl(*plant_, d, held_force_);
+}
+
+bool Episode::Step() {
+  if (done()) return false;
+  const mjModel* m = plant_->model();
+  mjData* d = data_.get();
+  const double t = static_cast<double>(cycle_) * h_;
+
+  nominal_ = scenario_.nominal.At(t);
+  disturbance_ = scenario_.disturbance.At(t);
+  SetAppliedForce(*plant_, d, disturbance_);
+  obs_.cycle = cycle_;
+  obs_.t = t;
+  obs_.qdd_prev = qdd_realised_;
+  obs_.q_nominal = nominal_.q;
+  obs_.qd_nominal = nominal_.qd;
+  obs_.qdd_nominal = nominal_.qdd;
+
+  const int bad_before = BadNumberWarnings(d);
+  awaiting_control_ = true;
+  mj_step(m, d);
+  if (diverged_) return false;
+
+  // The acceleration this step realised: MuJoCo's own under Euler, else the
+  // step's mean.
+  qdd_realised_ = m->opt.integrator == mjINT_EULER
+                      ? JointAccelerations(*plant_, d)
+                      : Vec2((JointVelocities(*plant_, d) - obs_.qd) / h_);
+  if (BadNumberWarnings(d) != bad_before || !qdd_realised_.allFinite() ||
+      !q().allFinite() || !qd().allFinite()) {
+    // MuJoCo resets the state on a bad number; the run is over at this cycle.
+    diverged_ = true;
+    diverged_at_ = t;
+    diverged_reason_ = "non-finite or huge state";
+    return false;
+  }
+
+  const CycleRecord& rec = controller_->last();
+  metrics_.Add(cycle_, rec);
+  if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
+    trace_->Write({t, &nominal_, obs_.q, obs_.qd, qdd_realised_, &rec,
+                   disturbance_, &controller_->theta_hat()});
+  }
+  ++cycle_;
+  return !done();
+}
+
+EpisodeResult Episode::Run() {
+  const auto start = std::chrono::steady_clock::now();
+  const long first = cycle_;
+  while (Step()) {
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(stop - start).count();
+  const long steps = cycle_ - first;
+  timing_.wall_s = wall;
+  timing_.ns_per_step =
+      steps > 0 ? wall * 1e9 / static_cast<double>(steps) : 0.0;
+  timing_.realtime_factor =
+      wall > 0 ? static_cast<double>(steps) * h_ / wall : 0.0;
+  return Result();
+}
+
+EpisodeResult Episode::Result() const {
+  EpisodeResult r;
+  r.controller = std::string(controller_->name());
+  r.scenario = scenario_.name;
+  r.duration = scenario_.duration;
+  r.cycles = total_cycles_;
+  r.cycles_run = cycle_;
+  if (diverged_) {
+    r.diverged_at = diverged_at_;
+    r.diverged_reason = diverged_reason_;
+  }
+  r.metrics =
+      metrics_.Finish(controller_->theta_hat(), plant_->params().theta());
+  r.timing = timing_;
+  return r;
+}
+
+}  // namespace rfpt

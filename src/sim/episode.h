@@ -1,0 +1,114 @@
+// One episode: a controller on the MuJoCo plant over a scenario (ARCHITECTURE's
+// data flow).
+//
+// Cycle n (SPEC §5): the disturbance Fd(t_n) goes to qfrc_applied, then mj_step
+// runs; inside it mjcb_control calls the controller once with q_n, q̇_n, q̈_{n−1}
+// and the nominal state, and any further mjcb_control call of the same step
+// (RK4 stages) re-applies the held force. After the step the realised q̈_n is
+// kept for cycle n + 1, the metrics take cycle n, and every `trace_every`
+// cycles a trace row is written.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "control/controller.h"
+#include "plant/mujoco_plant.h"
+#include "sim/hooks.h"
+#include "sim/metrics.h"
+#include "sim/scenario.h"
+#include "sim/trace.h"
+
+namespace rfpt {
+
+struct Timing {
+  double wall_s = 0;
+  double ns_per_step = 0;
+  double realtime_factor = 0;  // simulated seconds per wall second
+};
+
+struct EpisodeResult {
+  std::string controller;
+  std::string scenario;
+  double duration = 0;  // requested [s]
+  long cycles = 0;      // requested N
+  long cycles_run = 0;  // completed before the end or the divergence
+  std::optional<double>
+      diverged_at;  // t_n of the first non-finite state or force [s]
+  std::string diverged_reason;
+  Metrics metrics;
+  Timing timing;
+};
+
+class Episode final : public StepHooks {
+ public:
+  // `trace` may be null (no trace). The plant must outlive the episode.
+  Episode(std::shared_ptr<const PlantModel> plant, const Scenario& scenario,
+          std::unique_ptr<Controller> controller, TraceWriter* trace = nullptr);
+  ~Episode() override;
+
+  // Runs cycle n; false once the run is over (all cycles done, or diverged).
+  bool Step();
+  // Steps to the end and returns the result, with wall-clock timing.
+  EpisodeResult Run();
+  // The result so far (metrics of the cycles run).
+  EpisodeResult Result() const;
+
+  bool done() const { return diverged_ || cycle_ >= total_cycles_; }
+  long cycle() const { return cycle_; }
+  long total_cycles() const { return total_cycles_; }
+  double timestep() const { return h_; }
+  const Controller& controller() const { return *controller_; }
+  const mjData* data() const { return data_.get(); }
+  const PlantModel& plant() const { return *plant_; }
+  // State after the last step, for the renderer and tests.
+  Vec2 q() const { return JointPositions(*plant_, data_.get()); }
+  Vec2 qd() const { return JointVelocities(*plant_, data_.get()); }
+  // The cycle-n values of the last completed cycle.
+  const NominalState& last_nominal() const { return nominal_; }
+  const Vec2& last_disturbance() const { return disturbance_; }
+  const Vec2& last_realised_acceleration() const { return qdd_realised_; }
+  // How often the controller was asked for a new force, and how often the held
+  // one was re-applied (extra mjcb_control calls within a step or from
+  // mj_forward).
+  long control_computations() const { return computations_; }
+  long control_reapplications() const { return reapplications_; }
+
+  // mj_forward on the episode's data, as a renderer would: the control callback
+  // re-applies the held force and the controller's state does not advance.
+  void Forward() { mj_forward(plant_->model(), data_.get()); }
+
+  // StepHooks.
+  void OnPassive(const mjModel* m, mjData* d) override;
+  void OnControl(const mjModel* m, mjData* d) override;
+
+ private:
+  std::shared_ptr<const PlantModel> plant_;
+  const Scenario& scenario_;
+  std::unique_ptr<Controller> controller_;
+  TraceWriter* trace_;
+  MjDataPtr data_;
+  std::unique_ptr<HookBinding> binding_;
+
+  double h_;
+  long total_cycles_;
+  long cycle_ = 0;
+  bool awaiting_control_ =
+      false;  // set before mj_step; the first mjcb_control clears it
+  bool diverged_ = false;
+  double diverged_at_ = 0;
+  std::string diverged_reason_;
+  long computations_ = 0;
+  long reapplications_ = 0;
+
+  Observation obs_;
+  NominalState nominal_{};
+  Vec2 disturbance_ = Vec2::Zero();
+  Vec2 held_force_ = Vec2::Zero();
+  Vec2 qdd_realised_ = Vec2::Zero();
+  MetricsAccumulator metrics_;
+  Timing timing_;
+};
+
+}  // namespace rfpt

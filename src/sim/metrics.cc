@@ -1,0 +1,64 @@
+#include "sim/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rfpt {
+
+CycleRange CyclesIn(double a, double b, double h, long total_cycles) {
+  // First n with n·h ≥ a; the tolerance absorbs the rounding of a/h (e.g.
+  // 4/1e-4).
+  auto first_at_or_after = [h](double x) {
+    return static_cast<long>(std::ceil(x / h - 1e-7));
+  };
+  CycleRange r;
+  r.begin = std::clamp(first_at_or_after(a), 0L, total_cycles);
+  r.end = std::clamp(first_at_or_after(b), r.begin, total_cycles);
+  return r;
+}
+
+double MetricsAccumulator::Rms::Value() const {
+  return count == 0 ? kNaN : std::sqrt(sum_sq / static_cast<double>(count));
+}
+
+MetricsAccumulator::MetricsAccumulator(const MetricWindows& w, double h,
+                                       long total)
+    : early_(CyclesIn(0.0, w.early_end, h, total)),
+      late_{total - std::lround(w.late_fraction * static_cast<double>(total)),
+            total},
+      window_(CyclesIn(w.window_start, w.window_end, h, total)),
+      def_late_range_{std::max(0L, total - std::lround(w.def_late_span / h)),
+                      total} {}
+
+void MetricsAccumulator::Add(long n, const CycleRecord& rec) {
+  const double e_sq = rec.e.squaredNorm();
+  e_.Add(e_sq);
+  max_e_ = std::max(max_e_, rec.e.cwiseAbs().maxCoeff());
+  force_.Add(rec.force.squaredNorm());
+  const double def_sq = (rec.r - rec.r_desired).squaredNorm();
+  if (early_.Contains(n)) {
+    e_early_.Add(e_sq);
+    def_early_.Add(def_sq);
+  }
+  if (late_.Contains(n)) e_late_.Add(e_sq);
+  if (window_.Contains(n)) e_window_.Add(e_sq);
+  if (def_late_range_.Contains(n)) def_late_.Add(def_sq);
+}
+
+Metrics MetricsAccumulator::Finish(const Theta& theta_end,
+                                   const Theta& theta_true) const {
+  Metrics m;
+  m.rms_e = e_.Value();
+  m.max_e = e_.count == 0 ? kNaN : max_e_;
+  m.rms_e_early = e_early_.Value();
+  m.rms_e_late = e_late_.Value();
+  m.rms_e_window = e_window_.Value();
+  m.rms_def_early = def_early_.Value();
+  m.rms_def_late = def_late_.Value();
+  m.rms_F = force_.Value();
+  m.theta = theta_end;
+  m.theta_err = (theta_end - theta_true).norm();
+  return m;
+}
+
+}  // namespace rfpt

@@ -1,0 +1,81 @@
+// Sums of sines: the nominal trajectory (SPEC §3) and the disturbance forces
+// (SPEC §4).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "plant/types.h"
+
+namespace rfpt {
+
+// a·sin(ω t + φ) or a·cos(ω t + φ).
+struct SineTerm {
+  double amplitude = 0;
+  double omega = 0;  // [rad/s]
+  double phase = 0;  // [rad]
+  bool cosine = false;
+};
+
+// Value and analytic derivatives of x(t) = Σ terms.
+struct SineSum {
+  std::vector<SineTerm> terms;
+
+  void Eval(double t, double& x, double& xd, double& xdd) const {
+    x = xd = xdd = 0;
+    for (const SineTerm& s : terms) {
+      const double arg = s.omega * t + s.phase;
+      const double sn = std::sin(arg);
+      const double cs = std::cos(arg);
+      if (s.cosine) {
+        x += s.amplitude * cs;
+        xd -= s.amplitude * s.omega * sn;
+        xdd -= s.amplitude * s.omega * s.omega * cs;
+      } else {
+        x += s.amplitude * sn;
+        xd += s.amplitude * s.omega * cs;
+        xdd -= s.amplitude * s.omega * s.omega * sn;
+      }
+    }
+  }
+  double Value(double t) const {
+    double x, xd, xdd;
+    Eval(t, x, xd, xdd);
+    return x;
+  }
+};
+
+struct NominalState {
+  Vec2 q, qd, qdd;
+};
+
+struct NominalTrajectory {
+  std::array<SineSum, kDof> axis;
+
+  NominalState At(double t) const {
+    NominalState s;
+    for (int i = 0; i < kDof; ++i) axis[i].Eval(t, s.q(i), s.qd(i), s.qdd(i));
+    return s;
+  }
+};
+
+// Fd(t) = w(t)·(Σ terms) inside [start, end), zero outside; w(t) = sin(π (t −
+// start)/(end − start)) rises from and returns to zero so the disturbance
+// switches on and off smoothly (SPEC §4).
+struct Disturbance {
+  bool enabled = false;
+  double start = 4.0;  // [s]
+  double end = 8.0;    // [s]
+  std::array<SineSum, kDof> force;
+
+  bool Active(double t) const { return enabled && t >= start && t < end; }
+  Vec2 At(double t) const {
+    if (!Active(t)) return Vec2::Zero();
+    const double w = std::sin(std::numbers::pi * (t - start) / (end - start));
+    return Vec2(w * force[0].Value(t), w * force[1].Value(t));
+  }
+};
+
+}  // namespace rfpt

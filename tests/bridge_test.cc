@@ -1,0 +1,108 @@
+// The MuJoCo callback bridge: once per step, thread-safe, deterministic.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "control/registry.h"
+#include "sim/episode.h"
+#include "test_util.h"
+
+namespace rfpt {
+namespace tu = testing_util;
+namespace {
+
+EpisodeResult RunOne(std::shared_ptr<const PlantModel> plant,
+                     const std::string& controller, bool disturbed,
+                     double duration) {
+  Scenario s = BuiltinScenario(disturbed, plant->path());
+  s.duration = duration;
+  Episode ep(plant, s,
+             MakeController(controller,
+                            {plant->model()->opt.timestep, s.gains, s.theta0}));
+  return ep.Run();
+}
+
+void ExpectSameNumbers(const EpisodeResult& a, const EpisodeResult& b) {
+  EXPECT_EQ(a.cycles_run, b.cycles_run);
+  EXPECT_EQ(a.metrics.theta, b.metrics.theta);
+  EXPECT_EQ(a.metrics.rms_e, b.metrics.rms_e);
+  EXPECT_EQ(a.metrics.max_e, b.metrics.max_e);
+  EXPECT_EQ(a.metrics.rms_F, b.metrics.rms_F);
+  EXPECT_EQ(a.metrics.rms_def_early, b.metrics.rms_def_early);
+}
+
+TEST(Bridge, TwoThreadsGiveTheSameResultsAsOneAfterTheOther) {
+  auto plant = PlantModel::Load(tu::ShippedModel());
+  const EpisodeResult seq_a = RunOne(plant, "rfpt-maidcr", false, 2.0);
+  const EpisodeResult seq_b = RunOne(plant, "aidcr", true, 2.0);
+  EpisodeResult par_a, par_b;
+  std::thread ta([&] { par_a = RunOne(plant, "rfpt-maidcr", false, 2.0); });
+  std::thread tb([&] { par_b = RunOne(plant, "aidcr", true, 2.0); });
+  ta.join();
+  tb.join();
+  ExpectSameNumbers(seq_a, par_a);
+  ExpectSameNumbers(seq_b, par_b);
+  EXPECT_NE(seq_a.metrics.rms_e, seq_b.metrics.rms_e);
+}
+
+TEST(Bridge, ControllerAdvancesOncePerStepUnderRk4) {
+  const std::string xml =
+      tu::ReplaceOnce(tu::ReadFile(tu::ShippedModel()), R"(integrator="Euler")",
+                      R"(integrator="RK4")");
+  auto plant =
+      PlantModel::Load(tu::WriteFile(tu::ScratchDir("rk4") / "rk4.xml", xml));
+  ASSERT_EQ(plant->model()->opt.integrator, mjINT_RK4);
+  Scenario s = BuiltinScenario(false, plant->path());
+  s.duration = 0.5;
+  Episode ep(plant, s,
+             MakeController("rfpt-maidcr", {1e-4, s.gains, s.theta0}));
+  const EpisodeResult r = ep.Run();
+  EXPECT_EQ(r.cycles_run, 5000);
+  EXPECT_EQ(ep.control_computations(), 5000);
+  EXPECT_GE(ep.control_reapplications(),
+            3 * 5000);  // the three further RK4 stages
+  EXPECT_LT(r.metrics.rms_e, 5e-3);
+}
+
+TEST(Bridge, AnExtraForwardBetweenStepsChangesNothing) {
+  auto plant = PlantModel::Load(tu::ShippedModel());
+  const EpisodeResult plain = RunOne(plant, "rfpt-maidcr", true, 1.0);
+  Scenario s = BuiltinScenario(true, plant->path());
+  s.duration = 1.0;
+  Episode ep(plant, s,
+             MakeController("rfpt-maidcr", {1e-4, s.gains, s.theta0}));
+  ep.Forward();  // before the first step, too
+  while (ep.Step()) ep.Forward();
+  EXPECT_EQ(ep.control_computations(), 10000);
+  EXPECT_GE(ep.control_reapplications(), 10000);
+  ExpectSameNumbers(plain, ep.Result());
+}
+
+TEST(Bridge, UnboundDataIsIgnoredWhileAnEpisodeRuns) {
+  auto plant = PlantModel::Load(tu::ShippedModel());
+  Scenario s = BuiltinScenario(false, plant->path());
+  Episode ep(plant, s, MakeController("ct", {1e-4, s.gains, s.theta0}));
+  ep.Step();
+  MjDataPtr stranger = plant->MakeData();
+  stranger->qpos[0] = 1;
+  mj_forward(plant->model(), stranger.get());
+  EXPECT_EQ(stranger->ctrl[0], 0);
+  EXPECT_EQ(stranger->qfrc_passive[0], 0);
+  EXPECT_EQ(ep.control_computations(), 1);
+}
+
+TEST(Episode, DivergenceIsReportedNotCrashed) {
+  auto plant = PlantModel::Load(tu::ShippedModel());
+  Scenario s = BuiltinScenario(false, plant->path());
+  s.duration = 2.0;
+  s.gains.rfpt_Kc = 1e12;  // the wrong sign and a huge gain: RFPT blows up
+  Episode ep(plant, s, MakeController("rfpt", {1e-4, s.gains, s.theta0}));
+  const EpisodeResult r = ep.Run();
+  ASSERT_TRUE(r.diverged_at.has_value());
+  EXPECT_LT(*r.diverged_at, 2.0);
+  EXPECT_LT(r.cycles_run, 20000);
+  EXPECT_FALSE(r.diverged_reason.empty());
+}
+
+}  // namespace
+}  // namespace rfpt
