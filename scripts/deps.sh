@@ -13,6 +13,7 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   python3-matplotlib                  # figures (tools/figures.py)
   chromium                            # headless check of results/index.html
+  chromium-driver python3-selenium    # drives chromium in tests/page/test_page.py
 )
 
 missing=()

@@ -1,0 +1,340 @@
+#!/usr/bin/python3
+"""Write RESULTS_DIR/index.html: one self-contained page with everything a run produced.
+
+Reads summary.json (required), validate.json, bench.md, figures/captions.json (from
+tools/figures.py) and videos/{nominal,disturbed}.mp4; anything optional that is absent is
+named on the page instead of leaving a broken element.  All links are relative, so the
+folder can be zipped and mailed.  Inline CSS only: no scripts, fonts or CDNs.
+"""
+import argparse
+import datetime
+import html
+import json
+import math
+import os
+import re
+import sys
+from urllib.parse import quote
+
+CONTROLLERS = ["pd", "ct", "aidcr", "maidcr", "rfpt", "rfpt-maidcr", "slotine-li"]
+SCENARIOS = ["nominal", "disturbed"]
+# (summary key, column heading, unit, format)
+COLUMNS = [("rms_e", "RMS ‖e‖", "m", ".3g"), ("max_e", "max |e|", "m", ".3g"),
+           ("rms_e_window", "RMS ‖e‖ 4–8 s", "m", ".3g"),
+           ("theta_err", "‖Θ̂ − Θ‖", "SI", ".3g"), ("ns_per_step", "ns/step", "ns", ".0f")]
+
+CSS = """
+body { font: 15px/1.45 system-ui, sans-serif; margin: 0 auto; max-width: 1180px;
+       padding: 0 1.2em 3em; color: #1b1b1b; }
+h1 { margin-top: 1em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: .2em; margin-top: 2em; }
+table { border-collapse: collapse; margin: .8em 0; font-variant-numeric: tabular-nums; }
+th, td { border: 1px solid #c8c8c8; padding: .25em .6em; }
+th { background: #f0f0f0; } td.num { text-align: right; }
+td.best { font-weight: bold; } td.div { background: #fde2e1; }
+tr.pass td.res { background: #dff3df; color: #14591a; font-weight: bold; }
+tr.fail td.res { background: #fde2e1; color: #9b1c1c; font-weight: bold; }
+.banner { display: inline-block; padding: .3em .8em; border-radius: 4px; font-weight: bold; }
+.banner.pass { background: #dff3df; color: #14591a; } .banner.fail { background: #fde2e1; color: #9b1c1c; }
+.missing { color: #8a5a00; background: #fff5db; padding: .4em .7em; border-left: 4px solid #e0a800; }
+figure { margin: 1.5em 0; } figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }
+figcaption { font-size: 14px; color: #333; margin-top: .3em; }
+video { max-width: 100%; background: #000; }
+nav a { margin-right: 1em; } small { color: #555; } code { background: #f3f3f3; padding: 0 .2em; }
+"""
+
+
+class InputError(Exception):
+    pass
+
+
+def esc(x):
+    return html.escape(str(x), quote=True)
+
+
+def url(*parts):
+    return "/".join(quote(p) for p in parts)
+
+
+def load_json(results, name, required):
+    path = os.path.join(results, name)
+    if not os.path.exists(path):
+        if required:
+            raise InputError(f"missing {path}")
+        return None
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (ValueError, OSError) as e:
+        raise InputError(f"malformed {path}: {e}")
+
+
+def number(v, fmt):
+    """A finite number formatted, or None (nulls and NaN/inf from a diverged run)."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        return None
+    return format(v, fmt)
+
+
+# ------------------------------------------------------------------ sections
+def comparison_table(summary, path):
+    try:
+        runs = {(r["controller"], r["scenario"]): r for r in summary["runs"]}
+    except (KeyError, TypeError) as e:
+        raise InputError(f"malformed {path}: every run needs controller and scenario ({e})")
+    ctrls = [c for c in CONTROLLERS if any(k[0] == c for k in runs)]
+    ctrls += sorted({c for c, _ in runs} - set(ctrls))
+    scens = [s for s in SCENARIOS if any(k[1] == s for k in runs)]
+    scens += sorted({s for _, s in runs} - set(scens))
+
+    def value(run, key):
+        return (run.get("timing") or {}).get(key) if key == "ns_per_step" else run.get(key)
+
+    # the best (smallest) finite value of each column among runs that did not diverge
+    best = {}
+    for s in scens:
+        for key, *_ in COLUMNS:
+            vals = [value(r, key) for (c, sc), r in runs.items()
+                    if sc == s and r.get("diverged_at") is None
+                    and number(value(r, key), "g") is not None]
+            if vals:
+                best[(s, key)] = min(vals)
+
+    out = ["<table class=compare><tr><th rowspan=2>controller</th>"]
+    out += [f"<th colspan={len(COLUMNS)}>{esc(s)}</th>" for s in scens]
+    out.append("</tr><tr>")
+    out += [f"<th>{esc(h)} [{esc(u)}]</th>" for _ in scens for _, h, u, _ in COLUMNS]
+    out.append("</tr>")
+    for c in ctrls:
+        out.append(f"<tr><th>{esc(c)}</th>")
+        for s in scens:
+            run = runs.get((c, s))
+            if run is None:
+                out.append(f"<td colspan={len(COLUMNS)}>not run</td>")
+                continue
+            div = run.get("diverged_at")
+            for k, (key, _, _, fmt) in enumerate(COLUMNS):
+                v = value(run, key)
+                text = number(v, fmt) or "—"
+                cls = ["num"]
+                if div is not None:
+                    cls.append("div")
+                    if k == 0:
+                        text += f"<br><small>diverged at t = {esc(number(div, '.4g') or div)} s</small>"
+                elif v is not None and best.get((s, key)) == v:
+                    cls.append("best")
+                out.append(f"<td class='{' '.join(cls)}'>{text}</td>")
+        out.append("</tr>")
+    out.append("</table>")
+    return "".join(out), runs
+
+
+def validate_section(doc, path):
+    if doc is None:
+        return ("<p class=missing>No <code>validate.json</code> in this folder: the paper's "
+                "claims were not checked in this run (run <code>rfptbench validate</code>).</p>")
+    try:
+        checks = doc["checks"]
+        rows = []
+        for c in checks:
+            ok = bool(c["pass"])
+            rows.append(f"<tr class={'pass' if ok else 'fail'}>" + "".join(
+                f"<td>{esc(c.get(k, ''))}</td>" for k in ("id", "paper", "check", "measured",
+                                                           "threshold"))
+                + f"<td class=res>{'pass' if ok else 'FAIL'}</td></tr>")
+        all_pass = bool(doc.get("all_pass", all(c["pass"] for c in checks)))
+    except (KeyError, TypeError) as e:
+        raise InputError(f"malformed {path}: each check needs id and pass ({e})")
+    nfail = sum(1 for c in checks if not c["pass"])
+    banner = ("<p class='banner pass'>all checks pass</p>" if all_pass else
+              f"<p class='banner fail'>{nfail} of {len(checks)} checks fail</p>")
+    head = "".join(f"<th>{h}</th>" for h in ("id", "paper", "check", "measured", "threshold",
+                                             "result"))
+    return f"{banner}<table class=validate><tr>{head}</tr>{''.join(rows)}</table>"
+
+
+def inline_md(text):
+    """Escape, then the few inline Markdown forms a table cell uses: `code`, **bold**."""
+    text = esc(text)
+    text = re.sub(r"`([^`]+)`", r"<code>\1</code>", text)
+    return re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", text)
+
+
+def markdown_to_html(md):
+    """Headings, pipe tables, fenced code and paragraphs: enough for bench.md."""
+    out, table, para, code = [], None, [], None
+
+    def cells(line):
+        return [c.strip() for c in line.strip().strip("|").split("|")]
+
+    def flush():
+        nonlocal table, para
+        if para:
+            out.append(f"<p>{inline_md(' '.join(para))}</p>")
+            para = []
+        if table:
+            head, aligns, body = table
+            row = lambda cs, tag: "<tr>" + "".join(  # noqa: E731
+                f"<{tag}{' style=text-align:' + a if a else ''}>{inline_md(c)}</{tag}>"
+                for c, a in zip(cs, aligns + [""] * len(cs))) + "</tr>"
+            out.append("<table class=bench>" + row(head, "th")
+                       + "".join(row(r, "td") for r in body) + "</table>")
+            table = None
+
+    for line in md.splitlines():
+        if code is not None:
+            if line.startswith("```"):
+                out.append(f"<pre>{esc(chr(10).join(code))}</pre>")
+                code = None
+            else:
+                code.append(line)
+        elif line.startswith("```"):
+            flush()
+            code = []
+        elif line.lstrip().startswith("|"):
+            if para:
+                flush()
+            cs = cells(line)
+            if table is None:
+                table = [cs, [], []]
+            elif not table[1] and not table[2] and all(re.fullmatch(r":?-+:?", c) for c in cs):
+                table[1] = ["center" if c.startswith(":") and c.endswith(":") else
+                            "right" if c.endswith(":") else "" for c in cs]
+            else:
+                table[2].append(cs)
+        elif re.match(r"#{1,6} ", line):
+            flush()
+            hashes = line.index(" ")
+            level = min(6, hashes + 2)  # '#' becomes <h3>, under the page's <h2> section
+            out.append(f"<h{level}>{inline_md(line[hashes:].strip())}</h{level}>")
+        elif not line.strip():
+            flush()
+        else:
+            if table:
+                flush()
+            para.append(line.strip())
+    if code is not None:
+        out.append(f"<pre>{esc(chr(10).join(code))}</pre>")
+    flush()
+    return "\n".join(out)
+
+
+def bench_section(results):
+    path = os.path.join(results, "bench.md")
+    if not os.path.exists(path):
+        return "<p class=missing>Run time not measured in this run — run <code>make bench</code>.</p>"
+    with open(path, encoding="utf-8") as f:
+        return markdown_to_html(f.read()) + "<p><small>From <a href='bench.md'>bench.md</a>.</small></p>"
+
+
+def figures_section(results):
+    path = os.path.join(results, "figures", "captions.json")
+    doc = load_json(results, os.path.join("figures", "captions.json"), required=False)
+    if doc is None:
+        return ("<p class=missing>No figures in this folder — run "
+                "<code>/usr/bin/python3 tools/figures.py RESULTS_DIR</code>.</p>")
+    out = []
+    try:
+        for fig in doc["figures"]:
+            stem, caption = fig["file"], fig["caption"]
+            png = os.path.join(results, "figures", stem + ".png")
+            if not os.path.exists(png):
+                out.append(f"<p class=missing>Figure <code>figures/{esc(stem)}.png</code> is "
+                           f"missing ({esc(caption)}).</p>")
+                continue
+            svg = os.path.exists(os.path.join(results, "figures", stem + ".svg"))
+            img = f"<img src='{url('figures', stem + '.png')}' alt='{esc(caption)}'>"
+            link = f" <a href='{url('figures', stem + '.svg')}'>SVG</a>" if svg else ""
+            out.append(f"<figure id='{esc(stem)}'>{img}<figcaption>{esc(caption)}.{link}"
+                       "</figcaption></figure>")
+    except (KeyError, TypeError) as e:
+        raise InputError(f"malformed {path}: each figure needs file and caption ({e})")
+    return "\n".join(out)
+
+
+def videos_section(results):
+    out = []
+    for s in SCENARIOS:
+        rel = url("videos", f"{s}.mp4")
+        out.append(f"<h3>{esc(s)} scenario</h3>")
+        if os.path.exists(os.path.join(results, "videos", f"{s}.mp4")):
+            out.append(f"<video controls preload='metadata' src='{rel}' width='960'>"
+                       f"<a href='{rel}'>{rel}</a></video>")
+        else:
+            out.append(f"<p class=missing>Video <code>videos/{esc(s)}.mp4</code> was not "
+                       "rendered in this run.</p>")
+    return "\n".join(out)
+
+
+def raw_links(results):
+    links = [f"<a href='{name}'>{name}</a>"
+             for name in ("summary.json", "validate.json", "bench.md", "runs/")
+             if os.path.exists(os.path.join(results, name))]
+    return "Raw data: " + ", ".join(links) + "."
+
+
+def build_page(results):
+    spath = os.path.join(results, "summary.json")
+    summary = load_json(results, "summary.json", required=True)
+    if not isinstance(summary, dict) or not isinstance(summary.get("runs"), list):
+        raise InputError(f"malformed {spath}: expected {{\"runs\": [...]}}")
+    table, runs = comparison_table(summary, spath)
+    validate = validate_section(load_json(results, "validate.json", required=False),
+                                os.path.join(results, "validate.json"))
+    durations = sorted({r.get("duration_s") for r in runs.values()
+                        if number(r.get("duration_s"), "g")})
+    cycles = sorted({r.get("cycles") for r in runs.values() if number(r.get("cycles"), "d")})
+    about = (f"{len(runs)} runs of {', '.join(format(d, 'g') for d in durations) or '?'} s"
+             + (f" ({', '.join(f'{c:,}'.replace(',', ' ') for c in cycles)} control cycles of "
+                "h = 10⁻⁴ s)" if cycles else ""))
+    stamp = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
+    sections = [
+        ("comparison", "Comparison of the controllers",
+         f"<p>{esc(about)}. Errors in metres; ‖Θ̂ − Θ‖ is the Euclidean norm of the final "
+         "estimate's error over the twelve parameters in their SI units (18.58 for the initial "
+         "model). Bold: the best value of a column; red: the run diverged (its metrics are "
+         "those up to divergence, or — if none).</p>" + table),
+        ("validate", "The paper's claims (rfptbench validate)", validate),
+        ("runtime", "Run time", bench_section(results)),
+        ("figures", "Figures", figures_section(results)),
+        ("videos", "Videos", videos_section(results)),
+    ]
+    nav = " ".join(f"<a href='#{k}'>{esc(t.split(' (')[0])}</a>" for k, t, _ in sections)
+    body = "\n".join(f"<section id='{k}'><h2>{esc(t)}</h2>\n{c}\n</section>" for k, t, c in sections)
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<link rel="icon" href="data:,">
+<title>rfptbench results</title>
+<style>{CSS}</style></head>
+<body>
+<h1>rfptbench results</h1>
+<p>RFPT / AIDCR controllers on two coupled van der Pol oscillators (MuJoCo). Page written
+{esc(stamp)} by <code>tools/make_page.py</code>. {raw_links(results)}</p>
+<nav>{nav}</nav>
+{body}
+</body></html>
+"""
+
+
+def main():
+    ap = argparse.ArgumentParser(
+        description="Write RESULTS_DIR/index.html from summary.json, validate.json, bench.md, "
+                    "figures/ (tools/figures.py) and videos/ of an rfptbench results folder.")
+    ap.add_argument("results_dir", metavar="RESULTS_DIR", help="folder written by rfptbench compare")
+    args = ap.parse_args()
+    prog = os.path.basename(sys.argv[0])
+    try:
+        page = build_page(args.results_dir)
+    except InputError as e:
+        print(f"{prog}: error: {e}", file=sys.stderr)
+        return 2
+    path = os.path.join(args.results_dir, "index.html")
+    with open(path + ".tmp", "w", encoding="utf-8") as f:
+        f.write(page)
+    os.replace(path + ".tmp", path)
+    print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
