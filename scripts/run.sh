@@ -3,5 +3,11 @@
 set -euo pipefail
 build=${1:-build}
 results=${2:-results}
+bin="$build/bin/rfptbench"
 mkdir -p "$results"
-"$build/bin/rfptbench" plant-check | tee "$results/plant_check.txt"
+
+echo "== rfptbench compare: 7 controllers x 2 scenarios, 20 s each"
+"$bin" compare --out "$results" --jobs 2
+echo
+echo "== rfptbench validate: the paper's claims (SPEC §7)"
+"$bin" validate --out "$results" --jobs 2

@@ -17,10 +17,22 @@ add_library(rfpt_core STATIC
   sim/trace.cc
   sim/episode.cc
   sim/closed_loop.cc
+  sim/scenario_file.cc
+  sim/report.cc
+  sim/batch.cc
+  sim/validate.cc
 )
 target_include_directories(rfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rfpt_core PUBLIC mujoco::mujoco Eigen3::Eigen PRIVATE rfpt_warnings)
+target_link_libraries(rfpt_core PUBLIC mujoco::mujoco Eigen3::Eigen PRIVATE PkgConfig::TOMLPP rfpt_warnings)
 target_compile_definitions(rfpt_core PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}")
 
-add_executable(rfptbench cli/main.cc)
+add_executable(rfptbench
+  cli/main.cc
+  cli/common.cc
+  cli/progress.cc
+  cli/list_command.cc
+  cli/run_command.cc
+  cli/compare_command.cc
+  cli/validate_command.cc
+)
 target_link_libraries(rfptbench PRIVATE rfpt_core CLI11::CLI11 rfpt_warnings)

@@ -107,10 +107,20 @@ bool Episode::Step() {
   return !done();
 }
 
-EpisodeResult Episode::Run() {
+EpisodeResult Episode::Run(std::atomic<long>* cycles_done) {
+  constexpr long kProgressEvery = 4096;
   const auto start = std::chrono::steady_clock::now();
   const long first = cycle_;
+  long reported = cycle_;
   while (Step()) {
+    if (cycles_done != nullptr && cycle_ - reported >= kProgressEvery) {
+      cycles_done->fetch_add(cycle_ - reported, std::memory_order_relaxed);
+      reported = cycle_;
+    }
+  }
+  if (cycles_done != nullptr) {
+    // A diverged run counts as finished.
+    cycles_done->fetch_add(total_cycles_ - reported, std::memory_order_relaxed);
   }
   const auto stop = std::chrono::steady_clock::now();
   const double wall = std::chrono::duration<double>(stop - start).count();

@@ -9,6 +9,7 @@
 // cycles a trace row is written.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,8 +51,10 @@ class Episode final : public StepHooks {
 
   // Runs cycle n; false once the run is over (all cycles done, or diverged).
   bool Step();
-  // Steps to the end and returns the result, with wall-clock timing.
-  EpisodeResult Run();
+  // Steps to the end and returns the result, with wall-clock timing. When
+  // given, `cycles_done` is advanced every few thousand cycles (for progress
+  // bars).
+  EpisodeResult Run(std::atomic<long>* cycles_done = nullptr);
   // The result so far (metrics of the cycles run).
   EpisodeResult Result() const;
 

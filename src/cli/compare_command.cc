@@ -1,0 +1,102 @@
+// rfptbench compare: every controller × scenario on a thread pool, one table.
+#include <cstdio>
+#include <set>
+#include <thread>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "sim/atomic_file.h"
+#include "sim/batch.h"
+#include "sim/report.h"
+#include "sim/scenario_file.h"
+
+namespace rfpt::cli {
+namespace {
+
+struct CompareOptions {
+  std::string controllers = "all";
+  std::string scenarios = "nominal,disturbed";
+  double duration = 0;
+  int jobs =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string out = "results";
+  std::vector<std::string> sets;
+};
+
+int Compare(const CompareOptions& opt) {
+  const std::vector<std::string> controllers =
+      ParseControllerList(opt.controllers);
+  std::vector<ScenarioOverride> overrides;
+  for (const std::string& s : opt.sets) overrides.push_back(ParseOverride(s));
+
+  std::vector<Scenario> scenarios;
+  std::set<std::string> names;
+  for (const std::string& s : SplitList(opt.scenarios, "scenario")) {
+    scenarios.push_back(LoadScenarioFile(ResolveScenario(s), overrides));
+    if (opt.duration > 0)
+      scenarios.back().duration = opt.duration;  // the first T seconds
+    if (!names.insert(scenarios.back().name).second) {
+      throw ScenarioError("two scenarios are named \"" + scenarios.back().name +
+                          "\"");
+    }
+  }
+  const std::filesystem::path out(opt.out);
+  EnsureWritableDirectory(out);
+
+  std::vector<RunSpec> specs;
+  BatchProgress progress;
+  for (const std::string& c : controllers) {
+    for (const Scenario& s : scenarios) {
+      specs.push_back({c, &s, out / "runs" / s.name / c});
+    }
+  }
+  std::vector<EpisodeResult> results;
+  {
+    Progress bar("compare", progress);
+    results = RunBatch(specs, opt.jobs, &progress,
+                       [&](const EpisodeResult& r) { bar.RunDone(r); });
+  }
+  const std::string table = CompareTable(results, false);
+  std::fputs(table.c_str(), stdout);
+  WriteFileAtomically(out / "summary.json", CompareSummaryJson(results));
+  WriteFileAtomically(out / "summary.csv", CompareSummaryCsv(results));
+  WriteFileAtomically(out / "summary.md", CompareTable(results, true));
+  std::printf("wrote %s/summary.{json,csv,md} and %zu traces under %s/runs/\n",
+              out.c_str(), results.size(), out.c_str());
+  int diverged = 0;
+  for (const EpisodeResult& r : results) {
+    if (r.diverged_at) {
+      ++diverged;
+      std::fprintf(stderr, "rfptbench: %s on %s diverged at t = %.4f s (%s)\n",
+                   r.controller.c_str(), r.scenario.c_str(), *r.diverged_at,
+                   r.diverged_reason.c_str());
+    }
+  }
+  return diverged > 0 ? kDiverged : kOk;
+}
+
+}  // namespace
+
+Command AddCompareCommand(CLI::App& app) {
+  auto opt = std::make_shared<CompareOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "compare", "Run every controller on every scenario and compare");
+  sub->add_option("-c,--controllers", opt->controllers,
+                  "\"all\" or a comma-separated list")
+      ->capture_default_str();
+  sub->add_option("-s,--scenarios", opt->scenarios,
+                  "Comma-separated scenario names or .toml paths")
+      ->capture_default_str();
+  sub->add_option("--duration", opt->duration,
+                  "Run only the first T seconds of each scenario")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("-j,--jobs", opt->jobs, "Episodes run in parallel")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--out", opt->out, "Output folder")->capture_default_str();
+  sub->add_option("--set", opt->sets,
+                  "Override a key in every scenario (repeatable)");
+  return {sub, [opt] { return Compare(*opt); }};
+}
+
+}  // namespace rfpt::cli

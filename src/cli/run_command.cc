@@ -1,0 +1,75 @@
+// rfptbench run: one episode; prints the summary, writes summary.json and
+// trace.csv.
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "control/registry.h"
+#include "sim/atomic_file.h"
+#include "sim/batch.h"
+#include "sim/report.h"
+#include "sim/scenario_file.h"
+
+namespace rfpt::cli {
+namespace {
+
+struct RunOptions {
+  std::string controller;
+  std::string scenario;
+  double duration = 0;  // 0: the scenario's own
+  std::string out;
+  std::vector<std::string> sets;
+};
+
+}  // namespace
+
+Command AddRunCommand(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* sub =
+      app.add_subcommand("run", "Run one controller on one scenario");
+  sub->add_option("-c,--controller", opt->controller,
+                  "Controller name (see `rfptbench list`)")
+      ->required();
+  sub->add_option(
+         "-s,--scenario", opt->scenario,
+         "Scenario name (a file in scenarios/) or path to a .toml file")
+      ->required();
+  sub->add_option("--duration", opt->duration,
+                  "Run only the first T seconds of the scenario")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--out", opt->out,
+                  "Output folder for summary.json and trace.csv "
+                  "[default: results/runs/<scenario>/<controller>]");
+  sub->add_option(
+      "--set", opt->sets,
+      "Override a scenario key, e.g. --set gains.lambda=12 (repeatable)");
+  return {
+      sub, [opt] {
+        std::vector<ScenarioOverride> overrides;
+        for (const std::string& s : opt->sets)
+          overrides.push_back(ParseOverride(s));
+        ParseControllerList(opt->controller);  // validates the name
+        Scenario scenario =
+            LoadScenarioFile(ResolveScenario(opt->scenario), overrides);
+        if (opt->duration > 0)
+          scenario.duration = opt->duration;  // the first T seconds
+        const std::filesystem::path out =
+            opt->out.empty() ? std::filesystem::path("results/runs") /
+                                   scenario.name / opt->controller
+                             : std::filesystem::path(opt->out);
+        EnsureWritableDirectory(out);
+        const auto plants = LoadPlants({&scenario});
+        const EpisodeResult r =
+            RunOne({opt->controller, &scenario, out}, plants.begin()->second);
+        std::fputs(RunSummaryText(r).c_str(), stdout);
+        std::printf("  wrote          %s, %s\n", (out / "summary.json").c_str(),
+                    (out / "trace.csv").c_str());
+        if (r.diverged_at) {
+          std::fprintf(stderr, "rfptbench: run diverged at t = %.4f s (%s)\n",
+                       *r.diverged_at, r.diverged_reason.c_str());
+          return static_cast<int>(kDiverged);
+        }
+        return static_cast<int>(kOk);
+      }};
+}
+
+}  // namespace rfpt::cli

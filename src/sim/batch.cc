@@ -1,0 +1,100 @@
+#include "sim/batch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "control/registry.h"
+#include "sim/atomic_file.h"
+#include "sim/report.h"
+
+namespace rfpt {
+
+std::map<std::filesystem::path, std::shared_ptr<const PlantModel>> LoadPlants(
+    const std::vector<const Scenario*>& scenarios) {
+  std::map<std::filesystem::path, std::shared_ptr<const PlantModel>> plants;
+  for (const Scenario* s : scenarios) {
+    if (plants.count(s->model) == 0)
+      plants[s->model] = PlantModel::Load(s->model);
+  }
+  return plants;
+}
+
+EpisodeResult RunOne(const RunSpec& spec,
+                     std::shared_ptr<const PlantModel> plant,
+                     std::atomic<long>* cycles_done) {
+  const Scenario& s = *spec.scenario;
+  const ControllerConfig config{plant->model()->opt.timestep,
+                                s.GainsFor(spec.controller), s.theta0};
+  std::unique_ptr<Controller> controller =
+      MakeController(spec.controller, config);
+  if (spec.out_dir.empty()) {
+    Episode episode(plant, s, std::move(controller));
+    return episode.Run(cycles_done);
+  }
+  EnsureWritableDirectory(spec.out_dir);
+  TraceWriter trace(spec.out_dir / "trace.csv");
+  EpisodeResult result;
+  {
+    Episode episode(plant, s, std::move(controller), &trace);
+    result = episode.Run(cycles_done);
+  }
+  trace.Commit();
+  WriteFileAtomically(spec.out_dir / "summary.json", RunSummaryJson(result));
+  return result;
+}
+
+std::vector<EpisodeResult> RunBatch(
+    const std::vector<RunSpec>& specs, int jobs, BatchProgress* progress,
+    const std::function<void(const EpisodeResult&)>& on_done) {
+  std::vector<const Scenario*> scenarios;
+  for (const RunSpec& s : specs) scenarios.push_back(s.scenario);
+  const auto plants = LoadPlants(scenarios);
+  if (progress != nullptr) {
+    progress->runs_total = static_cast<int>(specs.size());
+    for (const RunSpec& s : specs) {
+      progress->cycles_total +=
+          std::lround(s.scenario->duration /
+                      plants.at(s.scenario->model)->model()->opt.timestep);
+    }
+  }
+
+  std::vector<EpisodeResult> results(specs.size());
+  std::atomic<size_t> next{0};
+  std::mutex done_mutex;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    while (true) {
+      const size_t i = next.fetch_add(1);
+      if (i >= specs.size()) return;
+      try {
+        results[i] =
+            RunOne(specs[i], plants.at(specs[i].scenario->model),
+                   progress != nullptr ? &progress->cycles_done : nullptr);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(done_mutex);
+        if (!failure) failure = std::current_exception();
+        next = specs.size();  // stop handing out work
+        return;
+      }
+      std::lock_guard<std::mutex> lock(done_mutex);
+      if (progress != nullptr) ++progress->runs_done;
+      if (on_done) on_done(results[i]);
+    }
+  };
+  const int n =
+      std::clamp(jobs, 1, static_cast<int>(std::max<size_t>(specs.size(), 1)));
+  if (n == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int t = 0; t < n; ++t) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+}  // namespace rfpt

@@ -1,0 +1,50 @@
+// Many episodes on a thread pool: one shared read-only mjModel per plant file,
+// one mjData per episode, results in the order the runs were given (so --jobs
+// never changes output).
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/episode.h"
+
+namespace rfpt {
+
+struct RunSpec {
+  std::string controller;
+  const Scenario* scenario = nullptr;
+  // When non-empty, the run writes <out_dir>/trace.csv and
+  // <out_dir>/summary.json.
+  std::filesystem::path out_dir;
+};
+
+struct BatchProgress {
+  std::atomic<long> cycles_done{0};
+  long cycles_total = 0;
+  std::atomic<int> runs_done{0};
+  int runs_total = 0;
+};
+
+// Loads each distinct model of the scenarios once; throws ModelError.
+std::map<std::filesystem::path, std::shared_ptr<const PlantModel>> LoadPlants(
+    const std::vector<const Scenario*>& scenarios);
+
+// Runs every spec on up to `jobs` threads; fills in `progress`'s totals, then
+// advances it. `on_done` (may be empty) is called, serialised, as each run
+// finishes. Output files are written atomically. Throws on I/O errors.
+std::vector<EpisodeResult> RunBatch(
+    const std::vector<RunSpec>& specs, int jobs,
+    BatchProgress* progress = nullptr,
+    const std::function<void(const EpisodeResult&)>& on_done = {});
+
+// Runs one spec on the calling thread (used by RunBatch and `rfptbench run`).
+EpisodeResult RunOne(const RunSpec& spec,
+                     std::shared_ptr<const PlantModel> plant,
+                     std::atomic<long>* cycles_done = nullptr);
+
+}  // namespace rfpt

@@ -1,0 +1,223 @@
+#include "sim/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "sim/json.h"
+#include "sim/text.h"
+
+namespace rfpt {
+namespace {
+
+std::string Format(const char* fmt, double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
+std::string Sci(double v) { return Format("%.3e", v); }
+
+struct MetricField {
+  const char* key;
+  double Metrics::*member;
+};
+
+constexpr MetricField kMetricFields[] = {
+    {"rms_e", &Metrics::rms_e},
+    {"max_e", &Metrics::max_e},
+    {"rms_e_early", &Metrics::rms_e_early},
+    {"rms_e_late", &Metrics::rms_e_late},
+    {"rms_e_window", &Metrics::rms_e_window},
+    {"rms_def_early", &Metrics::rms_def_early},
+    {"rms_def_late", &Metrics::rms_def_late},
+    {"rms_F", &Metrics::rms_F},
+    {"theta_err", &Metrics::theta_err},
+};
+
+}  // namespace
+
+void WriteRunJson(JsonWriter& w, const EpisodeResult& r) {
+  w.BeginObject();
+  w.Key("controller").Value(r.controller);
+  w.Key("scenario").Value(r.scenario);
+  w.Key("duration_s").Value(r.duration);
+  w.Key("cycles").Value(r.cycles);
+  w.Key("cycles_run").Value(r.cycles_run);
+  w.Key("diverged_at");
+  if (r.diverged_at) {
+    w.Value(*r.diverged_at);
+  } else {
+    w.Null();
+  }
+  for (const MetricField& f : kMetricFields)
+    w.Key(f.key).Value(r.metrics.*(f.member));
+  w.Key("theta").NumberArray(r.metrics.theta);
+  w.Key("timing").BeginObject();
+  w.Key("wall_s").Value(r.timing.wall_s);
+  w.Key("ns_per_step").Value(r.timing.ns_per_step);
+  w.Key("realtime_factor").Value(r.timing.realtime_factor);
+  w.EndObject();
+  w.EndObject();
+}
+
+std::string RunSummaryJson(const EpisodeResult& r) {
+  JsonWriter w;
+  WriteRunJson(w, r);
+  return w.str();
+}
+
+std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs) {
+  JsonWriter w;
+  w.BeginObject().Key("runs").BeginArray();
+  for (const EpisodeResult& r : runs) WriteRunJson(w, r);
+  w.EndArray().EndObject();
+  return w.str();
+}
+
+std::string CompareSummaryCsv(const std::vector<EpisodeResult>& runs) {
+  std::string out =
+      "controller,scenario,duration_s,cycles,cycles_run,diverged_at";
+  for (const MetricField& f : kMetricFields) out += std::string(",") + f.key;
+  for (int i = 1; i <= kParams; ++i) out += ",theta_" + std::to_string(i);
+  out += ",wall_s,ns_per_step,realtime_factor\n";
+  auto num = [](double v) {
+    return std::isfinite(v) ? Format("%.17g", v) : std::string();
+  };
+  for (const EpisodeResult& r : runs) {
+    out += r.controller + "," + r.scenario + "," + num(r.duration) + "," +
+           std::to_string(r.cycles) + "," + std::to_string(r.cycles_run) + "," +
+           (r.diverged_at ? num(*r.diverged_at) : "");
+    for (const MetricField& f : kMetricFields)
+      out += "," + num(r.metrics.*(f.member));
+    for (int i = 0; i < kParams; ++i) out += "," + num(r.metrics.theta(i));
+    out += "," + num(r.timing.wall_s) + "," + num(r.timing.ns_per_step) + "," +
+           num(r.timing.realtime_factor) + "\n";
+  }
+  return out;
+}
+
+std::string CompareTable(const std::vector<EpisodeResult>& runs,
+                         bool markdown) {
+  // Row and column order as the runs came (controllers, then scenarios, first
+  // seen first).
+  std::vector<std::string> controllers, scenarios;
+  std::map<std::pair<std::string, std::string>, const EpisodeResult*> cell;
+  for (const EpisodeResult& r : runs) {
+    if (std::find(controllers.begin(), controllers.end(), r.controller) ==
+        controllers.end()) {
+      controllers.push_back(r.controller);
+    }
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) ==
+        scenarios.end()) {
+      scenarios.push_back(r.scenario);
+    }
+    cell[{r.controller, r.scenario}] = &r;
+  }
+  const std::vector<std::string> sub = {"RMS‖e‖ [m]", "max|e| [m]",
+                                        "RMS‖e‖ 4–8 s [m]", "‖Θ̂−Θ‖", "ns/step"};
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> header = {"controller"};
+  for (const std::string& s : scenarios) {
+    for (const std::string& c : sub) header.push_back(s + " " + c);
+  }
+  for (const std::string& c : controllers) {
+    std::vector<std::string> row = {c};
+    for (const std::string& s : scenarios) {
+      const auto it = cell.find({c, s});
+      if (it == cell.end()) {
+        row.insert(row.end(), sub.size(), "");
+        continue;
+      }
+      const EpisodeResult& r = *it->second;
+      if (r.diverged_at) {
+        row.push_back(Format("DIVERGED at t = %.4f s", *r.diverged_at));
+        row.insert(row.end(), sub.size() - 1, "-");
+        continue;
+      }
+      row.push_back(Sci(r.metrics.rms_e));
+      row.push_back(Sci(r.metrics.max_e));
+      row.push_back(Sci(r.metrics.rms_e_window));
+      row.push_back(Format("%.3f", r.metrics.theta_err));
+      row.push_back(Format("%.0f", r.timing.ns_per_step));
+    }
+    rows.push_back(row);
+  }
+
+  std::string out;
+  if (markdown) {
+    auto line = [&](const std::vector<std::string>& cells) {
+      out += "|";
+      for (const std::string& c : cells) out += " " + c + " |";
+      out += "\n";
+    };
+    line(header);
+    out += "|---|";
+    for (size_t i = 1; i < header.size(); ++i) out += "---:|";
+    out += "\n";
+    for (const auto& row : rows) line(row);
+    return out;
+  }
+  // Plain text: a scenario line above its group of columns.
+  auto pad = [](const std::string& s, size_t w, bool left) {
+    return left ? PadRight(s, w) : PadLeft(s, w);
+  };
+  std::vector<size_t> widths(header.size(), 0);
+  std::vector<std::string> short_header = {"controller"};
+  for (size_t k = 0; k < scenarios.size(); ++k)
+    short_header.insert(short_header.end(), sub.begin(), sub.end());
+  for (size_t i = 0; i < header.size(); ++i)
+    widths[i] = DisplayWidth(short_header[i]);
+  for (const auto& row : rows) {
+    for (size_t i = 0; i < row.size(); ++i)
+      widths[i] = std::max(widths[i], DisplayWidth(row[i]));
+  }
+  std::string group = pad("", widths[0], true);
+  for (size_t k = 0; k < scenarios.size(); ++k) {
+    size_t w = 0;
+    for (size_t i = 0; i < sub.size(); ++i)
+      w += widths[1 + k * sub.size() + i] + 2;
+    group += "  " + pad("── " + scenarios[k] + " ", w - 2, true);
+  }
+  out += group + "\n";
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string l;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      l += (i == 0 ? "" : "  ") + pad(cells[i], widths[i], i == 0);
+    }
+    out += l + "\n";
+  };
+  line(short_header);
+  for (const auto& row : rows) line(row);
+  return out;
+}
+
+std::string RunSummaryText(const EpisodeResult& r) {
+  std::string out = r.controller + " on " + r.scenario + ": " +
+                    std::to_string(r.cycles_run) + " of " +
+                    std::to_string(r.cycles) + " cycles";
+  if (r.diverged_at) {
+    out += Format(", DIVERGED at t = %.4f s", *r.diverged_at) + " (" +
+           r.diverged_reason + ")";
+  }
+  out += "\n";
+  const Metrics& m = r.metrics;
+  out += "  rms_e          " + Sci(m.rms_e) + " m\n";
+  out += "  max_e          " + Sci(m.max_e) + " m\n";
+  out += "  rms_e_early    " + Sci(m.rms_e_early) + " m    (t < 2 s)\n";
+  out += "  rms_e_late     " + Sci(m.rms_e_late) + " m    (last 25 %)\n";
+  out += "  rms_e_window   " + Sci(m.rms_e_window) + " m    (4 ≤ t < 8 s)\n";
+  out += "  rms_def_early  " + Sci(m.rms_def_early) +
+         " m/s² (RMS ‖r − r_d‖, t < 2 s)\n";
+  out += "  rms_def_late   " + Sci(m.rms_def_late) + " m/s² (last 2 s)\n";
+  out += "  rms_F          " + Format("%.3f", m.rms_F) + " N\n";
+  out += "  theta_err      " + Format("%.4f", m.theta_err) +
+         "      (‖Θ̂_end − Θ_true‖)\n";
+  out += "  wall           " + Format("%.3f", r.timing.wall_s) + " s, " +
+         Format("%.0f", r.timing.ns_per_step) + " ns/step, " +
+         Format("%.1f", r.timing.realtime_factor) + "× real time\n";
+  return out;
+}
+
+}  // namespace rfpt

@@ -1,0 +1,28 @@
+// Summaries of episodes: JSON (documented in the README), CSV, Markdown and
+// terminal tables.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/episode.h"
+
+namespace rfpt {
+
+// One run as a JSON object: SPEC §6's metric names as keys, Θ̂_end as "theta",
+// the timing fields apart under "timing".
+void WriteRunJson(class JsonWriter& w, const EpisodeResult& r);
+std::string RunSummaryJson(const EpisodeResult& r);
+// {"runs": [...]}.
+std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs);
+// One row per run, the same fields flattened (theta_1 … theta_12).
+std::string CompareSummaryCsv(const std::vector<EpisodeResult>& runs);
+
+// The compare table: one row per controller, a group of columns per scenario.
+// `markdown` selects a Markdown table instead of aligned plain text.
+std::string CompareTable(const std::vector<EpisodeResult>& runs, bool markdown);
+
+// A few lines for `rfptbench run`.
+std::string RunSummaryText(const EpisodeResult& r);
+
+}  // namespace rfpt

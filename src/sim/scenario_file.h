@@ -1,0 +1,51 @@
+// Scenario TOML files (scenarios/*.toml), parsed strictly with toml++.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace rfpt {
+
+// A scenario that cannot be used. The message names the file, the key and,
+// where the parser knows it, the line: "scenarios/x.toml:12: gains.rfpt_Kc:
+// expected a number".
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One --set override: a dotted key path and a TOML value
+// ("gains.rfpt-maidcr.rfpt_Kc", "-2e6").
+struct ScenarioOverride {
+  std::string key;
+  std::string value;
+};
+
+// Parses "key=value"; throws ScenarioError on a malformed assignment.
+ScenarioOverride ParseOverride(const std::string& assignment);
+
+// Loads a scenario file, applies `overrides` on top of it, and checks
+// everything: unknown keys, wrong types, non-finite numbers, non-positive
+// masses or duration, a disturbance window outside the run, unknown controllers
+// in [gains.<controller>]. The model path is resolved relative to the scenario
+// file. Throws ScenarioError.
+Scenario LoadScenarioFile(const std::filesystem::path& file,
+                          const std::vector<ScenarioOverride>& overrides = {});
+
+// The folder holding models/ and scenarios/: $RFPTBENCH_DATA_DIR, else the
+// built-in one.
+std::filesystem::path DataDir();
+
+// `name_or_path` is a path when it ends in ".toml" or contains a '/', else the
+// name of a file in DataDir()/scenarios. Throws ScenarioError when it does not
+// exist, listing the names.
+std::filesystem::path ResolveScenario(const std::string& name_or_path);
+
+// The shipped scenarios' names (sorted), from DataDir()/scenarios/*.toml.
+std::vector<std::string> ShippedScenarioNames();
+
+}  // namespace rfpt
