@@ -29,6 +29,9 @@ Command AddCompareCommand(CLI::App& app);
 Command AddValidateCommand(CLI::App& app);
 Command AddPlantCheckCommand(CLI::App& app);
 
+// A duration option's check: a finite number > 0 (CLI11's own prints DBL_MAX).
+CLI::Validator PositiveSeconds();
+
 // "all" or "a,b,c" → controller names, each checked against the registry.
 std::vector<std::string> ParseControllerList(const std::string& list);
 // "a,b" → items (empty items rejected).

@@ -1,9 +1,23 @@
+#include <cmath>
 #include <stdexcept>
 
 #include "cli/commands.h"
 #include "control/registry.h"
 
 namespace rfpt::cli {
+
+CLI::Validator PositiveSeconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) ||
+            v <= 0) {
+          return "expected a positive number of seconds, got " + text;
+        }
+        return {};
+      },
+      "SECONDS>0");
+}
 
 std::vector<std::string> SplitList(const std::string& list,
                                    const std::string& what) {

@@ -89,7 +89,7 @@ Command AddCompareCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--duration", opt->duration,
                   "Run only the first T seconds of each scenario")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveSeconds());
   sub->add_option("-j,--jobs", opt->jobs, "Episodes run in parallel")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
+#include <string>
 
 #include "cli/commands.h"
 #include "plant/mujoco_plant.h"
@@ -23,6 +24,20 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       AddListCommand(app), AddRunCommand(app), AddCompareCommand(app),
       AddValidateCommand(app), AddPlantCheckCommand(app)};
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const Command& c : commands) {
+      found = found || c.app->get_name() == argv[1];
+      known += (known.empty() ? "" : ", ") + c.app->get_name();
+    }
+    if (!found) {
+      std::fprintf(stderr,
+                   "rfptbench: error: unknown subcommand \"%s\" (known: %s)\n",
+                   argv[1], known.c_str());
+      return kBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -30,7 +45,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // One line, like every other input error.
+    std::fprintf(stderr, "rfptbench: error: %s (see --help)\n", e.what());
     return kBadInput;
   }
   try {

@@ -35,7 +35,7 @@ Command AddRunCommand(CLI::App& app) {
       ->required();
   sub->add_option("--duration", opt->duration,
                   "Run only the first T seconds of the scenario")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveSeconds());
   sub->add_option("--out", opt->out,
                   "Output folder for summary.json and trace.csv "
                   "[default: results/runs/<scenario>/<controller>]");

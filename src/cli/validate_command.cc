@@ -106,7 +106,7 @@ Command AddPlantCheckCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--duration", *duration, "Simulated seconds")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveSeconds());
   return {sub, [model, duration] {
             const PlantCheckResult r =
                 RunPlantCheck(*PlantModel::Load(*model), *duration);

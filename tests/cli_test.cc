@@ -1,0 +1,213 @@
+// rfptbench end to end, as a subprocess: list, run, compare, validate and the
+// exit codes.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "cli_util.h"
+#include "control/registry.h"
+
+namespace rfpt {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+namespace tu = testing_util;
+
+bool OneLine(const std::string& s) {
+  return tu::CountLines(s) == 1 && !s.empty();
+}
+
+// Every file under `dir`, recursively: a failed run must leave no temporary
+// files behind.
+std::vector<std::string> FilesUnder(const std::filesystem::path& dir) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir, ec)) {
+    if (e.is_regular_file())
+      files.push_back(std::filesystem::relative(e.path(), dir).string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(Cli, ListShowsControllersAndScenarios) {
+  const tu::CliResult r = tu::RunCli("list");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const ControllerInfo& c : AllControllers())
+    EXPECT_THAT(r.out, HasSubstr(std::string(c.name) + " "));
+  EXPECT_THAT(r.out, HasSubstr("nominal"));
+  EXPECT_THAT(r.out, HasSubstr("disturbed"));
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub :
+       {"", "list", "run", "compare", "validate", "plant-check"}) {
+    const tu::CliResult r = tu::RunCli(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_THAT(r.out, HasSubstr("Usage")) << sub;
+  }
+}
+
+TEST(Cli, RunWritesSummaryAndTrace) {
+  const auto dir = tu::ScratchDir("cli_run");
+  const tu::CliResult r = tu::RunCli(
+      "run -c rfpt-maidcr -s disturbed --duration 0.5 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, AllOf(HasSubstr("rfpt-maidcr on disturbed"),
+                           HasSubstr("rms_e"), HasSubstr("theta_err")));
+  const std::string json = tu::ReadFile(dir / "summary.json");
+  for (const char* key :
+       {"\"rms_e\"", "\"max_e\"", "\"rms_e_early\"", "\"rms_e_late\"",
+        "\"rms_e_window\"", "\"rms_def_early\"", "\"rms_def_late\"",
+        "\"rms_F\"", "\"theta\"", "\"theta_err\"", "\"diverged_at\": null",
+        "\"wall_s\"", "\"ns_per_step\"", "\"realtime_factor\""}) {
+    EXPECT_THAT(json, HasSubstr(key));
+  }
+  const std::string trace = tu::ReadFile(dir / "trace.csv");
+  EXPECT_EQ(trace.substr(0, trace.find('\n')).rfind("t_s,qN1_m,qN2_m,", 0), 0u);
+  EXPECT_EQ(tu::CountLines(trace), 1 + 5000 / 10);
+  EXPECT_EQ(FilesUnder(dir),
+            (std::vector<std::string>{"summary.json", "trace.csv"}));
+}
+
+TEST(Cli, RunAcceptsAScenarioPathAndSet) {
+  const auto dir = tu::ScratchDir("cli_run_path");
+  const std::string scenario =
+      (tu::DataDir() / "scenarios/nominal.toml").string();
+  const tu::CliResult a =
+      tu::RunCli("run -c ct -s " + scenario + " --duration 0.2 --out " +
+                 (dir / "a").string() + " --set gains.lambda=20");
+  const tu::CliResult b = tu::RunCli(
+      "run -c ct -s nominal --duration 0.2 --out " + (dir / "b").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(tu::ReadFile(dir / "a/trace.csv"),
+            tu::ReadFile(dir / "b/trace.csv"));
+}
+
+TEST(Cli, FindsItsDataFromAnyDirectoryAndHonoursTheEnvironment) {
+  const auto dir = tu::ScratchDir("cli_cwd");
+  const tu::CliResult r = tu::RunCli("list", "cd " + dir.string() + " &&");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.out, HasSubstr("nominal"));
+  const tu::CliResult e =
+      tu::RunCli("run -c pd -s nominal --out " + dir.string(),
+                 "RFPTBENCH_DATA_DIR=" + dir.string());
+  EXPECT_EQ(e.exit_code, 2);
+  EXPECT_THAT(e.err, HasSubstr("unknown scenario \"nominal\""));
+}
+
+TEST(Cli, CompareIsDeterministicAcrossJobs) {
+  const auto dir = tu::ScratchDir("cli_compare");
+  const tu::CliResult one = tu::RunCli("compare --duration 2 --jobs 1 --out " +
+                                       (dir / "j1").string());
+  const tu::CliResult two = tu::RunCli("compare --duration 2 --jobs 2 --out " +
+                                       (dir / "j2").string());
+  const tu::CliResult again = tu::RunCli(
+      "compare --duration 2 --jobs 2 --out " + (dir / "j2b").string());
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  for (const ControllerInfo& c : AllControllers())
+    EXPECT_THAT(one.out, HasSubstr(std::string(c.name)));
+  // Progress goes to stderr as plain lines when piped.
+  EXPECT_THAT(one.err, HasSubstr("compare: [14/14]"));
+  const auto files = FilesUnder(dir / "j1");
+  EXPECT_EQ(files.size(),
+            3u + 2u * 14u);  // summary.{json,csv,md}, per run trace + summary
+  EXPECT_EQ(files, FilesUnder(dir / "j2"));
+  // The metrics, without the timing fields, and the traces are identical.
+  auto without_timing = [](std::string json) {
+    std::string out;
+    size_t pos = 0;
+    while (true) {
+      const size_t t = json.find("\"timing\"", pos);
+      out += json.substr(pos, t - pos);
+      if (t == std::string::npos) break;
+      pos = json.find('}', t) + 1;
+    }
+    return out;
+  };
+  EXPECT_EQ(without_timing(tu::ReadFile(dir / "j1/summary.json")),
+            without_timing(tu::ReadFile(dir / "j2/summary.json")));
+  for (const char* run : {"runs/nominal/rfpt-maidcr/trace.csv",
+                          "runs/disturbed/aidcr/trace.csv"}) {
+    EXPECT_EQ(tu::ReadFile(dir / "j1" / run), tu::ReadFile(dir / "j2" / run))
+        << run;
+    EXPECT_EQ(tu::ReadFile(dir / "j2" / run), tu::ReadFile(dir / "j2b" / run))
+        << run;
+  }
+  EXPECT_THAT(tu::ReadFile(dir / "j1/summary.md"),
+              HasSubstr("| rfpt-maidcr |"));
+}
+
+TEST(Cli, ValidatePassesOnTheDefaults) {
+  const auto dir = tu::ScratchDir("cli_validate");
+  const tu::CliResult r = tu::RunCli("validate --jobs 2 --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* id : {"P0", "C1", "C2", "C3", "C4", "C5", "C6", "C7"}) {
+    EXPECT_THAT(r.out, HasSubstr(std::string(id) + "  pass"));
+  }
+  EXPECT_THAT(r.out, HasSubstr("8 of 8 checks pass"));
+  EXPECT_THAT(tu::ReadFile(dir / "validate.json"),
+              HasSubstr("\"all_pass\": true"));
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLine) {
+  const auto dir = tu::ScratchDir("cli_bad");
+  const std::string out = " --out " + (dir / "out").string();
+  const auto bad_toml = tu::WriteFile(dir / "broken.toml", "duration = = 3\n");
+  struct Case {
+    std::string args, message;
+  } cases[] = {
+      {"run -c pid -s nominal" + out, "unknown controller \"pid\""},
+      {"run -c pd -s windy" + out, "unknown scenario \"windy\""},
+      {"run -c pd -s " + bad_toml.string() + out,
+       "broken.toml:1: not valid TOML"},
+      {"run -c pd -s nominal --set gains.lamda=3" + out, "--set gains.lamda"},
+      {"run -c pd -s nominal --set oops" + out, "expected key=value"},
+      {"compare -c pd,xyz --duration 0.1" + out, "unknown controller \"xyz\""},
+      {"run -c pd -s nominal --duration 0.1 --out /proc/rfptbench",
+       "cannot write to /proc/rfptbench"},
+      {"compare -c pd --duration 0.1 --out " + bad_toml.string() + "/sub",
+       "cannot write to"},
+      {"run -c pd -s nominal --duration -1" + out, "--duration"},
+      {"run -s nominal" + out, "--controller is required"},
+      {"frobnicate", "unknown subcommand \"frobnicate\""},
+      {"", "A subcommand is required"},
+  };
+  for (const Case& c : cases) {
+    const tu::CliResult r = tu::RunCli(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.message)) << c.args;
+    EXPECT_TRUE(OneLine(r.err)) << c.args << ": " << r.err;
+  }
+  EXPECT_TRUE(FilesUnder(dir / "out").empty());
+}
+
+TEST(Cli, DivergedRunExitsThreeAndCompareStillFinishes) {
+  const auto dir = tu::ScratchDir("cli_diverge");
+  const std::string blow_up = " --set gains.rfpt.rfpt_Kc=1e12";
+  const tu::CliResult run =
+      tu::RunCli("run -c rfpt -s nominal --duration 1 --out " +
+                 (dir / "run").string() + blow_up);
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("diverged at t = "));
+  EXPECT_THAT(tu::ReadFile(dir / "run/summary.json"),
+              HasSubstr("\"diverged_at\": 0.000"));
+
+  const tu::CliResult cmp =
+      tu::RunCli("compare -c ct,rfpt,rfpt-maidcr --duration 1 --jobs 2 --out " +
+                 (dir / "cmp").string() + blow_up);
+  EXPECT_EQ(cmp.exit_code, 3) << cmp.err;
+  EXPECT_THAT(cmp.out, HasSubstr("DIVERGED at t = "));
+  EXPECT_THAT(cmp.err, HasSubstr("rfpt on nominal diverged"));
+  const std::string json = tu::ReadFile(dir / "cmp/summary.json");
+  EXPECT_EQ(std::count(json.begin(), json.end(), '{'),
+            1 + 2 * 6);  // root + 6 runs with timing
+  EXPECT_TRUE(std::filesystem::exists(
+      dir / "cmp/runs/disturbed/rfpt-maidcr/trace.csv"));
+}
+
+}  // namespace
+}  // namespace rfpt

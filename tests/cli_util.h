@@ -1,0 +1,50 @@
+// Runs the rfptbench binary as a subprocess and captures its output.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "test_util.h"
+
+namespace rfpt::testing_util {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// `args` is appended to the binary path as shell words (the caller quotes where
+// needed).
+inline CliResult RunCli(const std::string& args, const std::string& env = "") {
+  static int counter = 0;
+  const std::filesystem::path dir =
+      std::filesystem::path(RFPT_TEST_TMP) / "cli_io";
+  std::filesystem::create_directories(dir);
+  const std::string tag =
+      std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const std::filesystem::path out = dir / ("out_" + tag),
+                              err = dir / ("err_" + tag);
+  const std::string cmd = env + " " + RFPTBENCH_BIN + " " + args + " > " +
+                          out.string() + " 2> " + err.string() + " < /dev/null";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadFile(out);
+  r.err = ReadFile(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+// Number of '\n' in s.
+inline long CountLines(const std::string& s) {
+  return static_cast<long>(std::count(s.begin(), s.end(), '\n'));
+}
+
+}  // namespace rfpt::testing_util

@@ -1,0 +1,72 @@
+// SPEC §6's streaming metrics on synthetic signals with known values.
+#include "sim/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rfpt {
+namespace {
+
+TEST(CycleWindows, BoundariesAreExactInCycles) {
+  const CycleRange w = CyclesIn(4.0, 8.0, 1e-4, 200000);
+  EXPECT_EQ(w.begin, 40000);
+  EXPECT_EQ(w.end, 80000);
+  const CycleRange early = CyclesIn(0.0, 2.0, 1e-4, 200000);
+  EXPECT_EQ(early.begin, 0);
+  EXPECT_EQ(early.end, 20000);
+  const CycleRange beyond = CyclesIn(4.0, 8.0, 1e-4, 20000);  // a 2 s run
+  EXPECT_EQ(beyond.begin, beyond.end);
+  const CycleRange odd =
+      CyclesIn(0.3, 0.7, 0.1, 10);  // 0.3/0.1 rounds to 2.9999999999999996
+  EXPECT_EQ(odd.begin, 3);
+  EXPECT_EQ(odd.end, 7);
+}
+
+TEST(Metrics, KnownRmsMaxAndWindows) {
+  // h = 0.01 s, 10 s = 1000 cycles. e = (a, 0) with a = 1 for t < 2, a = 3 for
+  // 4 ≤ t < 8, a = −2 elsewhere; the deformation r − r_d = (0, d) with d = 4
+  // early, 1 in the last 2 s.
+  const double h = 0.01;
+  const long n_total = 1000;
+  MetricsAccumulator acc(MetricWindows{}, h, n_total);
+  auto value = [](double t) {
+    return t < 2 ? 1.0 : (t >= 4 && t < 8 ? 3.0 : -2.0);
+  };
+  for (long n = 0; n < n_total; ++n) {
+    const double t = static_cast<double>(n) * h;
+    CycleRecord rec;
+    rec.e = Vec2(value(t), 0);
+    rec.r_desired = Vec2(1, 1);
+    rec.r = Vec2(1, 1 + (t < 2 ? 4.0 : (t >= 8 ? 1.0 : 0.0)));
+    rec.force = Vec2(3, 4);
+    acc.Add(n, rec);
+  }
+  const Theta truth = Theta::Ones();
+  Theta end = Theta::Ones();
+  end(0) = 4;  // ‖Θ̂ − Θ‖ = 3
+  const Metrics m = acc.Finish(end, truth);
+  // 200 cycles of 1, 400 of 9, 400 of 4 → mean square (200 + 3600 + 1600)/1000
+  // = 5.4.
+  EXPECT_NEAR(m.rms_e, std::sqrt(5.4), 1e-12);
+  EXPECT_EQ(m.max_e, 3.0);
+  EXPECT_NEAR(m.rms_e_early, 1.0, 1e-12);
+  EXPECT_NEAR(m.rms_e_window, 3.0, 1e-12);
+  // the last 250 cycles, t ≥ 7.5: 50 of 3, 200 of −2
+  EXPECT_NEAR(m.rms_e_late, std::sqrt((50 * 9.0 + 200 * 4.0) / 250), 1e-12);
+  EXPECT_NEAR(m.rms_def_early, 4.0, 1e-12);
+  EXPECT_NEAR(m.rms_def_late, 1.0, 1e-12);
+  EXPECT_NEAR(m.rms_F, 5.0, 1e-12);
+  EXPECT_NEAR(m.theta_err, 3.0, 1e-12);
+}
+
+TEST(Metrics, EmptyWindowIsNotANumber) {
+  MetricsAccumulator acc(MetricWindows{}, 1e-4, 20000);
+  acc.Add(0, CycleRecord{});
+  const Metrics m = acc.Finish(Theta::Zero(), Theta::Zero());
+  EXPECT_TRUE(std::isnan(m.rms_e_window));
+  EXPECT_EQ(m.rms_e, 0.0);
+}
+
+}  // namespace
+}  // namespace rfpt

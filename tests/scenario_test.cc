@@ -1,0 +1,235 @@
+// Scenario TOML files: the shipped ones, every error class, and --set
+// overrides.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sim/scenario_file.h"
+#include "test_util.h"
+
+namespace rfpt {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+namespace tu = testing_util;
+
+std::filesystem::path Shipped(const std::string& name) {
+  return tu::DataDir() / "scenarios" / (name + ".toml");
+}
+
+void ExpectSameSines(const SineSum& a, const SineSum& b) {
+  ASSERT_EQ(a.terms.size(), b.terms.size());
+  for (size_t i = 0; i < a.terms.size(); ++i) {
+    EXPECT_EQ(a.terms[i].amplitude, b.terms[i].amplitude);
+    EXPECT_EQ(a.terms[i].omega, b.terms[i].omega);
+    EXPECT_EQ(a.terms[i].phase, b.terms[i].phase);
+    EXPECT_EQ(a.terms[i].cosine, b.terms[i].cosine);
+  }
+}
+
+void ExpectSameGains(const ControllerGains& a, const ControllerGains& b) {
+  EXPECT_EQ(a.lambda, b.lambda);
+  EXPECT_EQ(a.rfpt_Kc, b.rfpt_Kc);
+  EXPECT_EQ(a.rfpt_Bc, b.rfpt_Bc);
+  EXPECT_EQ(a.rfpt_Ac, b.rfpt_Ac);
+  EXPECT_EQ(a.maidcr_alpha, b.maidcr_alpha);
+  EXPECT_EQ(a.maidcr_epsilon, b.maidcr_epsilon);
+  EXPECT_EQ(a.aidcr_gamma, b.aidcr_gamma);
+  EXPECT_EQ(a.sl_KD, b.sl_KD);
+  EXPECT_EQ(a.sl_gamma, b.sl_gamma);
+}
+
+class ShippedScenario : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ShippedScenario, EqualsTheSpecDefaults) {
+  const bool disturbed = GetParam();
+  const Scenario file =
+      LoadScenarioFile(Shipped(disturbed ? "disturbed" : "nominal"));
+  const Scenario spec = BuiltinScenario(disturbed, tu::ShippedModel());
+  EXPECT_EQ(file.name, spec.name);
+  EXPECT_EQ(std::filesystem::weakly_canonical(file.model),
+            std::filesystem::weakly_canonical(spec.model));
+  EXPECT_EQ(file.duration, 20.0);
+  EXPECT_EQ(file.trace_every, 10);
+  for (int i = 0; i < 2; ++i)
+    ExpectSameSines(file.nominal.axis[i], spec.nominal.axis[i]);
+  EXPECT_EQ(file.disturbance.enabled, disturbed);
+  if (disturbed) {
+    EXPECT_EQ(file.disturbance.start, 4.0);
+    EXPECT_EQ(file.disturbance.end, 8.0);
+    for (int i = 0; i < 2; ++i)
+      ExpectSameSines(file.disturbance.force[i], spec.disturbance.force[i]);
+  }
+  EXPECT_EQ(file.theta0, spec.theta0);
+  ExpectSameGains(file.gains, ControllerGains{});
+  EXPECT_TRUE(file.controller_gains.empty());
+  EXPECT_EQ(file.windows.window_start, 4.0);
+  EXPECT_EQ(file.windows.window_end, 8.0);
+  EXPECT_EQ(file.windows.late_fraction, 0.25);
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, ShippedScenario, ::testing::Bool());
+
+TEST(Trajectory, MatchesSpecFormulaAndDerivatives) {
+  const Scenario s = LoadScenarioFile(Shipped("disturbed"));
+  for (double t : {0.0, 0.37, 5.5, 19.9}) {
+    const NominalState n = s.nominal.At(t);
+    EXPECT_NEAR(n.q(0), std::sin(t) + 0.3 * std::sin(2.3 * t), 1e-15);
+    EXPECT_NEAR(n.q(1), 0.8 * std::cos(1.7 * t) + 0.2 * std::sin(3.1 * t),
+                1e-15);
+    // Derivatives against central differences.
+    const double dt = 1e-5;
+    const NominalState a = s.nominal.At(t - dt), b = s.nominal.At(t + dt);
+    EXPECT_NEAR(n.qd(0), (b.q(0) - a.q(0)) / (2 * dt), 1e-8);
+    EXPECT_NEAR(n.qdd(1), (b.qd(1) - a.qd(1)) / (2 * dt), 1e-7);
+  }
+  const double t = 5.5, w = std::sin(M_PI * (t - 4) / 4);
+  EXPECT_NEAR(s.disturbance.At(t)(0), 30 * w * std::sin(3 * t), 1e-12);
+  EXPECT_NEAR(s.disturbance.At(t)(1), -40 * w * std::cos(2 * t), 1e-12);
+  EXPECT_EQ(s.disturbance.At(3.999)(0), 0);
+  EXPECT_EQ(s.disturbance.At(8.0)(1), 0);
+}
+
+// A variant of nominal.toml with one text replaced, written next to the model
+// reference.
+std::filesystem::path Variant(const std::string& name, const std::string& from,
+                              const std::string& to) {
+  std::string text = tu::ReadFile(Shipped("nominal"));
+  text = tu::ReplaceOnce(text, "\"../models/coupled_vdp.xml\"",
+                         "\"" + tu::ShippedModel().string() + "\"");
+  if (!from.empty()) text = tu::ReplaceOnce(text, from, to);
+  return tu::WriteFile(tu::ScratchDir("scenario_" + name) / (name + ".toml"),
+                       text);
+}
+
+std::string LoadError(const std::filesystem::path& file,
+                      const std::vector<ScenarioOverride>& o = {}) {
+  try {
+    LoadScenarioFile(file, o);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(loaded without error)";
+}
+
+TEST(ScenarioErrors, UnknownTopLevelKey) {
+  const auto f =
+      Variant("unknown_top", "duration = 20.0", "duration = 20.0\nspeed = 3");
+  EXPECT_THAT(LoadError(f),
+              AllOf(HasSubstr("unknown_top.toml:8"), HasSubstr("speed"),
+                    HasSubstr("unknown key")));
+}
+
+TEST(ScenarioErrors, UnknownNestedKey) {
+  const auto f = Variant("unknown_gain", "sl_gamma = 300.0", "sl_gama = 300.0");
+  EXPECT_THAT(LoadError(f),
+              AllOf(HasSubstr("unknown_gain.toml:"), HasSubstr("gains.sl_gama"),
+                    HasSubstr("unknown gain")));
+}
+
+TEST(ScenarioErrors, UnknownKeyInATerm) {
+  const auto f = Variant("unknown_term", "{ sin = 0.3, omega = 2.3 }",
+                         "{ sin = 0.3, omgea = 2.3 }");
+  EXPECT_THAT(LoadError(f), AllOf(HasSubstr("unknown_term.toml:"),
+                                  HasSubstr("nominal.q1[1].omgea")));
+}
+
+TEST(ScenarioErrors, WrongType) {
+  const auto f =
+      Variant("wrong_type", "duration = 20.0", "duration = \"long\"");
+  EXPECT_THAT(LoadError(f),
+              AllOf(HasSubstr("wrong_type.toml:7"), HasSubstr("duration"),
+                    HasSubstr("expected a number, got a string")));
+}
+
+TEST(ScenarioErrors, NonFiniteNumber) {
+  const auto f = Variant("nan_gain", "lambda = 10.0", "lambda = nan");
+  EXPECT_THAT(LoadError(f),
+              AllOf(HasSubstr("nan_gain.toml:"), HasSubstr("gains.lambda"),
+                    HasSubstr("must be finite")));
+  const auto g = Variant("inf_amp", "{ cos = 0.8, omega = 1.7 }",
+                         "{ cos = inf, omega = 1.7 }");
+  EXPECT_THAT(LoadError(g), AllOf(HasSubstr("nominal.q2[0].cos"),
+                                  HasSubstr("must be finite")));
+}
+
+TEST(ScenarioErrors, NonPositiveMass) {
+  const auto f = Variant("neg_mass", "osc2 = { m = 5.0", "osc2 = { m = -5.0");
+  EXPECT_THAT(LoadError(f), AllOf(HasSubstr("neg_mass.toml:"),
+                                  HasSubstr("initial_model.osc2.m"),
+                                  HasSubstr("mass must be positive")));
+}
+
+TEST(ScenarioErrors, NonPositiveDuration) {
+  const auto f = Variant("zero_duration", "duration = 20.0", "duration = 0");
+  EXPECT_THAT(LoadError(f), AllOf(HasSubstr("zero_duration.toml:7"),
+                                  HasSubstr("must be positive")));
+}
+
+TEST(ScenarioErrors, DisturbanceWindowOutsideTheRun) {
+  const auto f =
+      Variant("late_window", "[initial_model]",
+              "[disturbance]\nstart = 15.0\nend = 25.0\n\n[initial_model]");
+  EXPECT_THAT(LoadError(f),
+              AllOf(HasSubstr("late_window.toml:"), HasSubstr("disturbance"),
+                    HasSubstr("[15, 25) s must lie inside the run [0, 20] s")));
+}
+
+TEST(ScenarioErrors, MalformedTomlNamesTheLine) {
+  const auto f = Variant("malformed", "trace_every = 10", "trace_every = = 10");
+  EXPECT_THAT(LoadError(f), AllOf(HasSubstr("malformed.toml:8"),
+                                  HasSubstr("not valid TOML")));
+}
+
+TEST(ScenarioErrors, UnknownControllerInGains) {
+  const auto f = Variant("bad_ctrl", "[metrics]",
+                         "[gains.pid]\nlambda = 3.0\n\n[metrics]");
+  EXPECT_THAT(LoadError(f),
+              AllOf(HasSubstr("gains.pid"), HasSubstr("unknown controller")));
+}
+
+TEST(ScenarioErrors, MissingFile) {
+  EXPECT_THAT(
+      LoadError(tu::ScratchDir("nofile") / "gone.toml"),
+      AllOf(HasSubstr("gone.toml"), HasSubstr("no such scenario file")));
+}
+
+TEST(ScenarioResolve, UnknownNameListsTheShippedOnes) {
+  try {
+    ResolveScenario("windy");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("unknown scenario \"windy\""),
+                                HasSubstr("disturbed, nominal")));
+  }
+  EXPECT_EQ(ResolveScenario("nominal"), Shipped("nominal"));
+}
+
+TEST(ScenarioOverrides, SetGlobalAndPerControllerGains) {
+  const Scenario s = LoadScenarioFile(
+      Shipped("nominal"), {ParseOverride("gains.lambda=12"),
+                           ParseOverride("gains.rfpt-maidcr.maidcr_alpha=8"),
+                           ParseOverride("duration=5")});
+  EXPECT_EQ(s.duration, 5.0);
+  EXPECT_EQ(s.gains.lambda, 12.0);
+  EXPECT_EQ(s.GainsFor("ct").maidcr_alpha, 5.0);
+  EXPECT_EQ(s.GainsFor("rfpt-maidcr").maidcr_alpha, 8.0);
+  EXPECT_EQ(s.GainsFor("rfpt-maidcr").lambda,
+            12.0);  // the global override underneath
+}
+
+TEST(ScenarioOverrides, InvalidSetIsAnErrorNamingIt) {
+  EXPECT_THROW(ParseOverride("gains.lambda"), ScenarioError);
+  EXPECT_THROW(ParseOverride("=3"), ScenarioError);
+  EXPECT_THROW(ParseOverride("gains..lambda=3"), ScenarioError);
+  EXPECT_THAT(LoadError(Shipped("nominal"), {ParseOverride("gains.lamda=3")}),
+              AllOf(HasSubstr("--set gains.lamda"), HasSubstr("unknown gain")));
+  EXPECT_THAT(
+      LoadError(Shipped("nominal"), {ParseOverride("duration=soon")}),
+      AllOf(HasSubstr("--set duration"), HasSubstr("expected a number")));
+  EXPECT_THAT(LoadError(Shipped("nominal"), {ParseOverride("duration.x=1")}),
+              HasSubstr("duration is not a table"));
+}
+
+}  // namespace
+}  // namespace rfpt
