@@ -36,7 +36,8 @@ TEST(GramSchmidt, OrthogonalisedRowsAreOrthogonal) {
     const Mat37 y = RandomRows(rng);
     Vec7 theta = Vec7::Zero();
     Mat37 yt;
-    GramSchmidtUpdate<3, 7>(y, Vec3::Ones(), 1.0, 0.0, theta, &yt);
+    GramSchmidtUpdate<3, 7, Eigen::ColMajor>(y, Vec3::Ones(), 1.0, 0.0, theta,
+                                             &yt);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < i; ++j)
         EXPECT_NEAR(yt.row(i).dot(yt.row(j)), 0,
@@ -55,7 +56,7 @@ TEST(GramSchmidt, RemovesExactlyTheRowSpaceComponentInOneStep) {
     const Vec7 error = theta_true - theta_hat;
     const Vec7 projection =
         y.transpose() * (y * y.transpose()).ldlt().solve(y * error);
-    GramSchmidtUpdate<3, 7>(y, y * error, 1.0, 0.0, theta_hat);
+    GramSchmidtUpdate<3, 7, Eigen::ColMajor>(y, y * error, 1.0, 0.0, theta_hat);
     const Vec7 error_after = theta_true - theta_hat;
     EXPECT_NEAR((error_after - (error - projection)).norm(), 0,
                 1e-10 * error.norm());
@@ -71,8 +72,8 @@ TEST(GramSchmidt, NeverIncreasesTheParameterError) {
     const Vec7 theta_true = RandomVec7(rng);
     Vec7 theta_hat = RandomVec7(rng);
     const double before = (theta_true - theta_hat).norm();
-    GramSchmidtUpdate<3, 7>(y, y * (theta_true - theta_hat), step(rng), 1e-6,
-                            theta_hat);
+    GramSchmidtUpdate<3, 7, Eigen::ColMajor>(y, y * (theta_true - theta_hat),
+                                             step(rng), 1e-6, theta_hat);
     EXPECT_LE((theta_true - theta_hat).norm(), before * (1 + 1e-12));
   }
 }
@@ -84,7 +85,8 @@ TEST(GramSchmidt, AlreadyOrthogonalRowsAreLeftAsTheyAre) {
   y << 1, 2, 0, 0, 0, 0, 3, -1;
   Eigen::Matrix<double, 4, 1> theta = Eigen::Matrix<double, 4, 1>::Zero();
   Eigen::Matrix<double, 2, 4> yt;
-  GramSchmidtUpdate<2, 4>(y, Eigen::Vector2d(1, 1), 1.0, 0.0, theta, &yt);
+  GramSchmidtUpdate<2, 4, Eigen::ColMajor>(y, Eigen::Vector2d(1, 1), 1.0, 0.0,
+                                           theta, &yt);
   EXPECT_EQ(yt, y);
 }
 
@@ -107,7 +109,8 @@ TEST(Lyapunov, UpdateIsHGammaPhiTransposeS) {
   y << 1, 2, 3, 4, 5, 6;
   Eigen::Vector3d theta = Eigen::Vector3d::Zero();
   const Eigen::Vector2d m_hat(2, 4), e(0.1, 0.2), ed(-0.3, 0.5);
-  LyapunovUpdate<2, 3>(y, m_hat, e, ed, 0.5, 0.25, 10.0, theta);
+  LyapunovUpdate<2, 3, Eigen::ColMajor>(y, m_hat, e, ed, 0.5, 0.25, 10.0,
+                                        theta);
   const Eigen::Vector2d s = 0.5 * e + 0.25 * ed;
   const Eigen::Vector3d expected =
       10.0 * (m_hat.cwiseInverse().asDiagonal() * y).transpose() * s;

@@ -14,12 +14,13 @@ namespace rfpt {
 // With b = Y Θ̃ this is hα times the projection of Θ̃ on the row space of Y (for
 // ε = 0). Written for any N rows and P parameters; the van der Pol pair uses N
 // = 2, P = 12.
-template <int N, int P>
-void GramSchmidtUpdate(const Eigen::Matrix<double, N, P>& y,
-                       const Eigen::Matrix<double, N, 1>& b, double h_alpha,
-                       double epsilon, Eigen::Matrix<double, P, 1>& theta_hat,
-                       Eigen::Matrix<double, N, P>* orthogonal_rows = nullptr) {
-  Eigen::Matrix<double, N, P> yt = y;
+template <int N, int P, int Layout>
+void GramSchmidtUpdate(
+    const Eigen::Matrix<double, N, P, Layout>& y,
+    const Eigen::Matrix<double, N, 1>& b, double h_alpha, double epsilon,
+    Eigen::Matrix<double, P, 1>& theta_hat,
+    Eigen::Matrix<double, N, P, Layout>* orthogonal_rows = nullptr) {
+  Eigen::Matrix<double, N, P, Layout> yt = y;
   Eigen::Matrix<double, N, 1> bt = b;
   for (int i = 1; i < N; ++i) {
     for (int j = 0; j < i; ++j) {

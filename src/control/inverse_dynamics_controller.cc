@@ -40,13 +40,13 @@ void InverseDynamicsController::Tune(const Observation& obs) {
       break;
     case ParameterTuner::kModifiedAidcr: {  // eqs. 5 and 7
       const Vec2 b = m_hat.cwiseProduct(r_prev_ - obs.qdd_prev);
-      GramSchmidtUpdate<kDof, kParams>(y, b, h * config_.gains.maidcr_alpha,
+      GramSchmidtUpdate(y, b, h * config_.gains.maidcr_alpha,
                                        config_.gains.maidcr_epsilon,
                                        theta_hat_);
       break;
     }
     case ParameterTuner::kOriginalAidcr:
-      LyapunovUpdate<kDof, kParams>(y, m_hat, e_prev_, ed_prev_, p12_, p22_,
+      LyapunovUpdate(y, m_hat, e_prev_, ed_prev_, p12_, p22_,
                                     h * config_.gains.aidcr_gamma, theta_hat_);
       break;
   }

@@ -17,8 +17,8 @@ inline Eigen::Matrix2d LyapunovP(double K1, double K2) {
 }
 
 // Θ̂ ← Θ̂ + h γ Φᵀ s with Φ = diag(1/m̂) Y and s_i = p12 e_i + p22 ė_i.
-template <int N, int P>
-void LyapunovUpdate(const Eigen::Matrix<double, N, P>& y,
+template <int N, int P, int Layout>
+void LyapunovUpdate(const Eigen::Matrix<double, N, P, Layout>& y,
                     const Eigen::Matrix<double, N, 1>& m_hat,
                     const Eigen::Matrix<double, N, 1>& e,
                     const Eigen::Matrix<double, N, 1>& ed, double p12,

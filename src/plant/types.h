@@ -11,6 +11,7 @@ inline constexpr int kParams = kDof * kParamsPerAxis;  // |Θ| = 12
 
 using Vec2 = Eigen::Matrix<double, kDof, 1>;
 using Theta = Eigen::Matrix<double, kParams, 1>;
-using Regressor = Eigen::Matrix<double, kDof, kParams>;
+// Row-major: the tuners work on whole rows of Y, which are then contiguous.
+using Regressor = Eigen::Matrix<double, kDof, kParams, Eigen::RowMajor>;
 
 }  // namespace rfpt

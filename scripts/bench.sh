@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# make bench: Google Benchmark's JSON in RESULTS/bench.json and a ratio table in RESULTS/bench.md.
+set -euo pipefail
+build=${1:-build}
+results=${2:-results}
+mkdir -p "$results"
+tmp="$results/bench.json.tmp"
+# Repetitions give a median that a second process on the machine disturbs less.
+"$build/bin/step_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=false \
+  --benchmark_out="$tmp" --benchmark_out_format=json "$@"
+mv "$tmp" "$results/bench.json"
+/usr/bin/python3 tools/bench_table.py "$results/bench.json" "$results/bench.md"
+echo "wrote $results/bench.json and $results/bench.md"
+cat "$results/bench.md"

@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""Turns Google Benchmark's JSON (results/bench.json) into the Markdown table results/bench.md.
+
+Each closed-loop step is shown as a ratio to BM_BareStep measured in the same run, so the
+table says what the plant's passive forces and the controller cost on top of MuJoCo's own step.
+Usage: tools/bench_table.py BENCH_JSON OUT_MD
+"""
+import argparse
+import json
+import os
+import sys
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("bench_json", help="Google Benchmark JSON output")
+    parser.add_argument("out_md", help="Markdown table to write")
+    args = parser.parse_args()
+    try:
+        with open(args.bench_json, encoding="utf-8") as f:
+            data = json.load(f)
+        # With --benchmark_repetitions, the medians; otherwise the single runs.
+        runs = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
+        if not runs:
+            runs = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+        for b in runs:
+            b["name"] = b.get("run_name", b["name"])
+    except (OSError, ValueError, KeyError) as e:
+        print(f"bench_table: error: {args.bench_json}: {e}", file=sys.stderr)
+        return 2
+    by_name = {b["name"]: b for b in runs}
+    bare = by_name.get("BM_BareStep")
+    if bare is None:
+        print(f"bench_table: error: {args.bench_json}: no BM_BareStep", file=sys.stderr)
+        return 2
+
+    def ns(b):
+        scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+        return b["real_time"] * scale
+
+    ctx = data.get("context", {})
+    lines = [
+        f"Measured on {ctx.get('host_name', '?')} ({ctx.get('num_cpus', '?')} CPUs, "
+        f"{ctx.get('mhz_per_cpu', '?')} MHz), {ctx.get('date', '')}; ratios are to "
+        "BM_BareStep of the same run"
+        + (" (medians of repetitions)." if runs and "aggregate_name" in runs[0] else "."),
+        "",
+        "| benchmark | time per item | ratio to BM_BareStep | counters |",
+        "|---|---:|---:|---|",
+    ]
+    for b in runs:
+        name = b["name"]
+        if name.startswith("BM_Episode/"):
+            per_step = b.get("ns_per_step", float("nan"))
+            counters = f"{per_step:.0f} ns/step, {b.get('realtime_factor', float('nan')):.0f}× real time"
+            lines.append(f"| {name} | {ns(b) / 1e6:.1f} ms per episode | {per_step / ns(bare):.2f} | {counters} |")
+            continue
+        ratio = "" if name.startswith("BM_ControllerCompute/") else f"{ns(b) / ns(bare):.2f}"
+        lines.append(f"| {name} | {ns(b):.1f} ns | {ratio} | |")
+    tmp = args.out_md + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(tmp, args.out_md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
