@@ -24,9 +24,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 
 # Warnings as errors for our own code only (dependencies come in as system headers).
+# -Wno-restrict: GCC 12 reports false positives for `"literal" + std::string` (GCC bug 105329).
 add_library(rfpt_warnings INTERFACE)
 target_compile_options(rfpt_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict -Werror)
 
 if(RFPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -39,6 +40,8 @@ set(RFPT_DATA_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH "Folder holding models/ and
 add_subdirectory(src)
 
 include(CTest)
+add_subdirectory(bench)
+add_subdirectory(render)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -11,6 +11,7 @@
 #include "sim/episode.h"
 #include "sim/hooks.h"
 #include "sim/mujoco_errors.h"
+#include "sim/plant_hooks.h"
 #include "sim/scenario_file.h"
 
 namespace rfpt {
@@ -55,24 +56,12 @@ void BM_BareStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BareStep);
 
-class PassiveOnly final : public StepHooks {
- public:
-  explicit PassiveOnly(const PlantModel& plant) : plant_(plant) {}
-  void OnPassive(const mjModel*, mjData* d) override {
-    ApplyVdpPassiveForce(plant_, d);
-  }
-  void OnControl(const mjModel*, mjData*) override {}
-
- private:
-  const PlantModel& plant_;
-};
-
 // mj_step with only the van der Pol passive hook.
 void BM_PlantStep(benchmark::State& state) {
   auto plant = Plant();
   MjDataPtr d = plant->MakeData();
   SetJointState(*plant, d.get(), Vec2(0.5, -0.3), Vec2::Zero());
-  PassiveOnly hooks(*plant);
+  PassivePlantHooks hooks(*plant);
   HookBinding bind(d.get(), &hooks);
   for (auto _ : state) {
     DriveForce(*plant, d.get());

@@ -10,5 +10,5 @@ tmp="$results/bench.json.tmp"
   --benchmark_out="$tmp" --benchmark_out_format=json "$@"
 mv "$tmp" "$results/bench.json"
 /usr/bin/python3 tools/bench_table.py "$results/bench.json" "$results/bench.md"
-echo "wrote $results/bench.json and $results/bench.md"
+echo "wrote $results/bench.json and $results/bench.md" >&2
 cat "$results/bench.md"

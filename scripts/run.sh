@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job on the built-in defaults; everything it writes goes under RESULTS.
+# make run: the main job on the built-in defaults; everything it writes goes under RESULTS.
 set -euo pipefail
 build=${1:-build}
 results=${2:-results}
@@ -10,4 +10,22 @@ echo "== rfptbench compare: 7 controllers x 2 scenarios, 20 s each"
 "$bin" compare --out "$results" --jobs 2
 echo
 echo "== rfptbench validate: the paper's claims (SPEC §7)"
-"$bin" validate --out "$results" --jobs 2
+status=0
+"$bin" validate --out "$results" --jobs 2 || status=$?
+echo
+echo "== run time: Google Benchmark, short (make bench for the full set)"
+bash scripts/bench.sh "$build" "$results" --benchmark_filter=-BM_Episode --benchmark_min_time=0.2 \
+  > "$results/bench.log"
+cat "$results/bench.md"
+echo
+echo "== videos: pd, aidcr, rfpt-maidcr side by side, 20 s, 30 fps"
+for s in nominal disturbed; do
+  "$bin" render -s "$s" -c pd,aidcr,rfpt-maidcr -o "$results/videos/$s.mp4"
+done
+echo
+echo "== figures and the results page"
+/usr/bin/python3 tools/figures.py "$results"
+/usr/bin/python3 tools/make_page.py "$results"
+echo
+echo "Open $(realpath "$results/index.html")"
+exit "$status"

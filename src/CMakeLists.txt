@@ -34,5 +34,6 @@ add_executable(rfptbench
   cli/run_command.cc
   cli/compare_command.cc
   cli/validate_command.cc
+  cli/render_command.cc
 )
-target_link_libraries(rfptbench PRIVATE rfpt_core CLI11::CLI11 rfpt_warnings)
+target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_render CLI11::CLI11 rfpt_warnings)

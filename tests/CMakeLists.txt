@@ -21,3 +21,16 @@ rfpt_test(metrics_test metrics_test.cc)
 rfpt_test(cli_test cli_test.cc)
 target_compile_definitions(cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
 add_dependencies(cli_test rfptbench)
+
+# The figures and the results page, on a real short results folder.
+set(PAGE_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/tmp/page_results)
+add_test(NAME page_results_setup
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/page/make_results.sh $<TARGET_FILE:rfptbench> ${PAGE_RESULTS})
+set_tests_properties(page_results_setup PROPERTIES FIXTURES_SETUP page_results)
+add_test(NAME figures_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_figures.py ${PAGE_RESULTS})
+set_tests_properties(figures_test PROPERTIES FIXTURES_REQUIRED page_results FIXTURES_SETUP figures)
+add_test(NAME page_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_page.py ${PAGE_RESULTS}
+                 ${CMAKE_BINARY_DIR}/artifacts/results_page.png --expect-videos 2 --video-seconds 2)
+set_tests_properties(page_test PROPERTIES FIXTURES_REQUIRED "page_results;figures" TIMEOUT 120)

@@ -7,8 +7,8 @@
 
 #include "plant/mujoco_plant.h"
 #include "plant/regressor.h"
-#include "sim/hooks.h"
 #include "sim/plant_check.h"
+#include "sim/plant_hooks.h"
 #include "test_util.h"
 
 namespace rfpt {
@@ -61,23 +61,11 @@ TEST(Regressor, RowsTouchOnlyTheirOwnBlock) {
   EXPECT_DOUBLE_EQ(y(1, 6), 5);
 }
 
-class PassiveOnlyHooks final : public StepHooks {
- public:
-  explicit PassiveOnlyHooks(const PlantModel& plant) : plant_(plant) {}
-  void OnPassive(const mjModel*, mjData* d) override {
-    ApplyVdpPassiveForce(plant_, d);
-  }
-  void OnControl(const mjModel*, mjData*) override {}
-
- private:
-  const PlantModel& plant_;
-};
-
 TEST(PassiveHook, ForceEqualsEq1ForTrueParameters) {
   auto plant = PlantModel::Load(testing_util::ShippedModel());
   EXPECT_EQ(plant->params().theta(), TrueTheta());
   MjDataPtr d = plant->MakeData();
-  PassiveOnlyHooks hooks(*plant);
+  PassivePlantHooks hooks(*plant);
   HookBinding bind(d.get(), &hooks);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.5, 1.5);
@@ -104,7 +92,7 @@ TEST(PassiveHook, IgnoresDataItWasNotBoundTo) {
   auto plant = PlantModel::Load(testing_util::ShippedModel());
   MjDataPtr bound = plant->MakeData();
   MjDataPtr other = plant->MakeData();
-  PassiveOnlyHooks hooks(*plant);
+  PassivePlantHooks hooks(*plant);
   HookBinding bind(bound.get(), &hooks);
   SetJointState(*plant, other.get(), Vec2(1, 1), Vec2(1, 1));
   mj_forward(plant->model(), other.get());

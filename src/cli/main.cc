@@ -7,9 +7,24 @@
 
 #include "cli/commands.h"
 #include "plant/mujoco_plant.h"
+#include "render/render_error.h"
 #include "sim/atomic_file.h"
 #include "sim/mujoco_errors.h"
 #include "sim/scenario_file.h"
+
+namespace {
+
+// The errors that mean the user's input (a name, a file, an option, a folder)
+// is wrong.
+bool IsBadInput(const std::exception& e) {
+  return dynamic_cast<const rfpt::ModelError*>(&e) != nullptr ||
+         dynamic_cast<const rfpt::ScenarioError*>(&e) != nullptr ||
+         dynamic_cast<const rfpt::OutputError*>(&e) != nullptr ||
+         dynamic_cast<const rfpt::render::RenderError*>(&e) != nullptr ||
+         dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace rfpt::cli;
@@ -22,8 +37,9 @@ int main(int argc, char** argv) {
       "else " RFPT_DEFAULT_DATA_DIR "."};
   app.require_subcommand(1);
   const std::vector<Command> commands = {
-      AddListCommand(app), AddRunCommand(app), AddCompareCommand(app),
-      AddValidateCommand(app), AddPlantCheckCommand(app)};
+      AddListCommand(app),    AddRunCommand(app),
+      AddCompareCommand(app), AddValidateCommand(app),
+      AddRenderCommand(app),  AddPlantCheckCommand(app)};
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;
@@ -53,21 +69,10 @@ int main(int argc, char** argv) {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();
     }
-  } catch (const rfpt::ModelError& e) {
-    std::fprintf(stderr, "rfptbench: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const rfpt::ScenarioError& e) {
-    std::fprintf(stderr, "rfptbench: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const rfpt::OutputError& e) {
-    std::fprintf(stderr, "rfptbench: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "rfptbench: error: %s\n", e.what());
-    return kBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "rfptbench: internal error: %s\n", e.what());
-    return kFailed;
+    std::fprintf(stderr, "rfptbench: %s: %s\n",
+                 IsBadInput(e) ? "error" : "internal error", e.what());
+    return IsBadInput(e) ? kBadInput : kFailed;
   }
   return kOk;
 }

@@ -41,13 +41,12 @@ void InverseDynamicsController::Tune(const Observation& obs) {
     case ParameterTuner::kModifiedAidcr: {  // eqs. 5 and 7
       const Vec2 b = m_hat.cwiseProduct(r_prev_ - obs.qdd_prev);
       GramSchmidtUpdate(y, b, h * config_.gains.maidcr_alpha,
-                                       config_.gains.maidcr_epsilon,
-                                       theta_hat_);
+                        config_.gains.maidcr_epsilon, theta_hat_);
       break;
     }
     case ParameterTuner::kOriginalAidcr:
       LyapunovUpdate(y, m_hat, e_prev_, ed_prev_, p12_, p22_,
-                                    h * config_.gains.aidcr_gamma, theta_hat_);
+                     h * config_.gains.aidcr_gamma, theta_hat_);
       break;
   }
 }

@@ -3,22 +3,10 @@
 #include <cmath>
 
 #include "sim/eq1_integrator.h"
-#include "sim/hooks.h"
+#include "sim/plant_hooks.h"
 
 namespace rfpt {
 namespace {
-
-class PassiveOnly final : public StepHooks {
- public:
-  explicit PassiveOnly(const PlantModel& plant) : plant_(plant) {}
-  void OnPassive(const mjModel*, mjData* d) override {
-    ApplyVdpPassiveForce(plant_, d);
-  }
-  void OnControl(const mjModel*, mjData*) override {}
-
- private:
-  const PlantModel& plant_;
-};
 
 Vec2 CheckForce(double t) {
   return Vec2(50 * std::sin(2 * t), -30 * std::cos(3 * t));
@@ -32,7 +20,7 @@ PlantCheckResult RunPlantCheck(const PlantModel& plant, double duration) {
   const long steps = std::lround(duration / h);
   MjDataPtr data = plant.MakeData();
   mjData* d = data.get();
-  PassiveOnly hooks(plant);
+  PassivePlantHooks hooks(plant);
   HookBinding binding(d, &hooks);
 
   const Vec2 q0(0.5, -0.3);

@@ -1,0 +1,29 @@
+# rfpt_render: headless videos of episodes (issue 6). OSMesa is the only GL library linked:
+# MuJoCo finds its GL entry points through OSMesaGetProcAddress at mjr_makeContext.
+find_package(Threads REQUIRED)
+add_library(rfpt_render STATIC
+  error_range.cc
+  frame_pipeline.cc
+  frame_renderer.cc
+  osmesa_context.cc
+  panel_renderer.cc
+  render_context.cc
+  render_video.cc
+  temp_output.cc
+  video_writer.cc
+)
+target_include_directories(rfpt_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rfpt_render
+  PUBLIC rfpt_core
+  PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG Threads::Threads rfpt_warnings)
+
+if(BUILD_TESTING)
+  include(GoogleTest)
+  add_executable(render_test tests/render_test.cc tests/video_probe.cc tests/render_test_main.cc)
+  target_link_libraries(render_test PRIVATE rfpt_render PkgConfig::FFMPEG GTest::gtest rfpt_warnings)
+  target_compile_definitions(render_test PRIVATE RFPT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  gtest_discover_tests(render_test DISCOVERY_TIMEOUT 60)
+endif()
+
+add_executable(render_bench render_bench.cc)
+target_link_libraries(render_bench PRIVATE rfpt_render benchmark::benchmark rfpt_warnings)

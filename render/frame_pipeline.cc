@@ -1,0 +1,142 @@
+#include "render/frame_pipeline.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "render/frame_renderer.h"
+
+namespace rfpt::render {
+namespace {
+
+// The hand-over state between the workers and the consumer. Frame f lives in slot
+// f % slots; a worker may start frame f only when frame f - slots has been consumed.
+class Slots {
+ public:
+  Slots(int count, std::size_t bytes)
+      : buffers_(count, std::vector<unsigned char>(bytes)), frame_(count, kFree),
+        ready_(count, false) {}
+
+  int count() const { return static_cast<int>(buffers_.size()); }
+
+  // Blocks until frame `f`'s slot is free and claims it; nullptr once aborted.
+  unsigned char* Claim(std::size_t f) {
+    std::unique_lock lock(mutex_);
+    const int s = Slot(f);
+    changed_.wait(lock, [&] { return aborted_ || frame_[s] == kFree; });
+    if (aborted_) return nullptr;
+    frame_[s] = static_cast<long>(f);
+    return buffers_[s].data();
+  }
+
+  void Publish(std::size_t f) {
+    const std::lock_guard lock(mutex_);
+    ready_[Slot(f)] = true;
+    changed_.notify_all();
+  }
+
+  // Blocks until frame `f` is rendered; nullptr once aborted.
+  const unsigned char* Take(std::size_t f) {
+    std::unique_lock lock(mutex_);
+    const int s = Slot(f);
+    changed_.wait(lock, [&] { return aborted_ || (frame_[s] == static_cast<long>(f) && ready_[s]); });
+    return aborted_ ? nullptr : buffers_[s].data();
+  }
+
+  void Release(std::size_t f) {
+    const std::lock_guard lock(mutex_);
+    frame_[Slot(f)] = kFree;
+    ready_[Slot(f)] = false;
+    changed_.notify_all();
+  }
+
+  // Stops everyone; the first error is kept for the consumer to rethrow.
+  void Abort(std::exception_ptr error) {
+    const std::lock_guard lock(mutex_);
+    if (error && !error_) error_ = error;
+    aborted_ = true;
+    changed_.notify_all();
+  }
+
+  std::exception_ptr error() {
+    const std::lock_guard lock(mutex_);
+    return error_;
+  }
+
+ private:
+  static constexpr long kFree = -1;
+  int Slot(std::size_t f) const { return static_cast<int>(f % buffers_.size()); }
+
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::vector<unsigned char>> buffers_;
+  std::vector<long> frame_;
+  std::vector<bool> ready_;
+  bool aborted_ = false;
+  std::exception_ptr error_;
+};
+
+void Work(int k, const PlantModel& plant, const std::vector<PanelTrack>& tracks,
+          const PipelineSettings& settings, Slots& slots) {
+  try {
+    FrameRenderer renderer(plant, tracks, settings.width, settings.height, settings.quality);
+    const std::size_t frames = tracks.front().frames.size();
+    for (std::size_t f = k; f < frames; f += settings.workers) {
+      unsigned char* rgb = slots.Claim(f);
+      if (rgb == nullptr) return;
+      renderer.Render(f, rgb);
+      slots.Publish(f);
+    }
+  } catch (...) {
+    slots.Abort(std::current_exception());
+  }
+}
+
+// Stops and joins the workers however the consumer leaves.
+class Workers {
+ public:
+  explicit Workers(Slots& slots) : slots_(slots) {}
+  ~Workers() {
+    slots_.Abort(nullptr);
+    for (std::thread& t : threads_) t.join();
+  }
+  void Add(std::thread t) { threads_.push_back(std::move(t)); }
+
+ private:
+  Slots& slots_;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace
+
+void RenderFramesInOrder(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
+                         const PipelineSettings& settings, const FrameSink& sink) {
+  const std::size_t frames = tracks.front().frames.size();
+  const int workers =
+      static_cast<int>(std::clamp<std::size_t>(settings.workers, 1, std::max<std::size_t>(frames, 1)));
+  PipelineSettings s = settings;
+  s.workers = workers;
+  Slots slots(2 * workers, 3 * static_cast<std::size_t>(s.width) * s.height);
+  {
+    Workers threads(slots);
+    for (int k = 0; k < workers; ++k) {
+      threads.Add(std::thread(Work, k, std::cref(plant), std::cref(tracks), std::cref(s),
+                              std::ref(slots)));
+    }
+    try {
+      for (std::size_t f = 0; f < frames; ++f) {
+        const unsigned char* rgb = slots.Take(f);
+        if (rgb == nullptr) break;  // a worker failed; its error is rethrown below
+        sink(f, rgb);
+        slots.Release(f);
+      }
+    } catch (...) {
+      slots.Abort(std::current_exception());
+    }
+  }
+  if (const std::exception_ptr error = slots.error()) std::rethrow_exception(error);
+}
+
+}  // namespace rfpt::render

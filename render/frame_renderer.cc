@@ -1,0 +1,46 @@
+#include "render/frame_renderer.h"
+
+#include <string>
+
+#include "render/render_error.h"
+#include "sim/mujoco_errors.h"
+
+namespace rfpt::render {
+
+FrameRenderer::FrameRenderer(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
+                             int width, int height, Quality quality)
+    : width_(width), height_(height), context_(plant.model(), width, height, quality) {
+  try {
+    for (const PanelTrack& track : tracks) {
+      panels_.push_back(
+          std::make_unique<PanelRenderer>(plant, context_.model(), track, quality));
+    }
+  } catch (const MujocoError& e) {
+    throw RenderError(std::string("cannot set up the scene: ") + e.what());
+  } catch (const ModelError& e) {
+    throw RenderError(std::string("cannot set up the scene: ") + e.what());
+  }
+}
+
+void FrameRenderer::Render(std::size_t frame, unsigned char* rgb) {
+  try {
+    const int n = static_cast<int>(panels_.size());
+    std::vector<mjrRect> panels(n);
+    std::vector<mjrRect> scenes(n);
+    for (int i = 0; i < n; ++i) {
+      const int left = i * width_ / n;
+      panels[i] = mjrRect{left, 0, (i + 1) * width_ / n - left, height_};
+      scenes[i] = LayoutPanel(panels[i], context_.con()).scene;
+    }
+    context_.BindScene();
+    for (int i = 0; i < n; ++i) panels_[i]->DrawScene(frame, panels[i], context_.con());
+    context_.BindOverlay(scenes);
+    for (int i = 0; i < n; ++i) panels_[i]->DrawOverlay(frame, panels[i], context_.con());
+    context_.ReadPixels(rgb);
+  } catch (const MujocoError& e) {
+    throw RenderError(std::string("cannot render frame ") + std::to_string(frame) + ": " +
+                      e.what());
+  }
+}
+
+}  // namespace rfpt::render

@@ -1,0 +1,244 @@
+#include "render/panel_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace rfpt::render {
+namespace {
+
+constexpr double kSceneHalfWidth = 2.6;   // [m] the rails span ±2.2 m; margin for the wall and perspective
+constexpr double kArrowMetresPerNewton = 0.025;
+constexpr double kArrowWidth = 0.05;      // [m]
+constexpr double kArrowLift = 0.2;        // [m] above the body's centre
+constexpr double kPlotWindow = 5.0;       // [s] of history in the live error plot
+constexpr double kMaxDrawnPosition = 1e3;  // [m] keeps diverged runs finite for GL
+constexpr float kErrorColour[kDof][3] = {{0.35f, 0.62f, 1.0f}, {1.0f, 0.58f, 0.2f}};
+constexpr float kDisturbanceColour[4] = {0.88f, 0.12f, 0.10f, 1.0f};
+
+double Drawable(double x) {
+  return std::isfinite(x) ? std::clamp(x, -kMaxDrawnPosition, kMaxDrawnPosition) : 0.0;
+}
+
+int TextWidth(const mjrContext* con, const std::string& text, bool big) {
+  int width = 0;
+  for (const char c : text) {
+    const auto i = static_cast<unsigned char>(c);
+    if (i < 127) width += big ? con->charWidthBig[i] : con->charWidth[i];
+  }
+  return width;
+}
+
+bool Active(const Vec2& fd) { return fd(0) != 0 || fd(1) != 0; }
+
+}  // namespace
+
+PanelLayout LayoutPanel(mjrRect panel, const mjrContext* con) {
+  const int pad = std::max(2, con->charHeight / 4);
+  const int title_h = std::min(con->charHeightBig + 2 * pad, panel.height / 6);
+  const int plot_h = static_cast<int>(std::lround(0.40 * panel.height));
+  PanelLayout l;
+  l.title = {panel.left, panel.bottom + panel.height - title_h, panel.width, title_h};
+  l.plot = {panel.left, panel.bottom, panel.width, plot_h};
+  l.scene = {panel.left, panel.bottom + plot_h, panel.width, panel.height - plot_h - title_h};
+  return l;
+}
+
+PanelRenderer::PanelRenderer(const PlantModel& plant, const mjModel* render_model,
+                             const PanelTrack& track, Quality quality)
+    : plant_(plant), model_(render_model), track_(track), data_(plant.MakeData()),
+      figure_(std::make_unique<mjvFigure>()) {
+  const mjModel* m = model_;
+  for (int i = 0; i < kDof; ++i) {
+    for (int j = 0; j < m->njnt; ++j) {
+      if (m->jnt_qposadr[j] == plant.qpos_adr(i)) body_[i] = m->jnt_bodyid[j];
+    }
+    ghost_body_[i] = -1;
+    for (int b = 0; b < m->nbody && plant.ghost_mocap(i) >= 0; ++b) {
+      if (m->body_mocapid[b] == plant.ghost_mocap(i)) ghost_body_[i] = b;
+    }
+  }
+
+  mjv_defaultOption(&option_);
+  mjv_defaultScene(&scene_);
+  mjv_makeScene(m, &scene_, m->ngeom + 16);  // the model's geoms plus the arrows
+  const bool high = quality == Quality::kHigh;
+  scene_.flags[mjRND_SHADOW] = getenv("SHADOW") ? (mjtByte)atoi(getenv("SHADOW")) : high ? 1 : 0;
+  scene_.flags[mjRND_REFLECTION] = getenv("REFL") ? (mjtByte)atoi(getenv("REFL")) : 0;
+
+  mjv_defaultCamera(&camera_);
+  const int side = mj_name2id(m, mjOBJ_CAMERA, "side");
+  if (side >= 0) {
+    camera_.type = mjCAMERA_FIXED;
+    camera_.fixedcamid = side;
+  } else {
+    mjv_defaultFreeCamera(m, &camera_);  // a model without the shipped camera still renders
+  }
+
+  mjvFigure& f = *figure_;
+  mjv_defaultFigure(&f);
+  f.flg_extend = 0;  // fixed ranges: a start-up transient must not rescale the plot
+  f.flg_legend = 1;
+  f.flg_ticklabel[0] = 1;
+  f.flg_ticklabel[1] = 1;
+  f.gridsize[0] = 6;
+  f.gridsize[1] = 5;
+  f.linewidth = 2.0f;
+  f.gridwidth = 1.0f;
+  const float figure_rgba[4] = {0.10f, 0.10f, 0.12f, 1.0f};
+  const float pane_rgba[4] = {0.15f, 0.15f, 0.18f, 1.0f};
+  const float legend_rgba[4] = {0.0f, 0.0f, 0.0f, 0.4f};
+  std::copy(figure_rgba, figure_rgba + 4, f.figurergba);
+  std::copy(pane_rgba, pane_rgba + 4, f.panergba);
+  std::copy(legend_rgba, legend_rgba + 4, f.legendrgba);
+  const float grid_rgb[3] = {0.32f, 0.32f, 0.36f};
+  std::copy(grid_rgb, grid_rgb + 3, f.gridrgb);
+  std::snprintf(f.title, sizeof(f.title), "tracking error e = qN - q [mm]");
+  std::snprintf(f.xformat, sizeof(f.xformat), "%%.1f");
+  std::snprintf(f.yformat, sizeof(f.yformat), "%%.3g");
+  std::snprintf(f.minwidth, sizeof(f.minwidth), "-0.000");
+  for (int i = 0; i < kDof; ++i) {
+    std::copy(kErrorColour[i], kErrorColour[i] + 3, f.linergb[i]);
+    std::snprintf(f.linename[i], sizeof(f.linename[i]), "e%d", i + 1);
+  }
+}
+
+PanelRenderer::~PanelRenderer() { mjv_freeScene(&scene_); }
+
+void PanelRenderer::Pose(const PanelSample& s) {
+  const mjModel* m = model_;
+  mjData* d = data_.get();
+  for (int i = 0; i < kDof; ++i) {
+    d->qpos[plant_.qpos_adr(i)] = Drawable(s.q(i));
+    const int mocap = plant_.ghost_mocap(i);
+    if (mocap < 0 || ghost_body_[i] < 0) continue;
+    const mjtNum* home = m->body_pos + 3 * ghost_body_[i];
+    d->mocap_pos[3 * mocap + 0] = Drawable(s.q_nominal(i));
+    d->mocap_pos[3 * mocap + 1] = home[1];
+    d->mocap_pos[3 * mocap + 2] = home[2];
+  }
+  // Positions only: no dynamics, so no callbacks. mj_camlight places the fixed camera
+  // and the lights, which mj_kinematics alone leaves unset.
+  mj_kinematics(m, d);
+  mj_camlight(m, d);
+}
+
+void PanelRenderer::UpdateScene(const PanelSample& s, const mjrRect& viewport) {
+  mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+
+  // The model's camera is framed for one wide view; a panel's viewport has its own aspect.
+  // Slide the camera along its own axis until the track just spans the viewport's width:
+  // narrow panels do not crop the rails' ends, wide ones do not shrink the bodies.
+  const double aspect = static_cast<double>(viewport.width) / viewport.height;
+  for (mjvGLCamera& cam : scene_.camera) {
+    const double tan_half = (cam.frustum_top - cam.frustum_bottom) / (2.0 * cam.frustum_near);
+    const double distance =
+        -(cam.pos[0] * cam.forward[0] + cam.pos[1] * cam.forward[1] + cam.pos[2] * cam.forward[2]);
+    const double wanted = kSceneHalfWidth / (tan_half * aspect);
+    for (int k = 0; k < 3; ++k) {
+      cam.pos[k] -= static_cast<float>((wanted - distance) * cam.forward[k]);
+    }
+  }
+  AddDisturbanceArrows(s);
+}
+
+void PanelRenderer::AddDisturbanceArrows(const PanelSample& s) {
+  const mjData* d = data_.get();
+  for (int i = 0; i < kDof; ++i) {
+    const double fd = s.fd(i);
+    if (fd == 0 || !std::isfinite(fd) || scene_.ngeom >= scene_.maxgeom) continue;
+    const mjtNum* p = d->xpos + 3 * body_[i];
+    const double z = p[2] + kArrowLift;
+    mjvGeom* g = scene_.geoms + scene_.ngeom++;
+    mjv_initGeom(g, mjGEOM_ARROW, nullptr, nullptr, nullptr, kDisturbanceColour);
+    mjv_makeConnector(g, mjGEOM_ARROW, kArrowWidth, p[0], p[1], z,
+                      p[0] + kArrowMetresPerNewton * fd, p[1], z);
+    g->category = mjCAT_DECOR;
+  }
+}
+
+void PanelRenderer::DrawText(const PanelSample& s, const PanelLayout& layout,
+                             const mjrContext* con) {
+  mjr_label(layout.title, mjFONT_BIG, track_.label.c_str(), 0.07f, 0.07f, 0.09f, 1.0f, 1.0f,
+            1.0f, 1.0f, con);
+
+  std::string names = "t\n|e1|\n|e2|";
+  char values[200];
+  std::snprintf(values, sizeof(values), "%.2f s\n%.2e m\n%.2e m", s.t, std::fabs(s.e(0)),
+                std::fabs(s.e(1)));
+  std::string value_text = values;
+  if (Active(s.fd)) {
+    names += "\nFd";
+    std::snprintf(values, sizeof(values), "\n%.1f, %.1f N", s.fd(0), s.fd(1));
+    value_text += values;
+  }
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, layout.scene, names.c_str(), value_text.c_str(),
+              con);
+
+  if (Active(s.fd)) {
+    const std::string text = "DISTURBANCE";
+    const int pad = con->charHeight / 2;
+    const int w = TextWidth(con, text, false) + 2 * pad;
+    const int h = con->charHeight + pad;
+    const mjrRect box = {layout.scene.left + layout.scene.width - w - pad,
+                         layout.scene.bottom + layout.scene.height - h - pad, w, h};
+    mjr_label(box, mjFONT_NORMAL, text.c_str(), kDisturbanceColour[0], kDisturbanceColour[1],
+              kDisturbanceColour[2], 0.9f, 1.0f, 1.0f, 1.0f, con);
+  }
+}
+
+void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot, const mjrContext* con) {
+  mjvFigure& f = *figure_;
+  const std::vector<PanelSample>& frames = track_.frames;
+  const double t0 = frames.front().t;
+  const double now = frames[frame].t;
+  const double lo = std::max(t0, now - kPlotWindow);
+  const float range_mm = static_cast<float>(1e3 * track_.error_range);
+  f.range[0][0] = static_cast<float>(lo);
+  f.range[0][1] = static_cast<float>(lo + kPlotWindow);
+  f.range[1][0] = -range_mm;
+  f.range[1][1] = range_mm;
+
+  // The frames inside the window, thinned to MuJoCo's per-line point limit.
+  std::size_t first = frame;
+  while (first > 0 && frames[first - 1].t >= lo) --first;
+  const std::size_t count = frame - first + 1;
+  const std::size_t stride = (count + mjMAXLINEPNT - 1) / mjMAXLINEPNT;
+  for (int i = 0; i < kDof; ++i) {
+    int n = 0;
+    for (std::size_t k = first; k <= frame; k += stride) {
+      // Clamped, so an error beyond the range runs along the plot's edge.
+      const double e_mm = 1e3 * frames[k].e(i);
+      const float y = std::isfinite(e_mm)
+                          ? std::clamp(static_cast<float>(e_mm), -range_mm, range_mm)
+                          : 0.0f;
+      f.linedata[i][2 * n] = static_cast<float>(frames[k].t);
+      f.linedata[i][2 * n + 1] = y;
+      ++n;
+    }
+    f.linepnt[i] = n;
+  }
+  mjr_figure(plot, &f, con);
+}
+
+void PanelRenderer::DrawScene(std::size_t frame, mjrRect panel, const mjrContext* con) {
+  const PanelSample& s = track_.frames[frame];
+  const PanelLayout layout = LayoutPanel(panel, con);
+  Pose(s);
+  UpdateScene(s, layout.scene);
+  if (!getenv("NO_SCENE")) mjr_render(layout.scene, &scene_, con);
+}
+
+void PanelRenderer::DrawOverlay(std::size_t frame, mjrRect panel, const mjrContext* con) {
+  const PanelLayout layout = LayoutPanel(panel, con);
+  if (!getenv("NO_TEXT")) DrawText(track_.frames[frame], layout, con);
+  if (!getenv("NO_PLOT")) DrawPlot(frame, layout.plot, con);
+  if (panel.left > 0) {
+    const mjrRect divider = {panel.left, panel.bottom, 2, panel.height};
+    mjr_rectangle(divider, 0.0f, 0.0f, 0.0f, 1.0f);
+  }
+}
+
+}  // namespace rfpt::render

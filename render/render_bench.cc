@@ -1,0 +1,68 @@
+// Frames per second of the issue-6 video: three panels at 1920x720, rendered with llvmpipe
+// and encoded with libx264, in draft and high quality. Targets on the 2-core CI machine:
+// draft >= 30 frames/s, high >= 12 frames/s.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/error_range.h"
+#include "render/render_video.h"
+#include "sim/mujoco_errors.h"
+
+namespace rfpt::render {
+namespace {
+
+constexpr int kFramesPerVideo = 60;  // 2 s at 30 fps
+
+std::vector<PanelTrack> ThreeTracks() {
+  std::vector<PanelTrack> tracks;
+  const double scales[] = {5e-2, 5e-3, 2e-4};
+  const char* names[] = {"pd", "aidcr", "rfpt-maidcr"};
+  for (int i = 0; i < 3; ++i) {
+    PanelTrack track;
+    track.label = names[i];
+    for (int k = 0; k < kFramesPerVideo; ++k) {
+      PanelSample s;
+      s.t = 4.0 + k / 30.0;  // inside the disturbance window: arrows and label drawn too
+      s.q_nominal = Vec2(std::sin(s.t) + 0.3 * std::sin(2.3 * s.t),
+                         0.8 * std::cos(1.7 * s.t) + 0.2 * std::sin(3.1 * s.t));
+      s.e = scales[i] * Vec2(std::sin(5 * s.t), std::cos(4 * s.t));
+      s.q = s.q_nominal - s.e;
+      s.fd = Vec2(30 * std::sin(3 * s.t), -40 * std::cos(2 * s.t));
+      track.frames.push_back(s);
+    }
+    track.error_range = ChooseErrorRange(track.frames);
+    tracks.push_back(track);
+  }
+  return tracks;
+}
+
+void BM_RenderVideo(benchmark::State& state, Quality quality) {
+  InstallMujocoErrorHandlers();
+  const auto plant = PlantModel::Load(std::filesystem::path(RFPT_DEFAULT_DATA_DIR) /
+                                      "models/coupled_vdp.xml");
+  const std::vector<PanelTrack> tracks = ThreeTracks();
+  VideoOptions options;  // 1920x720 at 30 fps, as `make run` writes them
+  options.quality = quality;
+  const std::filesystem::path out = std::filesystem::temp_directory_path() /
+                                    ("rfpt_render_bench_" + std::to_string(getpid()) + ".mp4");
+  long frames = 0;
+  for (auto _ : state) {
+    frames += RenderVideo(*plant, tracks, options, out).frames;
+  }
+  std::filesystem::remove(out);
+  state.counters["frames_per_second"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(BM_RenderVideo, draft, Quality::kDraft)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RenderVideo, high, Quality::kHigh)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+}  // namespace rfpt::render
+
+BENCHMARK_MAIN();

@@ -1,0 +1,87 @@
+#include "render/render_context.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <mutex>
+#include <string>
+#include <cstdlib>
+
+#include "render/render_error.h"
+#include "sim/mujoco_errors.h"
+
+namespace rfpt::render {
+namespace {
+
+// [texels] A 640-pixel panel shows no difference from the model's 2048, which costs
+// llvmpipe a quarter more time per frame.
+constexpr int kMaxShadowSize = 1024;
+
+// MuJoCo's bitmap fonts come in fixed scales; pick one that reads well at this height.
+int FontScale(int height) {
+  if (height >= 1000) return mjFONTSCALE_200;
+  if (height >= 600) return mjFONTSCALE_150;
+  return mjFONTSCALE_100;
+}
+
+}  // namespace
+
+RenderContext::RenderContext(const mjModel* model, int width, int height, Quality quality)
+    : width_(width), height_(height) {
+  mjr_defaultContext(&con_);
+  try {
+    model_.reset(mj_copyModel(nullptr, model));
+    if (!model_) throw RenderError("cannot copy the model for rendering");
+    mjVisual& vis = model_->vis;
+    vis.global.offwidth = std::max(vis.global.offwidth, width);
+    vis.global.offheight = std::max(vis.global.offheight, height);
+    vis.quality.offsamples = quality == Quality::kHigh ? 4 : 0;
+    vis.quality.shadowsize = std::min(vis.quality.shadowsize, kMaxShadowSize);
+    if (getenv("SAMPLES")) vis.quality.offsamples = atoi(getenv("SAMPLES"));
+    if (getenv("SHADOWSIZE")) vis.quality.shadowsize = atoi(getenv("SHADOWSIZE"));
+    // mjr_makeContext loads GL entry points into MuJoCo's global table: one at a time.
+    static std::mutex loading;
+    const std::lock_guard lock(loading);
+    mjr_makeContext(model_.get(), &con_, FontScale(height));
+  } catch (const MujocoError& e) {
+    mjr_freeContext(&con_);
+    throw RenderError(std::string("cannot create the GL context: ") + e.what());
+  }
+  if (con_.offFBO == 0 || con_.offWidth < width || con_.offHeight < height) {
+    mjr_freeContext(&con_);
+    throw RenderError("cannot create a " + std::to_string(width) + "x" +
+                      std::to_string(height) + " offscreen framebuffer");
+  }
+}
+
+RenderContext::~RenderContext() { mjr_freeContext(&con_); }
+
+void RenderContext::BindScene() { mjr_setBuffer(mjFB_OFFSCREEN, &con_); }
+
+// GL is called directly here (libOSMesa exports it): MuJoCo's mjr_readPixels would resolve
+// the multisampled buffer again, over the 2D parts drawn into the resolve buffer.
+void RenderContext::BindOverlay(const std::vector<mjrRect>& scenes) {
+  if (con_.offSamples == 0) return;  // the scene buffer is single-sampled already
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, con_.offFBO);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, con_.offFBO_r);
+  glDrawBuffer(GL_COLOR_ATTACHMENT0);
+  for (const mjrRect& r : scenes) {
+    const int x1 = r.left + r.width;
+    const int y1 = r.bottom + r.height;
+    glBlitFramebuffer(r.left, r.bottom, x1, y1, r.left, r.bottom, x1, y1, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, con_.offFBO_r);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glDrawBuffer(GL_COLOR_ATTACHMENT0);
+}
+
+void RenderContext::ReadPixels(unsigned char* rgb) const {
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+}
+
+}  // namespace rfpt::render

@@ -1,0 +1,291 @@
+// The rendering library against its contract (issue 6): the MP4 decodes back as written,
+// frames show the plant, a tracking error is visible, and failures leave no file behind.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <csignal>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/error_range.h"
+#include "render/frame_renderer.h"
+#include "render/render_video.h"
+#include "render/temp_output.h"
+#include "render/tests/video_probe.h"
+#include "sim/mujoco_errors.h"
+#include "tests/test_util.h"
+
+namespace rfpt::render {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_util::ScratchDir;
+
+// A plausible run: the SPEC §3 nominal trajectory, a small oscillating error, and an
+// optional disturbance window in the middle.
+PanelTrack MakeTrack(const std::string& label, int frames, int fps, double error_scale,
+                     bool disturbed) {
+  PanelTrack track;
+  track.label = label;
+  for (int k = 0; k < frames; ++k) {
+    PanelSample s;
+    s.t = static_cast<double>(k) / fps;
+    s.q_nominal = Vec2(std::sin(s.t) + 0.3 * std::sin(2.3 * s.t),
+                       0.8 * std::cos(1.7 * s.t) + 0.2 * std::sin(3.1 * s.t));
+    s.e = error_scale * Vec2(std::sin(5 * s.t), std::cos(4 * s.t));
+    s.q = s.q_nominal - s.e;
+    if (disturbed && s.t >= 0.3 && s.t < 0.7) s.fd = Vec2(30 * std::sin(3 * s.t), -40);
+    track.frames.push_back(s);
+  }
+  track.error_range = ChooseErrorRange(track.frames);
+  return track;
+}
+
+// Every file in `dir`, so a test can see a temporary file left behind.
+std::vector<fs::path> Files(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir)) files.push_back(entry.path());
+  return files;
+}
+
+class RenderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { plant_ = PlantModel::Load(testing_util::ShippedModel()); }
+  static void TearDownTestSuite() { plant_.reset(); }
+
+  static std::vector<PanelTrack> TwoTracks(int frames, int fps) {
+    return {MakeTrack("pd", frames, fps, 0.05, true),
+            MakeTrack("rfpt-maidcr", frames, fps, 2e-4, true)};
+  }
+
+  static std::shared_ptr<const PlantModel> plant_;
+};
+std::shared_ptr<const PlantModel> RenderTest::plant_;
+
+constexpr VideoOptions kSmall{640, 240, 30, Quality::kDraft};
+
+TEST_F(RenderTest, ClipDecodesAsH264Yuv420pWithExactFramesAndDuration) {
+  const fs::path out = ScratchDir("clip") / "clip.mp4";
+  VideoOptions options = kSmall;
+  options.quality = Quality::kHigh;
+  const VideoStats stats = RenderVideo(*plant_, TwoTracks(30, 30), options, out);
+  EXPECT_EQ(stats.frames, 30);
+  EXPECT_GT(stats.seconds, 0);
+  EXPECT_GT(stats.encode_fps, 0);
+
+  const testing::VideoProbe p = testing::ProbeVideo(out);
+  EXPECT_EQ(p.codec, "h264");
+  EXPECT_EQ(p.pix_fmt, "yuv420p");
+  EXPECT_EQ(p.width, 640);
+  EXPECT_EQ(p.height, 240);
+  EXPECT_EQ(p.decoded_frames, 30);
+  EXPECT_EQ(p.stream_frames, 30);
+  EXPECT_DOUBLE_EQ(p.fps, 30);
+  EXPECT_NEAR(p.duration, 1.0, 1.0 / 30);
+  EXPECT_TRUE(p.moov_before_mdat) << "+faststart puts the index first";
+  EXPECT_EQ(Files(out.parent_path()), std::vector<fs::path>{out}) << "no temporary file left";
+}
+
+TEST_F(RenderTest, DecodedFrameIsNotBlank) {
+  const fs::path out = ScratchDir("not_blank") / "clip.mp4";
+  RenderVideo(*plant_, TwoTracks(10, 30), kSmall, out);
+  const testing::VideoProbe p = testing::ProbeVideo(out, 5);
+  ASSERT_EQ(p.luma.size(), 640u * 240u);
+  double mean = 0;
+  for (const auto y : p.luma) mean += y;
+  mean /= static_cast<double>(p.luma.size());
+  double variance = 0;
+  for (const auto y : p.luma) variance += (y - mean) * (y - mean);
+  variance /= static_cast<double>(p.luma.size());
+  EXPECT_GT(variance, 200) << "luma mean " << mean;
+}
+
+// Centroid column of the pixels of one solid block colour inside one panel's scene band.
+struct Centroid {
+  double x = 0;
+  long count = 0;
+};
+enum class Block { kBlue, kOrange };
+
+Centroid BlockCentroid(const std::vector<unsigned char>& rgb, int width, int height, int x0,
+                       int x1, Block block) {
+  Centroid c;
+  // Rows bottom-up: the plot fills the lowest 36 %, the title the top; the scene is between.
+  for (int y = static_cast<int>(0.42 * height); y < static_cast<int>(0.80 * height); ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = &rgb[3 * (static_cast<std::size_t>(y) * width + x)];
+      const int r = p[0], g = p[1], b = p[2];
+      const bool hit = block == Block::kBlue ? (b > 100 && r < 90 && b > r + 80 && g < b)
+                                             : (r > 120 && b < 70 && r > b + 80 && g < r);
+      if (hit) {
+        c.x += x;
+        ++c.count;
+      }
+    }
+  }
+  if (c.count > 0) c.x /= static_cast<double>(c.count);
+  return c;
+}
+
+TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
+  // Frame 0: both bodies on their ghosts at the origin. Frame 1: oscillator 1 is 1 m to
+  // the right of its ghost. The errors shown stay zero so the text and plot do not change.
+  PanelTrack track;
+  track.label = "forced";
+  track.error_range = 1e-3;
+  track.frames.resize(2);
+  track.frames[1].t = 1.0 / 30;
+  track.frames[1].q = Vec2(1.0, 0.0);
+  const std::vector<PanelTrack> tracks = {track, track};
+
+  FrameRenderer renderer(*plant_, tracks, kSmall.width, kSmall.height, Quality::kDraft);
+  std::vector<unsigned char> together(3 * kSmall.width * kSmall.height);
+  std::vector<unsigned char> apart(together.size());
+  renderer.Render(0, together.data());
+  renderer.Render(1, apart.data());
+
+  const int panel = kSmall.width / 2;
+  const Centroid blue0 = BlockCentroid(together, kSmall.width, kSmall.height, 0, panel, Block::kBlue);
+  const Centroid blue1 = BlockCentroid(apart, kSmall.width, kSmall.height, 0, panel, Block::kBlue);
+  const Centroid orange0 =
+      BlockCentroid(together, kSmall.width, kSmall.height, 0, panel, Block::kOrange);
+  const Centroid orange1 =
+      BlockCentroid(apart, kSmall.width, kSmall.height, 0, panel, Block::kOrange);
+  ASSERT_GT(blue0.count, 30) << "oscillator 1 is visible";
+  ASSERT_GT(blue1.count, 30);
+  ASSERT_GT(orange0.count, 30) << "oscillator 2 is visible";
+  // The camera's x axis is the world's: +1 m along the slide is to the right on screen.
+  EXPECT_GT(blue1.x - blue0.x, 20) << "from " << blue0.x << " to " << blue1.x;
+  EXPECT_NEAR(orange1.x, orange0.x, 1.0) << "oscillator 2 stayed on its ghost";
+  EXPECT_NEAR(blue0.x, orange0.x, 3.0) << "at q = qN = 0 both sit at the origin";
+}
+
+TEST_F(RenderTest, OddSizeIsRejectedAndWritesNothing) {
+  const fs::path dir = ScratchDir("odd");
+  VideoOptions options = kSmall;
+  options.width = 641;
+  try {
+    RenderVideo(*plant_, TwoTracks(3, 30), options, dir / "odd.mp4");
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_STREQ(e.what(), "width and height must be even (yuv420p), got 641x240");
+  }
+  EXPECT_TRUE(Files(dir).empty());
+}
+
+TEST_F(RenderTest, BadRateAndTracksAreRejected) {
+  const fs::path out = ScratchDir("bad_args") / "x.mp4";
+  VideoOptions options = kSmall;
+  options.fps = 0;
+  EXPECT_THROW(RenderVideo(*plant_, TwoTracks(3, 30), options, out), RenderError);
+  EXPECT_THROW(RenderVideo(*plant_, {}, kSmall, out), RenderError);
+  std::vector<PanelTrack> uneven = TwoTracks(3, 30);
+  uneven[1].frames.pop_back();
+  try {
+    RenderVideo(*plant_, uneven, kSmall, out);
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_STREQ(e.what(), "tracks differ in length: 'pd' has 3 frames, 'rfpt-maidcr' has 2");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(RenderTest, UnwritableFolderFailsBeforeRenderingAndNamesThePath) {
+  const fs::path missing = ScratchDir("unwritable") / "no" / "such" / "folder" / "out.mp4";
+  for (const fs::path& out : {fs::path("/proc/rfptbench-test.mp4"), missing}) {
+    try {
+      RenderVideo(*plant_, TwoTracks(3, 30), kSmall, out);
+      FAIL() << "no error for " << out;
+    } catch (const RenderError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("cannot write " + out.string() + ": ", 0), 0)
+          << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_THROW(CheckOutputWritable(missing), RenderError);
+  const fs::path folder = ScratchDir("is_a_folder");
+  try {
+    RenderVideo(*plant_, TwoTracks(3, 30), kSmall, folder);
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write " + folder.string() + ": is a directory");
+  }
+}
+
+// Runs a render whose writes fail after `limit` bytes (RLIMIT_FSIZE, so the kernel refuses
+// them with EFBIG) in a child process, and exits 0 if it failed with a RenderError.
+void RenderWithFileSizeLimit(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
+                             const fs::path& out, rlim_t limit) {
+  InstallMujocoErrorHandlers();
+  std::signal(SIGXFSZ, SIG_IGN);
+  const rlimit r{limit, limit};
+  setrlimit(RLIMIT_FSIZE, &r);
+  try {
+    RenderVideo(plant, tracks, kSmall, out);
+  } catch (const RenderError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    std::exit(0);
+  }
+  std::exit(1);
+}
+
+TEST_F(RenderTest, FailingEncodeLeavesNoFile) {
+  const fs::path dir = ScratchDir("encode_fails");
+  const fs::path out = dir / "out.mp4";
+  EXPECT_EXIT(RenderWithFileSizeLimit(*plant_, TwoTracks(30, 30), out, 4096),
+              ::testing::ExitedWithCode(0), "cannot write .*out.mp4: .*File too large");
+  EXPECT_TRUE(Files(dir).empty()) << "neither the video nor its temporary file";
+}
+
+TEST_F(RenderTest, FailingEncodeKeepsThePreviousVideo) {
+  const fs::path dir = ScratchDir("encode_fails_keeps");
+  const fs::path out = testing_util::WriteFile(dir / "out.mp4", "previous");
+  EXPECT_EXIT(RenderWithFileSizeLimit(*plant_, TwoTracks(30, 30), out, 4096),
+              ::testing::ExitedWithCode(0), "cannot write");
+  EXPECT_EQ(Files(dir), std::vector<fs::path>{out});
+  EXPECT_EQ(testing_util::ReadFile(out), "previous");
+}
+
+TEST(TempOutputTest, RemovesItsFileUnlessCommitted) {
+  const fs::path dir = ScratchDir("temp_output");
+  fs::path temp;
+  {
+    TempOutput t(dir / "a.mp4");
+    temp = t.temp_path();
+    EXPECT_EQ(temp.parent_path(), dir);
+    EXPECT_TRUE(fs::exists(temp));
+  }
+  EXPECT_FALSE(fs::exists(temp));
+  {
+    TempOutput t(dir / "a.mp4");
+    testing_util::WriteFile(t.temp_path(), "video");
+    t.Commit();
+  }
+  EXPECT_EQ(Files(dir), std::vector<fs::path>{dir / "a.mp4"});
+  EXPECT_EQ(testing_util::ReadFile(dir / "a.mp4"), "video");
+}
+
+TEST(ErrorRangeTest, IgnoresTheStartUpTransient) {
+  std::vector<PanelSample> frames(100);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    frames[k].e = Vec2(k < 10 ? 0.5 : 3e-4 * std::sin(0.3 * static_cast<double>(k)), 1e-4);
+  }
+  const double range = ChooseErrorRange(frames);
+  EXPECT_GE(range, 3e-4 * 0.99);
+  EXPECT_LE(range, 1e-3);
+  EXPECT_DOUBLE_EQ(range, 5e-4);  // 1.2 x ~3e-4, rounded up to 5e-4
+}
+
+TEST(ErrorRangeTest, HasAFloorAndIgnoresNonFiniteErrors) {
+  std::vector<PanelSample> frames(20);
+  EXPECT_DOUBLE_EQ(ChooseErrorRange(frames, 1e-5), 1e-5);
+  for (auto& f : frames) f.e = Vec2(NAN, 1e-2);
+  EXPECT_DOUBLE_EQ(ChooseErrorRange(frames), 2e-2);
+  EXPECT_DOUBLE_EQ(ChooseErrorRange({}, 1e-4), 1e-4);
+}
+
+}  // namespace
+}  // namespace rfpt::render

@@ -1,0 +1,150 @@
+// rfptbench render: several controllers on one scenario in lock-step, one panel
+// each, to MP4.
+#include <cmath>
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "control/registry.h"
+#include "render/render_video.h"
+#include "sim/atomic_file.h"
+#include "sim/batch.h"
+#include "sim/episode.h"
+#include "sim/scenario_file.h"
+
+namespace rfpt::cli {
+namespace {
+
+struct RenderOptions {
+  std::string scenario = "nominal";
+  std::string controllers = "pd,aidcr,rfpt-maidcr";
+  std::string out;
+  std::string quality = "high";
+  double duration = 0;
+  double speed = 1.0;
+  render::VideoOptions video;
+  std::vector<std::string> sets;
+};
+
+int Render(RenderOptions opt) {
+  const std::vector<std::string> controllers =
+      ParseControllerList(opt.controllers);
+  if (opt.quality != "draft" && opt.quality != "high") {
+    throw std::invalid_argument("--quality must be draft or high, got \"" +
+                                opt.quality + "\"");
+  }
+  opt.video.quality =
+      opt.quality == "draft" ? render::Quality::kDraft : render::Quality::kHigh;
+  std::vector<ScenarioOverride> overrides;
+  for (const std::string& s : opt.sets) overrides.push_back(ParseOverride(s));
+  Scenario scenario =
+      LoadScenarioFile(ResolveScenario(opt.scenario), overrides);
+  if (opt.duration > 0) scenario.duration = opt.duration;
+  // Fail on bad sizes or an unwritable file before simulating anything.
+  render::ValidateOptions(opt.video);
+  const std::filesystem::path folder =
+      std::filesystem::path(opt.out).parent_path();
+  if (!folder.empty())
+    EnsureWritableDirectory(folder);  // like --out of compare
+  render::CheckOutputWritable(opt.out);
+
+  const auto plants = LoadPlants({&scenario});
+  const std::shared_ptr<const PlantModel> plant = plants.begin()->second;
+  const double h = plant->model()->opt.timestep;
+  std::vector<std::unique_ptr<Episode>> episodes;
+  std::vector<render::PanelTrack> tracks(controllers.size());
+  for (size_t i = 0; i < controllers.size(); ++i) {
+    const ControllerConfig config{h, scenario.GainsFor(controllers[i]),
+                                  scenario.theta0};
+    episodes.push_back(std::make_unique<Episode>(
+        plant, scenario, MakeController(controllers[i], config)));
+    tracks[i].label = controllers[i];
+  }
+
+  // Frame k shows simulated time k·speed/fps, i.e. the state at the start of
+  // that cycle.
+  const long total = episodes.front()->total_cycles();
+  const long frames = std::lround(
+      std::floor(scenario.duration * opt.video.fps / opt.speed + 1e-9));
+  for (auto& t : tracks) t.frames.reserve(static_cast<size_t>(frames));
+  long frame = 0;
+  for (long n = 0; n < total && frame < frames; ++n) {
+    const double t = static_cast<double>(n) * h;
+    const long cycle_of_frame =
+        std::lround(static_cast<double>(frame) * opt.speed / opt.video.fps / h);
+    if (n == cycle_of_frame) {
+      const NominalState nominal = scenario.nominal.At(t);
+      for (size_t i = 0; i < episodes.size(); ++i) {
+        render::PanelSample s;
+        s.t = t;
+        s.q = episodes[i]->q();
+        s.q_nominal = nominal.q;
+        s.e = nominal.q - s.q;
+        s.fd = scenario.disturbance.At(t);
+        tracks[i].frames.push_back(s);
+      }
+      ++frame;
+    }
+    for (auto& e : episodes)
+      e->Step();  // a diverged episode stays where it stopped
+  }
+  for (auto& t : tracks) t.error_range = render::ChooseErrorRange(t.frames);
+
+  const render::VideoStats stats =
+      render::RenderVideo(*plant, tracks, opt.video, opt.out);
+  std::printf(
+      "wrote %s: %ld frames, %dx%d at %d fps (%.1f s of video), %s quality; "
+      "rendered and encoded at %.1f frames/s\n",
+      opt.out.c_str(), stats.frames, opt.video.width, opt.video.height,
+      opt.video.fps, static_cast<double>(stats.frames) / opt.video.fps,
+      opt.quality.c_str(), stats.encode_fps);
+  int status = kOk;
+  for (const auto& e : episodes) {
+    const EpisodeResult r = e->Result();
+    if (r.diverged_at) {
+      std::fprintf(stderr,
+                   "rfptbench: %s on %s diverged at t = %.4f s (%s); its panel "
+                   "stops there\n",
+                   r.controller.c_str(), r.scenario.c_str(), *r.diverged_at,
+                   r.diverged_reason.c_str());
+      status = kDiverged;
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+Command AddRenderCommand(CLI::App& app) {
+  auto opt = std::make_shared<RenderOptions>();
+  CLI::App* sub =
+      app.add_subcommand("render",
+                         "Render controllers side by side on one scenario to "
+                         "an H.264 MP4 (headless, OSMesa)");
+  sub->add_option("-s,--scenario", opt->scenario, "Scenario name or .toml path")
+      ->capture_default_str();
+  sub->add_option("-c,--controllers", opt->controllers,
+                  "Comma-separated controllers, one panel each")
+      ->capture_default_str();
+  sub->add_option("-o,--out", opt->out, "The .mp4 file to write")->required();
+  sub->add_option("--width", opt->video.width, "Frame width in pixels (even)")
+      ->capture_default_str();
+  sub->add_option("--height", opt->video.height,
+                  "Frame height in pixels (even)")
+      ->capture_default_str();
+  sub->add_option("--fps", opt->video.fps, "Frames per second of video")
+      ->capture_default_str();
+  sub->add_option("--quality", opt->quality,
+                  "draft (no antialiasing/shadows) or high")
+      ->capture_default_str();
+  sub->add_option("--speed", opt->speed,
+                  "Simulated seconds per second of video")
+      ->capture_default_str()
+      ->check(PositiveSeconds());
+  sub->add_option("--duration", opt->duration,
+                  "Render only the first T seconds")
+      ->check(PositiveSeconds());
+  sub->add_option("--set", opt->sets, "Override a scenario key (repeatable)");
+  return {sub, [opt] { return Render(*opt); }};
+}
+
+}  // namespace rfpt::cli
