@@ -34,3 +34,6 @@ add_test(NAME page_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_page.py ${PAGE_RESULTS}
                  ${CMAKE_BINARY_DIR}/artifacts/results_page.png --expect-videos 2 --video-seconds 2)
 set_tests_properties(page_test PROPERTIES FIXTURES_REQUIRED "page_results;figures" TIMEOUT 120)
+# The test replaces the global operator new/delete with malloc/free; GCC 12 flags the pair
+# it inlines from the standard library as mismatched although both sides are ours.
+target_compile_options(allocation_test PRIVATE -Wno-mismatched-new-delete)
