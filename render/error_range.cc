@@ -11,11 +11,11 @@ constexpr double kSkippedFraction = 0.10;
 constexpr double kPercentile = 0.99;
 constexpr double kHeadroom = 1.2;
 
-// The smallest of 1, 2, 5 x 10^k that is >= x > 0; round numbers make readable ticks.
+// The smallest 1, 2 or 5 x 10^k that is >= x > 0: round ticks read easily.
 double RoundUpNice(double x) {
   const double decade = std::pow(10.0, std::floor(std::log10(x)));
   for (const double step : {1.0, 2.0, 5.0, 10.0}) {
-    // A relative tolerance keeps 2e-3 from becoming 5e-3 through rounding in pow().
+    // The tolerance keeps pow()'s rounding from turning 2e-3 into 5e-3.
     if (step * decade >= x * (1 - 1e-12)) return step * decade;
   }
   return 10 * decade;
@@ -24,18 +24,22 @@ double RoundUpNice(double x) {
 }  // namespace
 
 double ChooseErrorRange(const std::vector<PanelSample>& frames, double floor) {
-  const auto skipped = static_cast<std::size_t>(std::ceil(kSkippedFraction * static_cast<double>(frames.size())));
+  const auto skipped = static_cast<std::size_t>(
+      std::ceil(kSkippedFraction * static_cast<double>(frames.size())));
   std::vector<double> peaks;
   for (std::size_t k = skipped; k < frames.size(); ++k) {
     double peak = -1;
     for (int i = 0; i < kDof; ++i) {
-      if (std::isfinite(frames[k].e(i))) peak = std::max(peak, std::fabs(frames[k].e(i)));
+      if (std::isfinite(frames[k].e(i)))
+        peak = std::max(peak, std::fabs(frames[k].e(i)));
     }
     if (peak >= 0) peaks.push_back(peak);
   }
   if (peaks.empty()) return floor;
-  const auto rank = static_cast<std::size_t>(kPercentile * static_cast<double>(peaks.size() - 1));
-  std::nth_element(peaks.begin(), peaks.begin() + static_cast<std::ptrdiff_t>(rank),
+  const auto rank = static_cast<std::size_t>(
+      kPercentile * static_cast<double>(peaks.size() - 1));
+  std::nth_element(peaks.begin(),
+                   peaks.begin() + static_cast<std::ptrdiff_t>(rank),
                    peaks.end());
   const double wanted = kHeadroom * peaks[rank];
   return wanted > floor ? std::max(floor, RoundUpNice(wanted)) : floor;

@@ -8,9 +8,11 @@
 namespace rfpt::render {
 
 // The y half-range [m] for PanelTrack::error_range: the 99th percentile of
-// max(|e1|, |e2|) over the frames after the first 10 % (so the start-up transient does
-// not flatten the rest of the plot), with 20 % headroom, rounded up to 1, 2 or 5 times
-// a power of ten, and at least `floor`. Non-finite errors are ignored.
-double ChooseErrorRange(const std::vector<PanelSample>& frames, double floor = 1e-6);
+// max(|e1|, |e2|) over the frames after the first 10 % (so the start-up
+// transient does not flatten the rest of the plot), with 20 % headroom, rounded
+// up to 1, 2 or 5 times a power of ten, and at least `floor`. Non-finite errors
+// are ignored.
+double ChooseErrorRange(const std::vector<PanelSample>& frames,
+                        double floor = 1e-6);
 
 }  // namespace rfpt::render

@@ -11,15 +11,14 @@
 namespace rfpt::render {
 namespace {
 
-// The hand-over state between the workers and the consumer. Frame f lives in slot
-// f % slots; a worker may start frame f only when frame f - slots has been consumed.
+// The hand-over between the workers and the consumer. Frame f lives in slot
+// f % n; a worker may start frame f once frame f - n has been consumed.
 class Slots {
  public:
   Slots(int count, std::size_t bytes)
-      : buffers_(count, std::vector<unsigned char>(bytes)), frame_(count, kFree),
+      : buffers_(count, std::vector<unsigned char>(bytes)),
+        frame_(count, kFree),
         ready_(count, false) {}
-
-  int count() const { return static_cast<int>(buffers_.size()); }
 
   // Blocks until frame `f`'s slot is free and claims it; nullptr once aborted.
   unsigned char* Claim(std::size_t f) {
@@ -41,7 +40,9 @@ class Slots {
   const unsigned char* Take(std::size_t f) {
     std::unique_lock lock(mutex_);
     const int s = Slot(f);
-    changed_.wait(lock, [&] { return aborted_ || (frame_[s] == static_cast<long>(f) && ready_[s]); });
+    changed_.wait(lock, [&] {
+      return aborted_ || (frame_[s] == static_cast<long>(f) && ready_[s]);
+    });
     return aborted_ ? nullptr : buffers_[s].data();
   }
 
@@ -67,7 +68,9 @@ class Slots {
 
  private:
   static constexpr long kFree = -1;
-  int Slot(std::size_t f) const { return static_cast<int>(f % buffers_.size()); }
+  int Slot(std::size_t f) const {
+    return static_cast<int>(f % buffers_.size());
+  }
 
   std::mutex mutex_;
   std::condition_variable changed_;
@@ -81,7 +84,8 @@ class Slots {
 void Work(int k, const PlantModel& plant, const std::vector<PanelTrack>& tracks,
           const PipelineSettings& settings, Slots& slots) {
   try {
-    FrameRenderer renderer(plant, tracks, settings.width, settings.height, settings.quality);
+    FrameRenderer renderer(plant, tracks, settings.width, settings.height,
+                           settings.quality);
     const std::size_t frames = tracks.front().frames.size();
     for (std::size_t f = k; f < frames; f += settings.workers) {
       unsigned char* rgb = slots.Claim(f);
@@ -111,24 +115,26 @@ class Workers {
 
 }  // namespace
 
-void RenderFramesInOrder(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
-                         const PipelineSettings& settings, const FrameSink& sink) {
+void RenderFramesInOrder(const PlantModel& plant,
+                         const std::vector<PanelTrack>& tracks,
+                         const PipelineSettings& settings,
+                         const FrameSink& sink) {
   const std::size_t frames = tracks.front().frames.size();
-  const int workers =
-      static_cast<int>(std::clamp<std::size_t>(settings.workers, 1, std::max<std::size_t>(frames, 1)));
+  const int workers = static_cast<int>(std::min<std::size_t>(
+      std::max(settings.workers, 1), std::max<std::size_t>(frames, 1)));
   PipelineSettings s = settings;
   s.workers = workers;
   Slots slots(2 * workers, 3 * static_cast<std::size_t>(s.width) * s.height);
   {
     Workers threads(slots);
     for (int k = 0; k < workers; ++k) {
-      threads.Add(std::thread(Work, k, std::cref(plant), std::cref(tracks), std::cref(s),
-                              std::ref(slots)));
+      threads.Add(std::thread(Work, k, std::cref(plant), std::cref(tracks),
+                              std::cref(s), std::ref(slots)));
     }
     try {
       for (std::size_t f = 0; f < frames; ++f) {
         const unsigned char* rgb = slots.Take(f);
-        if (rgb == nullptr) break;  // a worker failed; its error is rethrown below
+        if (rgb == nullptr) break;  // a worker failed: rethrown below
         sink(f, rgb);
         slots.Release(f);
       }
@@ -136,7 +142,8 @@ void RenderFramesInOrder(const PlantModel& plant, const std::vector<PanelTrack>&
       slots.Abort(std::current_exception());
     }
   }
-  if (const std::exception_ptr error = slots.error()) std::rethrow_exception(error);
+  if (const std::exception_ptr error = slots.error())
+    std::rethrow_exception(error);
 }
 
 }  // namespace rfpt::render

@@ -7,13 +7,16 @@
 
 namespace rfpt::render {
 
-FrameRenderer::FrameRenderer(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
-                             int width, int height, Quality quality)
-    : width_(width), height_(height), context_(plant.model(), width, height, quality) {
+FrameRenderer::FrameRenderer(const PlantModel& plant,
+                             const std::vector<PanelTrack>& tracks, int width,
+                             int height, Quality quality)
+    : width_(width),
+      height_(height),
+      context_(plant.model(), width, height, quality) {
   try {
     for (const PanelTrack& track : tracks) {
-      panels_.push_back(
-          std::make_unique<PanelRenderer>(plant, context_.model(), track, quality));
+      panels_.push_back(std::make_unique<PanelRenderer>(plant, context_.model(),
+                                                        track, quality));
     }
   } catch (const MujocoError& e) {
     throw RenderError(std::string("cannot set up the scene: ") + e.what());
@@ -33,13 +36,15 @@ void FrameRenderer::Render(std::size_t frame, unsigned char* rgb) {
       scenes[i] = LayoutPanel(panels[i], context_.con()).scene;
     }
     context_.BindScene();
-    for (int i = 0; i < n; ++i) panels_[i]->DrawScene(frame, panels[i], context_.con());
+    for (int i = 0; i < n; ++i)
+      panels_[i]->DrawScene(frame, panels[i], context_.con());
     context_.BindOverlay(scenes);
-    for (int i = 0; i < n; ++i) panels_[i]->DrawOverlay(frame, panels[i], context_.con());
+    for (int i = 0; i < n; ++i)
+      panels_[i]->DrawOverlay(frame, panels[i], context_.con());
     context_.ReadPixels(rgb);
   } catch (const MujocoError& e) {
-    throw RenderError(std::string("cannot render frame ") + std::to_string(frame) + ": " +
-                      e.what());
+    throw RenderError(std::string("cannot render frame ") +
+                      std::to_string(frame) + ": " + e.what());
   }
 }
 

@@ -1,4 +1,5 @@
-// Renders whole video frames: one panel per track, side by side, read back as RGB.
+// Renders whole video frames: one panel per track, side by side, read back as
+// RGB.
 #pragma once
 
 #include <cstddef>
@@ -15,15 +16,15 @@ namespace rfpt::render {
 
 class FrameRenderer {
  public:
-  // Creates the GL context (on the calling thread, which must also call Render) and one
-  // panel per track. Panel i spans columns [i w/n, (i+1) w/n) of the n panels, so the
-  // widths differ by at most one pixel. `plant` and `tracks` must outlive it.
-  // Throws RenderError.
-  FrameRenderer(const PlantModel& plant, const std::vector<PanelTrack>& tracks, int width,
-                int height, Quality quality);
+  // Creates the GL context (on the calling thread, which must also call Render)
+  // and one panel per track. Panel i spans columns [i w/n, (i+1) w/n) of the n
+  // panels, so the widths differ by at most one pixel. `plant` and `tracks`
+  // must outlive it. Throws RenderError.
+  FrameRenderer(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
+                int width, int height, Quality quality);
 
-  // Draws frame `frame` of every track and reads it into `rgb` (width*height*3 bytes),
-  // rows bottom-up as OpenGL stores them.
+  // Draws frame `frame` of every track and reads it into `rgb` (width*height*3
+  // bytes), rows bottom-up as OpenGL stores them.
   void Render(std::size_t frame, unsigned char* rgb);
 
   int width() const { return width_; }

@@ -3,23 +3,26 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 namespace rfpt::render {
 namespace {
 
-constexpr double kSceneHalfWidth = 2.6;   // [m] the rails span ±2.2 m; margin for the wall and perspective
+// [m] the rails span ±2.2 m; the margin keeps the wall and the near rail's ends
+// in view.
+constexpr double kSceneHalfWidth = 2.6;
 constexpr double kArrowMetresPerNewton = 0.025;
-constexpr double kArrowWidth = 0.05;      // [m]
-constexpr double kArrowLift = 0.2;        // [m] above the body's centre
-constexpr double kPlotWindow = 5.0;       // [s] of history in the live error plot
-constexpr double kMaxDrawnPosition = 1e3;  // [m] keeps diverged runs finite for GL
-constexpr float kErrorColour[kDof][3] = {{0.35f, 0.62f, 1.0f}, {1.0f, 0.58f, 0.2f}};
+constexpr double kArrowWidth = 0.05;  // [m]
+constexpr double kArrowLift = 0.2;    // [m] above the body's centre
+constexpr double kPlotWindow = 5.0;   // [s] of history in the live error plot
+constexpr double kMaxDrawnPosition = 1e3;  // [m] keeps diverged runs drawable
+constexpr float kErrorColour[kDof][3] = {{0.35f, 0.62f, 1.0f},
+                                         {1.0f, 0.58f, 0.2f}};
 constexpr float kDisturbanceColour[4] = {0.88f, 0.12f, 0.10f, 1.0f};
 
 double Drawable(double x) {
-  return std::isfinite(x) ? std::clamp(x, -kMaxDrawnPosition, kMaxDrawnPosition) : 0.0;
+  return std::isfinite(x) ? std::clamp(x, -kMaxDrawnPosition, kMaxDrawnPosition)
+                          : 0.0;
 }
 
 int TextWidth(const mjrContext* con, const std::string& text, bool big) {
@@ -40,15 +43,21 @@ PanelLayout LayoutPanel(mjrRect panel, const mjrContext* con) {
   const int title_h = std::min(con->charHeightBig + 2 * pad, panel.height / 6);
   const int plot_h = static_cast<int>(std::lround(0.40 * panel.height));
   PanelLayout l;
-  l.title = {panel.left, panel.bottom + panel.height - title_h, panel.width, title_h};
+  l.title = {panel.left, panel.bottom + panel.height - title_h, panel.width,
+             title_h};
   l.plot = {panel.left, panel.bottom, panel.width, plot_h};
-  l.scene = {panel.left, panel.bottom + plot_h, panel.width, panel.height - plot_h - title_h};
+  l.scene = {panel.left, panel.bottom + plot_h, panel.width,
+             panel.height - plot_h - title_h};
   return l;
 }
 
-PanelRenderer::PanelRenderer(const PlantModel& plant, const mjModel* render_model,
+PanelRenderer::PanelRenderer(const PlantModel& plant,
+                             const mjModel* render_model,
                              const PanelTrack& track, Quality quality)
-    : plant_(plant), model_(render_model), track_(track), data_(plant.MakeData()),
+    : plant_(plant),
+      model_(render_model),
+      track_(track),
+      data_(plant.MakeData()),
       figure_(std::make_unique<mjvFigure>()) {
   const mjModel* m = model_;
   for (int i = 0; i < kDof; ++i) {
@@ -63,10 +72,13 @@ PanelRenderer::PanelRenderer(const PlantModel& plant, const mjModel* render_mode
 
   mjv_defaultOption(&option_);
   mjv_defaultScene(&scene_);
-  mjv_makeScene(m, &scene_, m->ngeom + 16);  // the model's geoms plus the arrows
-  const bool high = quality == Quality::kHigh;
-  scene_.flags[mjRND_SHADOW] = getenv("SHADOW") ? (mjtByte)atoi(getenv("SHADOW")) : high ? 1 : 0;
-  scene_.flags[mjRND_REFLECTION] = getenv("REFL") ? (mjtByte)atoi(getenv("REFL")) : 0;
+  mjv_makeScene(m, &scene_, m->ngeom + 16);  // room for the arrows too
+  scene_.flags[mjRND_SHADOW] = quality == Quality::kHigh ? 1 : 0;
+  // Reflections stay off in both qualities: the issue asks high quality for
+  // antialiasing and shadows only, reflections cost llvmpipe another pass, and
+  // with multisampling llvmpipe (Mesa 22.3) now and then crashes when two
+  // contexts draw them at once.
+  scene_.flags[mjRND_REFLECTION] = 0;
 
   mjv_defaultCamera(&camera_);
   const int side = mj_name2id(m, mjOBJ_CAMERA, "side");
@@ -74,12 +86,14 @@ PanelRenderer::PanelRenderer(const PlantModel& plant, const mjModel* render_mode
     camera_.type = mjCAMERA_FIXED;
     camera_.fixedcamid = side;
   } else {
-    mjv_defaultFreeCamera(m, &camera_);  // a model without the shipped camera still renders
+    // A model without the shipped camera still renders, from a default view.
+    mjv_defaultFreeCamera(m, &camera_);
   }
 
   mjvFigure& f = *figure_;
   mjv_defaultFigure(&f);
-  f.flg_extend = 0;  // fixed ranges: a start-up transient must not rescale the plot
+  // Fixed ranges: a start-up transient must not rescale the plot.
+  f.flg_extend = 0;
   f.flg_legend = 1;
   f.flg_ticklabel[0] = 1;
   f.flg_ticklabel[1] = 1;
@@ -119,23 +133,27 @@ void PanelRenderer::Pose(const PanelSample& s) {
     d->mocap_pos[3 * mocap + 1] = home[1];
     d->mocap_pos[3 * mocap + 2] = home[2];
   }
-  // Positions only: no dynamics, so no callbacks. mj_camlight places the fixed camera
-  // and the lights, which mj_kinematics alone leaves unset.
+  // Positions only: no dynamics, so no callbacks. mj_camlight places the fixed
+  // camera and the lights, which mj_kinematics alone leaves unset.
   mj_kinematics(m, d);
   mj_camlight(m, d);
 }
 
 void PanelRenderer::UpdateScene(const PanelSample& s, const mjrRect& viewport) {
-  mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL,
+                  &scene_);
 
-  // The model's camera is framed for one wide view; a panel's viewport has its own aspect.
-  // Slide the camera along its own axis until the track just spans the viewport's width:
-  // narrow panels do not crop the rails' ends, wide ones do not shrink the bodies.
+  // The model's camera is framed for one wide view; a panel's viewport has its
+  // own aspect. Slide the camera along its own axis until the track just spans
+  // the viewport's width: narrow panels do not crop the rails' ends, wide ones
+  // do not shrink the bodies.
   const double aspect = static_cast<double>(viewport.width) / viewport.height;
   for (mjvGLCamera& cam : scene_.camera) {
-    const double tan_half = (cam.frustum_top - cam.frustum_bottom) / (2.0 * cam.frustum_near);
+    const double tan_half =
+        (cam.frustum_top - cam.frustum_bottom) / (2.0 * cam.frustum_near);
     const double distance =
-        -(cam.pos[0] * cam.forward[0] + cam.pos[1] * cam.forward[1] + cam.pos[2] * cam.forward[2]);
+        -(cam.pos[0] * cam.forward[0] + cam.pos[1] * cam.forward[1] +
+          cam.pos[2] * cam.forward[2]);
     const double wanted = kSceneHalfWidth / (tan_half * aspect);
     for (int k = 0; k < 3; ++k) {
       cam.pos[k] -= static_cast<float>((wanted - distance) * cam.forward[k]);
@@ -148,11 +166,13 @@ void PanelRenderer::AddDisturbanceArrows(const PanelSample& s) {
   const mjData* d = data_.get();
   for (int i = 0; i < kDof; ++i) {
     const double fd = s.fd(i);
-    if (fd == 0 || !std::isfinite(fd) || scene_.ngeom >= scene_.maxgeom) continue;
+    if (fd == 0 || !std::isfinite(fd) || scene_.ngeom >= scene_.maxgeom)
+      continue;
     const mjtNum* p = d->xpos + 3 * body_[i];
     const double z = p[2] + kArrowLift;
     mjvGeom* g = scene_.geoms + scene_.ngeom++;
-    mjv_initGeom(g, mjGEOM_ARROW, nullptr, nullptr, nullptr, kDisturbanceColour);
+    mjv_initGeom(g, mjGEOM_ARROW, nullptr, nullptr, nullptr,
+                 kDisturbanceColour);
     mjv_makeConnector(g, mjGEOM_ARROW, kArrowWidth, p[0], p[1], z,
                       p[0] + kArrowMetresPerNewton * fd, p[1], z);
     g->category = mjCAT_DECOR;
@@ -161,21 +181,21 @@ void PanelRenderer::AddDisturbanceArrows(const PanelSample& s) {
 
 void PanelRenderer::DrawText(const PanelSample& s, const PanelLayout& layout,
                              const mjrContext* con) {
-  mjr_label(layout.title, mjFONT_BIG, track_.label.c_str(), 0.07f, 0.07f, 0.09f, 1.0f, 1.0f,
-            1.0f, 1.0f, con);
+  mjr_label(layout.title, mjFONT_BIG, track_.label.c_str(), 0.07f, 0.07f, 0.09f,
+            1.0f, 1.0f, 1.0f, 1.0f, con);
 
   std::string names = "t\n|e1|\n|e2|";
   char values[200];
-  std::snprintf(values, sizeof(values), "%.2f s\n%.2e m\n%.2e m", s.t, std::fabs(s.e(0)),
-                std::fabs(s.e(1)));
+  std::snprintf(values, sizeof(values), "%.2f s\n%.2e m\n%.2e m", s.t,
+                std::fabs(s.e(0)), std::fabs(s.e(1)));
   std::string value_text = values;
   if (Active(s.fd)) {
     names += "\nFd";
     std::snprintf(values, sizeof(values), "\n%.1f, %.1f N", s.fd(0), s.fd(1));
     value_text += values;
   }
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, layout.scene, names.c_str(), value_text.c_str(),
-              con);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, layout.scene, names.c_str(),
+              value_text.c_str(), con);
 
   if (Active(s.fd)) {
     const std::string text = "DISTURBANCE";
@@ -183,13 +203,16 @@ void PanelRenderer::DrawText(const PanelSample& s, const PanelLayout& layout,
     const int w = TextWidth(con, text, false) + 2 * pad;
     const int h = con->charHeight + pad;
     const mjrRect box = {layout.scene.left + layout.scene.width - w - pad,
-                         layout.scene.bottom + layout.scene.height - h - pad, w, h};
-    mjr_label(box, mjFONT_NORMAL, text.c_str(), kDisturbanceColour[0], kDisturbanceColour[1],
-              kDisturbanceColour[2], 0.9f, 1.0f, 1.0f, 1.0f, con);
+                         layout.scene.bottom + layout.scene.height - h - pad, w,
+                         h};
+    mjr_label(box, mjFONT_NORMAL, text.c_str(), kDisturbanceColour[0],
+              kDisturbanceColour[1], kDisturbanceColour[2], 0.9f, 1.0f, 1.0f,
+              1.0f, con);
   }
 }
 
-void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot, const mjrContext* con) {
+void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot,
+                             const mjrContext* con) {
   mjvFigure& f = *figure_;
   const std::vector<PanelSample>& frames = track_.frames;
   const double t0 = frames.front().t;
@@ -211,9 +234,9 @@ void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot, const mjrCo
     for (std::size_t k = first; k <= frame; k += stride) {
       // Clamped, so an error beyond the range runs along the plot's edge.
       const double e_mm = 1e3 * frames[k].e(i);
-      const float y = std::isfinite(e_mm)
-                          ? std::clamp(static_cast<float>(e_mm), -range_mm, range_mm)
-                          : 0.0f;
+      const float y = std::isfinite(e_mm) ? std::clamp(static_cast<float>(e_mm),
+                                                       -range_mm, range_mm)
+                                          : 0.0f;
       f.linedata[i][2 * n] = static_cast<float>(frames[k].t);
       f.linedata[i][2 * n + 1] = y;
       ++n;
@@ -223,18 +246,20 @@ void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot, const mjrCo
   mjr_figure(plot, &f, con);
 }
 
-void PanelRenderer::DrawScene(std::size_t frame, mjrRect panel, const mjrContext* con) {
+void PanelRenderer::DrawScene(std::size_t frame, mjrRect panel,
+                              const mjrContext* con) {
   const PanelSample& s = track_.frames[frame];
   const PanelLayout layout = LayoutPanel(panel, con);
   Pose(s);
   UpdateScene(s, layout.scene);
-  if (!getenv("NO_SCENE")) mjr_render(layout.scene, &scene_, con);
+  mjr_render(layout.scene, &scene_, con);
 }
 
-void PanelRenderer::DrawOverlay(std::size_t frame, mjrRect panel, const mjrContext* con) {
+void PanelRenderer::DrawOverlay(std::size_t frame, mjrRect panel,
+                                const mjrContext* con) {
   const PanelLayout layout = LayoutPanel(panel, con);
-  if (!getenv("NO_TEXT")) DrawText(track_.frames[frame], layout, con);
-  if (!getenv("NO_PLOT")) DrawPlot(frame, layout.plot, con);
+  DrawText(track_.frames[frame], layout, con);
+  DrawPlot(frame, layout.plot, con);
   if (panel.left > 0) {
     const mjrRect divider = {panel.left, panel.bottom, 2, panel.height};
     mjr_rectangle(divider, 0.0f, 0.0f, 0.0f, 1.0f);

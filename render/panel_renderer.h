@@ -1,5 +1,5 @@
-// Draws one panel of a video frame: the MuJoCo scene of one controller's run, its label
-// and numbers, a live tracking-error plot and the disturbance marker.
+// Draws one panel of a video frame: the MuJoCo scene of one controller's run,
+// its label and numbers, a live tracking-error plot and the disturbance marker.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -14,7 +14,8 @@
 
 namespace rfpt::render {
 
-// Where the parts of a panel go, in offscreen-buffer pixels (origin bottom left).
+// Where the parts of a panel go, in offscreen-buffer pixels (origin bottom
+// left).
 struct PanelLayout {
   mjrRect title;  // controller name, across the top
   mjrRect scene;  // the 3D view
@@ -24,16 +25,17 @@ PanelLayout LayoutPanel(mjrRect panel, const mjrContext* con);
 
 class PanelRenderer {
  public:
-  // `render_model` is the RenderContext's model copy; `plant` supplies the joint and ghost
-  // addresses. Both, and `track`, must outlive the renderer.
-  PanelRenderer(const PlantModel& plant, const mjModel* render_model, const PanelTrack& track,
-                Quality quality);
+  // `render_model` is the RenderContext's model copy; `plant` supplies the
+  // joint and ghost addresses. Both, and `track`, must outlive the renderer.
+  PanelRenderer(const PlantModel& plant, const mjModel* render_model,
+                const PanelTrack& track, Quality quality);
   ~PanelRenderer();
   PanelRenderer(const PanelRenderer&) = delete;
   PanelRenderer& operator=(const PanelRenderer&) = delete;
 
-  // Draws frame `frame` of the track into `panel` of the bound framebuffer, in two
-  // passes: the 3D scene, then (after RenderContext::BindOverlay) the text and plot.
+  // Draws frame `frame` of the track into `panel` of the bound framebuffer, in
+  // two passes: the 3D scene, then (after RenderContext::BindOverlay) the text
+  // and plot.
   void DrawScene(std::size_t frame, mjrRect panel, const mjrContext* con);
   void DrawOverlay(std::size_t frame, mjrRect panel, const mjrContext* con);
 
@@ -41,7 +43,8 @@ class PanelRenderer {
   void Pose(const PanelSample& s);
   void UpdateScene(const PanelSample& s, const mjrRect& viewport);
   void AddDisturbanceArrows(const PanelSample& s);
-  void DrawText(const PanelSample& s, const PanelLayout& layout, const mjrContext* con);
+  void DrawText(const PanelSample& s, const PanelLayout& layout,
+                const mjrContext* con);
   void DrawPlot(std::size_t frame, const mjrRect& plot, const mjrContext* con);
 
   const PlantModel& plant_;

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <mutex>
 #include <string>
-#include <cstdlib>
 
 #include "render/render_error.h"
 #include "sim/mujoco_errors.h"
@@ -15,11 +14,11 @@
 namespace rfpt::render {
 namespace {
 
-// [texels] A 640-pixel panel shows no difference from the model's 2048, which costs
-// llvmpipe a quarter more time per frame.
+// [texels] On a 640-pixel panel the model's 2048 looks no better and costs
+// llvmpipe about 15 % more time per high-quality frame.
 constexpr int kMaxShadowSize = 1024;
 
-// MuJoCo's bitmap fonts come in fixed scales; pick one that reads well at this height.
+// MuJoCo's bitmap fonts come in fixed scales; one that reads well here.
 int FontScale(int height) {
   if (height >= 1000) return mjFONTSCALE_200;
   if (height >= 600) return mjFONTSCALE_150;
@@ -28,7 +27,8 @@ int FontScale(int height) {
 
 }  // namespace
 
-RenderContext::RenderContext(const mjModel* model, int width, int height, Quality quality)
+RenderContext::RenderContext(const mjModel* model, int width, int height,
+                             Quality quality)
     : width_(width), height_(height) {
   mjr_defaultContext(&con_);
   try {
@@ -39,9 +39,7 @@ RenderContext::RenderContext(const mjModel* model, int width, int height, Qualit
     vis.global.offheight = std::max(vis.global.offheight, height);
     vis.quality.offsamples = quality == Quality::kHigh ? 4 : 0;
     vis.quality.shadowsize = std::min(vis.quality.shadowsize, kMaxShadowSize);
-    if (getenv("SAMPLES")) vis.quality.offsamples = atoi(getenv("SAMPLES"));
-    if (getenv("SHADOWSIZE")) vis.quality.shadowsize = atoi(getenv("SHADOWSIZE"));
-    // mjr_makeContext loads GL entry points into MuJoCo's global table: one at a time.
+    // mjr_makeContext fills MuJoCo's global GL entry points: one at a time.
     static std::mutex loading;
     const std::lock_guard lock(loading);
     mjr_makeContext(model_.get(), &con_, FontScale(height));
@@ -60,10 +58,11 @@ RenderContext::~RenderContext() { mjr_freeContext(&con_); }
 
 void RenderContext::BindScene() { mjr_setBuffer(mjFB_OFFSCREEN, &con_); }
 
-// GL is called directly here (libOSMesa exports it): MuJoCo's mjr_readPixels would resolve
-// the multisampled buffer again, over the 2D parts drawn into the resolve buffer.
+// GL is called directly here (libOSMesa exports it): mjr_readPixels would
+// resolve the multisampled buffer again, over the 2D parts drawn since.
 void RenderContext::BindOverlay(const std::vector<mjrRect>& scenes) {
-  if (con_.offSamples == 0) return;  // the scene buffer is single-sampled already
+  // Without multisampling the scene buffer takes the 2D parts directly.
+  if (con_.offSamples == 0) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, con_.offFBO);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, con_.offFBO_r);
@@ -71,8 +70,8 @@ void RenderContext::BindOverlay(const std::vector<mjrRect>& scenes) {
   for (const mjrRect& r : scenes) {
     const int x1 = r.left + r.width;
     const int y1 = r.bottom + r.height;
-    glBlitFramebuffer(r.left, r.bottom, x1, y1, r.left, r.bottom, x1, y1, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    glBlitFramebuffer(r.left, r.bottom, x1, y1, r.left, r.bottom, x1, y1,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, con_.offFBO_r);
   glReadBuffer(GL_COLOR_ATTACHMENT0);

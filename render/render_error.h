@@ -5,7 +5,8 @@
 
 namespace rfpt::render {
 
-// A video that cannot be rendered or written; the message is one line naming the problem.
+// A video that cannot be rendered or written; the message is one line naming
+// the problem.
 class RenderError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

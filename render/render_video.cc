@@ -18,37 +18,43 @@ namespace rfpt::render {
 namespace {
 
 constexpr int kMaxFps = 240;
-constexpr int kMinPanelWidth = 32;  // pixels; narrower panels cannot hold their text
+// [pixels] the largest framebuffer side llvmpipe allocates.
+constexpr int kMaxSide = 16384;
+constexpr int kMinPanelWidth = 32;  // [pixels] narrower panels lose their text
 
 std::string Size(const VideoOptions& o) {
   return std::to_string(o.width) + "x" + std::to_string(o.height);
 }
 
-void ValidateTracks(const std::vector<PanelTrack>& tracks, const VideoOptions& options) {
+void ValidateTracks(const std::vector<PanelTrack>& tracks,
+                    const VideoOptions& options) {
   if (tracks.empty()) throw RenderError("no tracks to render");
   const std::size_t frames = tracks.front().frames.size();
-  if (frames == 0) throw RenderError("track '" + tracks.front().label + "' has no frames");
+  if (frames == 0)
+    throw RenderError("track '" + tracks.front().label + "' has no frames");
   for (const PanelTrack& t : tracks) {
     if (t.frames.size() != frames) {
-      throw RenderError("tracks differ in length: '" + tracks.front().label + "' has " +
-                        std::to_string(frames) + " frames, '" + t.label + "' has " +
-                        std::to_string(t.frames.size()));
+      throw RenderError("tracks differ in length: '" + tracks.front().label +
+                        "' has " + std::to_string(frames) + " frames, '" +
+                        t.label + "' has " + std::to_string(t.frames.size()));
     }
     if (!(std::isfinite(t.error_range) && t.error_range > 0)) {
-      throw RenderError("track '" + t.label + "': error_range must be positive and finite, is " +
+      throw RenderError("track '" + t.label +
+                        "': error_range must be positive and finite, is " +
                         std::to_string(t.error_range));
     }
   }
   const auto n = static_cast<int>(tracks.size());
   if (options.width / n < kMinPanelWidth) {
-    throw RenderError("width " + std::to_string(options.width) + " is too small for " +
-                      std::to_string(n) + " panels (at least " +
-                      std::to_string(kMinPanelWidth) + " pixels each)");
+    throw RenderError("width " + std::to_string(options.width) +
+                      " is too small for " + std::to_string(n) +
+                      " panels (at least " + std::to_string(kMinPanelWidth) +
+                      " pixels each)");
   }
 }
 
-// x264 settings per quality, chosen so that encoding keeps pace with llvmpipe on two
-// cores (see render_bench.cc); crf 23 is x264's own default quality.
+// x264 settings per quality, chosen so that encoding keeps pace with llvmpipe
+// on two cores (see render_bench.cc); crf 23 is x264's own default quality.
 EncoderSettings Encoder(const VideoOptions& o) {
   EncoderSettings s;
   s.width = o.width;
@@ -56,23 +62,30 @@ EncoderSettings Encoder(const VideoOptions& o) {
   s.fps = o.fps;
   s.preset = o.quality == Quality::kHigh ? "faster" : "veryfast";
   s.crf = 23;
-  if (const char* t = std::getenv("X264_THREADS")) s.threads = std::atoi(t);
-  if (const char* p = std::getenv("X264_PRESET")) s.preset = p;
   return s;
 }
 
-// One render thread per core: llvmpipe keeps each GL context's work mostly on its own
-// thread, and encoding on the calling thread overlaps with both.
-int RenderWorkers() {
-  if (const char* w = std::getenv("RFPT_RENDER_WORKERS")) return std::atoi(w);
-  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+// One render thread per core: llvmpipe keeps each GL context's work mostly on
+// its own threads, and encoding on the calling thread overlaps with them. Each
+// extra context costs about half a second of set-up (buffers, shader
+// compilation), which a short clip does not win back. RFPT_RENDER_WORKERS
+// overrides the count.
+int RenderWorkers(std::size_t frames) {
+  constexpr std::size_t kFramesPerWorker = 60;
+  if (const char* w = std::getenv("RFPT_RENDER_WORKERS"))
+    return std::max(1, std::atoi(w));
+  const auto cores =
+      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 4);
+  return static_cast<int>(
+      std::clamp<std::size_t>(frames / kFramesPerWorker, 1, cores));
 }
 
-// Mesa's upload buffers and llvmpipe's scene bins are allocated and freed many times per
-// frame. glibc returns freed memory at the top of the heap to the kernel above 128 kB by
-// default, so every frame pays page faults to get it back; rendering then takes 1.5x
-// as long. Keeping up to 256 MB of free heap (and never mmap-ing blocks below 32 MB)
-// avoids that. A process-wide setting, made once, and harmless for the rest of it.
+// Mesa's upload buffers and llvmpipe's scene bins are allocated and freed many
+// times per frame. glibc returns freed memory at the top of the heap to the
+// kernel above 128 kB by default, so every frame pays page faults to get it
+// back; rendering then takes 1.5x as long. Keeping up to 256 MB of free heap
+// (and never mmap-ing blocks below 32 MB) avoids that. A process-wide setting,
+// made once, and harmless for the rest of it.
 void KeepFreedMemory() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -87,40 +100,54 @@ void ValidateOptions(const VideoOptions& o) {
   if (o.width <= 0 || o.height <= 0) {
     throw RenderError("width and height must be positive, got " + Size(o));
   }
+  if (o.width > kMaxSide || o.height > kMaxSide) {
+    throw RenderError("width and height must be at most " +
+                      std::to_string(kMaxSide) + ", got " + Size(o));
+  }
   if (o.width % 2 != 0 || o.height % 2 != 0) {
-    throw RenderError("width and height must be even (yuv420p), got " + Size(o));
+    throw RenderError("width and height must be even (yuv420p), got " +
+                      Size(o));
   }
   if (o.fps < 1 || o.fps > kMaxFps) {
-    throw RenderError("fps must be in 1.." + std::to_string(kMaxFps) + ", got " +
-                      std::to_string(o.fps));
+    throw RenderError("fps must be in 1.." + std::to_string(kMaxFps) +
+                      ", got " + std::to_string(o.fps));
   }
 }
 
-void CheckOutputWritable(const std::filesystem::path& out) { TempOutput probe(out); }
+void CheckOutputWritable(const std::filesystem::path& out) {
+  TempOutput probe(out);
+}
 
-VideoStats RenderVideo(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
-                       const VideoOptions& options, const std::filesystem::path& out) {
+VideoStats RenderVideo(const PlantModel& plant,
+                       const std::vector<PanelTrack>& tracks,
+                       const VideoOptions& options,
+                       const std::filesystem::path& out) {
   ValidateOptions(options);
   ValidateTracks(tracks, options);
   const auto start = std::chrono::steady_clock::now();
 
   KeepFreedMemory();
-  TempOutput temp(out);  // first: an unwritable folder fails before any rendering
+  // First: an unwritable folder fails before any rendering.
+  TempOutput temp(out);
   VideoWriter writer(temp.temp_path(), out.string(), Encoder(options));
   PipelineSettings pipeline;
   pipeline.width = options.width;
   pipeline.height = options.height;
   pipeline.quality = options.quality;
-  pipeline.workers = RenderWorkers();
-  RenderFramesInOrder(plant, tracks, pipeline,
-                      [&](std::size_t, const unsigned char* rgb) { writer.WriteFrame(rgb); });
+  pipeline.workers = RenderWorkers(tracks.front().frames.size());
+  RenderFramesInOrder(
+      plant, tracks, pipeline,
+      [&](std::size_t, const unsigned char* rgb) { writer.WriteFrame(rgb); });
   writer.Finish();
   temp.Commit();
 
   VideoStats stats;
   stats.frames = writer.frames_written();
-  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  stats.encode_fps = stats.seconds > 0 ? static_cast<double>(stats.frames) / stats.seconds : 0;
+  stats.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  stats.encode_fps =
+      stats.seconds > 0 ? static_cast<double>(stats.frames) / stats.seconds : 0;
   return stats;
 }
 

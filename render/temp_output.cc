@@ -14,7 +14,8 @@
 namespace rfpt::render {
 namespace {
 
-[[noreturn]] void CannotWrite(const std::filesystem::path& out, const std::string& why) {
+[[noreturn]] void CannotWrite(const std::filesystem::path& out,
+                              const std::string& why) {
   throw RenderError("cannot write " + out.string() + ": " + why);
 }
 
@@ -23,19 +24,22 @@ namespace {
 TempOutput::TempOutput(const std::filesystem::path& out) : out_(out) {
   std::error_code ec;
   if (out.filename().empty()) CannotWrite(out, "not a file name");
-  if (std::filesystem::is_directory(out, ec)) CannotWrite(out, "is a directory");
-  const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : ".";
+  if (std::filesystem::is_directory(out, ec))
+    CannotWrite(out, "is a directory");
+  const std::filesystem::path dir =
+      out.has_parent_path() ? out.parent_path() : ".";
 
-  // Hidden, unique per process and call; O_EXCL never touches someone else's file, and
-  // open() (unlike mkstemp) applies the umask, so the final file gets normal permissions.
+  // Hidden, unique per process and call; O_EXCL never touches someone else's
+  // file, and open() (unlike mkstemp) applies the umask, so the final file gets
+  // normal permissions.
   static std::atomic<unsigned> counter{0};
   for (int attempt = 0; attempt < 100; ++attempt) {
-    // Built by appending: GCC 12's -Wrestrict misfires on "." + std::string here.
-    std::string name = ".";
-    name.append(out.filename().string()).append(".").append(std::to_string(getpid()));
-    name.append(".").append(std::to_string(counter++)).append(".part");
+    const std::string name = "." + out.filename().string() + "." +
+                             std::to_string(getpid()) + "." +
+                             std::to_string(counter++) + ".part";
     const std::filesystem::path candidate = dir / name;
-    const int fd = open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const int fd =
+        open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
       close(fd);
       temp_ = candidate;
@@ -48,8 +52,8 @@ TempOutput::TempOutput(const std::filesystem::path& out) : out_(out) {
 
 TempOutput::~TempOutput() {
   if (!committed_ && !temp_.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(temp_, ec);  // best effort; nothing useful to do on failure
+    std::error_code ec;  // best effort: a destructor has no one to tell
+    std::filesystem::remove(temp_, ec);
   }
 }
 

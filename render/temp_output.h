@@ -1,4 +1,5 @@
-// Atomic file output: write to a temporary name in the target's folder, rename on success.
+// Atomic file output: write to a temporary name in the target's folder, rename
+// on success.
 #pragma once
 
 #include <filesystem>
@@ -7,8 +8,9 @@ namespace rfpt::render {
 
 class TempOutput {
  public:
-  // Creates an empty temporary file next to `out`, so an unwritable folder fails here,
-  // before any work. Throws RenderError("cannot write OUT: reason").
+  // Creates an empty temporary file next to `out`, so an unwritable folder
+  // fails here, before any work. Throws RenderError("cannot write OUT:
+  // reason").
   explicit TempOutput(const std::filesystem::path& out);
   // Removes the temporary file unless Commit() succeeded.
   ~TempOutput();

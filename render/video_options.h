@@ -8,9 +8,9 @@ namespace rfpt::render {
 enum class Quality { kDraft, kHigh };
 
 struct VideoOptions {
-  int width = 1920;   // pixels, even; split evenly into one panel per track
-  int height = 720;   // pixels, even
-  int fps = 30;       // frames per second of simulated time, 1..240
+  int width = 1920;  // pixels, even; split evenly into one panel per track
+  int height = 720;  // pixels, even
+  int fps = 30;      // frames per second of simulated time, 1..240
   Quality quality = Quality::kHigh;
 };
 

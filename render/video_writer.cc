@@ -27,17 +27,19 @@ void VideoWriter::Fail(const std::string& what, int averror) const {
                     (averror < 0 ? " (" + AvError(averror) + ")" : ""));
 }
 
-VideoWriter::VideoWriter(const std::filesystem::path& file, const std::string& shown_as,
+VideoWriter::VideoWriter(const std::filesystem::path& file,
+                         const std::string& shown_as,
                          const EncoderSettings& settings)
     : shown_as_(shown_as), settings_(settings) {
   const int w = settings.width;
   const int h = settings.height;
-  // x264 and the muxer report progress at AV_LOG_INFO on stderr; a CLI wants only trouble.
+  // x264 and the muxer chat at AV_LOG_INFO on stderr; keep warnings only.
   if (av_log_get_level() > AV_LOG_WARNING) av_log_set_level(AV_LOG_WARNING);
-  // A constructor that throws never runs the destructor, so free what was allocated.
+  // A constructor that throws runs no destructor: free what was allocated.
   try {
-    // The container is named explicitly: the temporary file's name has no .mp4 suffix.
-    int err = avformat_alloc_output_context2(&format_, nullptr, "mp4", file.c_str());
+    // The container is named: the temporary file has no .mp4 suffix.
+    int err =
+        avformat_alloc_output_context2(&format_, nullptr, "mp4", file.c_str());
     if (err < 0 || format_ == nullptr) Fail("cannot create the MP4 muxer", err);
 
     const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
@@ -46,12 +48,14 @@ VideoWriter::VideoWriter(const std::filesystem::path& file, const std::string& s
     if (codec_ == nullptr) Fail("cannot allocate the encoder", AVERROR(ENOMEM));
     codec_->width = w;
     codec_->height = h;
-    codec_->pix_fmt = AV_PIX_FMT_YUV420P;  // the only H.264 format every player decodes
+    // yuv420p: the only H.264 pixel format every player decodes.
+    codec_->pix_fmt = AV_PIX_FMT_YUV420P;
     codec_->time_base = AVRational{1, settings.fps};
     codec_->framerate = AVRational{settings.fps, 1};
-    codec_->gop_size = 2 * settings.fps;  // a key frame every 2 s keeps seeking snappy
+    // A key frame every 2 s keeps seeking snappy.
+    codec_->gop_size = 2 * settings.fps;
     codec_->thread_count = settings.threads;
-    // swscale below converts with BT.709 coefficients into limited range; say so.
+    // swscale below converts to BT.709 in limited range; tag the stream so.
     codec_->colorspace = AVCOL_SPC_BT709;
     codec_->color_primaries = AVCOL_PRI_BT709;
     codec_->color_trc = AVCOL_TRC_BT709;
@@ -67,7 +71,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& file, const std::string& s
     if (err < 0) Fail("cannot open the libx264 encoder", err);
 
     stream_ = avformat_new_stream(format_, nullptr);
-    if (stream_ == nullptr) Fail("cannot create the video stream", AVERROR(ENOMEM));
+    if (stream_ == nullptr)
+      Fail("cannot create the video stream", AVERROR(ENOMEM));
     stream_->time_base = codec_->time_base;
     stream_->avg_frame_rate = codec_->framerate;
     err = avcodec_parameters_from_context(stream_->codecpar, codec_);
@@ -80,25 +85,26 @@ VideoWriter::VideoWriter(const std::filesystem::path& file, const std::string& s
     err = avformat_write_header(format_, &mux_options);
     av_dict_free(&mux_options);
     if (err < 0) Fail("cannot write the MP4 header", err);
-    header_written_ = true;
 
     frame_ = av_frame_alloc();
     packet_ = av_packet_alloc();
-    if (frame_ == nullptr || packet_ == nullptr) Fail("out of memory", AVERROR(ENOMEM));
+    if (frame_ == nullptr || packet_ == nullptr)
+      Fail("out of memory", AVERROR(ENOMEM));
     frame_->format = codec_->pix_fmt;
     frame_->width = w;
     frame_->height = h;
     err = av_frame_get_buffer(frame_, 0);
     if (err < 0) Fail("cannot allocate a video frame", err);
 
-    // Same size in and out, so the scaler only converts colours; SWS_POINT skips the
-    // filter set-up a resize would need.
-    sws_ = sws_getContext(w, h, AV_PIX_FMT_RGB24, w, h, AV_PIX_FMT_YUV420P, SWS_POINT,
-                          nullptr, nullptr, nullptr);
+    // Same size in and out: the scaler only converts colours and averages each
+    // 2x2 block into its chroma sample (bilinear; point sampling would fringe
+    // the coloured text, for 1.4 ms less per 1920x720 frame).
+    sws_ = sws_getContext(w, h, AV_PIX_FMT_RGB24, w, h, AV_PIX_FMT_YUV420P,
+                          SWS_BILINEAR, nullptr, nullptr, nullptr);
     if (sws_ == nullptr) Fail("cannot create the RGB to YUV converter", 0);
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-    sws_setColorspaceDetails(sws_, bt709, /*srcRange=*/1, bt709, /*dstRange=*/0, 0, 1 << 16,
-                             1 << 16);
+    sws_setColorspaceDetails(sws_, bt709, /*srcRange=*/1, bt709, /*dstRange=*/0,
+                             0, 1 << 16, 1 << 16);
   } catch (...) {
     Release();
     throw;
@@ -124,10 +130,11 @@ void VideoWriter::WriteFrame(const unsigned char* rgb_bottom_up) {
   int err = av_frame_make_writable(frame_);
   if (err < 0) Fail("cannot reuse the video frame", err);
   const int stride = 3 * settings_.width;
-  const uint8_t* last_row = rgb_bottom_up + static_cast<long>(settings_.height - 1) * stride;
+  const uint8_t* last_row =
+      rgb_bottom_up + static_cast<long>(settings_.height - 1) * stride;
   const int negative_stride = -stride;
-  sws_scale(sws_, &last_row, &negative_stride, 0, settings_.height, frame_->data,
-            frame_->linesize);
+  sws_scale(sws_, &last_row, &negative_stride, 0, settings_.height,
+            frame_->data, frame_->linesize);
   frame_->pts = frames_;
   err = avcodec_send_frame(codec_, frame_);
   if (err < 0) Fail("cannot encode frame " + std::to_string(frames_), err);
@@ -139,16 +146,19 @@ void VideoWriter::Drain(bool flushing) {
   for (;;) {
     int err = avcodec_receive_packet(codec_, packet_);
     if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) {
-      if (err == AVERROR(EAGAIN) && flushing) Fail("the encoder did not flush", err);
+      if (err == AVERROR(EAGAIN) && flushing)
+        Fail("the encoder did not flush", err);
       return;
     }
     if (err < 0) Fail("cannot encode the video", err);
-    // Every frame lasts one tick of 1/fps; the muxer derives the track's (and so the
-    // file's) duration from the last packet's duration, which x264 leaves unset.
+    // Every frame lasts one tick of 1/fps. The muxer derives the track's (and
+    // so the file's) duration from the last packet's duration, so a packet
+    // without one would shorten the video by a frame.
     if (packet_->duration <= 0) packet_->duration = 1;
     av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
     packet_->stream_index = stream_->index;
-    err = av_interleaved_write_frame(format_, packet_);  // takes the packet's reference
+    // The muxer takes over the packet's reference.
+    err = av_interleaved_write_frame(format_, packet_);
     if (err < 0) Fail("cannot write a video packet", err);
   }
 }

@@ -1,4 +1,5 @@
-// An in-process H.264 MP4 writer on FFmpeg's libraries (libavcodec, libavformat, libswscale).
+// An in-process H.264 MP4 writer on FFmpeg's libraries (libavcodec,
+// libavformat, libswscale).
 #pragma once
 
 #include <filesystem>
@@ -14,31 +15,33 @@ struct SwsContext;
 namespace rfpt::render {
 
 struct EncoderSettings {
-  int width = 0;               // even
-  int height = 0;              // even
-  int fps = 30;                // the stream's time base is 1/fps, frame i has pts i
+  int width = 0;   // even
+  int height = 0;  // even
+  int fps = 30;    // the stream's time base is 1/fps, frame i has pts i
   std::string preset = "faster";  // libx264 preset
-  int crf = 23;                // libx264 constant rate factor
-  int threads = 0;             // libx264 threads; 0 lets x264 choose
+  int crf = 23;                   // libx264 constant rate factor
+  int threads = 0;                // libx264 threads; 0 lets x264 choose
 };
 
-// Encodes RGB frames as libx264 yuv420p into an MP4 whose index (moov) is at the front
+// Encodes RGB frames as libx264 yuv420p into an MP4 whose index (moov) is at
+// the front
 // (+faststart), so players can start before the whole file has arrived.
 class VideoWriter {
  public:
-  // Opens `file` for writing (truncating it); `shown_as` names the output in messages.
-  // Throws RenderError.
+  // Opens `file` for writing (truncating it); `shown_as` names the output in
+  // messages. Throws RenderError.
   VideoWriter(const std::filesystem::path& file, const std::string& shown_as,
               const EncoderSettings& settings);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // Appends one frame of width x height RGB24 pixels whose rows run bottom-up, as
-  // glReadPixels returns them (the flip is free: swscale reads with a negative stride).
+  // Appends one frame of width x height RGB24 pixels whose rows run bottom-up,
+  // as glReadPixels returns them (the flip is free: swscale reads with a
+  // negative stride).
   void WriteFrame(const unsigned char* rgb_bottom_up);
 
-  // Flushes the encoder and writes the trailer; the file is complete when this returns.
+  // Flushes the encoder and writes the trailer: the file is then complete.
   void Finish();
 
   long frames_written() const { return frames_; }
@@ -57,7 +60,6 @@ class VideoWriter {
   AVPacket* packet_ = nullptr;
   SwsContext* sws_ = nullptr;
   long frames_ = 0;
-  bool header_written_ = false;
   bool finished_ = false;
 };
 

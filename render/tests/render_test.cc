@@ -1,16 +1,20 @@
-// The rendering library against its contract (issue 6): the MP4 decodes back as written,
-// frames show the plant, a tracking error is visible, and failures leave no file behind.
+// The rendering library against its contract (issue 6): the MP4 decodes back as
+// written, frames show the plant, a tracking error is visible, and failures
+// leave no file behind.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
-#include <csignal>
+#include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "render/error_range.h"
+#include "render/frame_pipeline.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
 #include "render/temp_output.h"
@@ -24,10 +28,10 @@ namespace {
 namespace fs = std::filesystem;
 using testing_util::ScratchDir;
 
-// A plausible run: the SPEC §3 nominal trajectory, a small oscillating error, and an
-// optional disturbance window in the middle.
-PanelTrack MakeTrack(const std::string& label, int frames, int fps, double error_scale,
-                     bool disturbed) {
+// A plausible run: the SPEC §3 nominal trajectory, a small oscillating error,
+// and an optional disturbance window in the middle.
+PanelTrack MakeTrack(const std::string& label, int frames, int fps,
+                     double error_scale, bool disturbed) {
   PanelTrack track;
   track.label = label;
   for (int k = 0; k < frames; ++k) {
@@ -37,7 +41,8 @@ PanelTrack MakeTrack(const std::string& label, int frames, int fps, double error
                        0.8 * std::cos(1.7 * s.t) + 0.2 * std::sin(3.1 * s.t));
     s.e = error_scale * Vec2(std::sin(5 * s.t), std::cos(4 * s.t));
     s.q = s.q_nominal - s.e;
-    if (disturbed && s.t >= 0.3 && s.t < 0.7) s.fd = Vec2(30 * std::sin(3 * s.t), -40);
+    if (disturbed && s.t >= 0.3 && s.t < 0.7)
+      s.fd = Vec2(30 * std::sin(3 * s.t), -40);
     track.frames.push_back(s);
   }
   track.error_range = ChooseErrorRange(track.frames);
@@ -47,13 +52,16 @@ PanelTrack MakeTrack(const std::string& label, int frames, int fps, double error
 // Every file in `dir`, so a test can see a temporary file left behind.
 std::vector<fs::path> Files(const fs::path& dir) {
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir)) files.push_back(entry.path());
+  for (const auto& entry : fs::directory_iterator(dir))
+    files.push_back(entry.path());
   return files;
 }
 
 class RenderTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { plant_ = PlantModel::Load(testing_util::ShippedModel()); }
+  static void SetUpTestSuite() {
+    plant_ = PlantModel::Load(testing_util::ShippedModel());
+  }
   static void TearDownTestSuite() { plant_.reset(); }
 
   static std::vector<PanelTrack> TwoTracks(int frames, int fps) {
@@ -71,7 +79,8 @@ TEST_F(RenderTest, ClipDecodesAsH264Yuv420pWithExactFramesAndDuration) {
   const fs::path out = ScratchDir("clip") / "clip.mp4";
   VideoOptions options = kSmall;
   options.quality = Quality::kHigh;
-  const VideoStats stats = RenderVideo(*plant_, TwoTracks(30, 30), options, out);
+  const VideoStats stats =
+      RenderVideo(*plant_, TwoTracks(30, 30), options, out);
   EXPECT_EQ(stats.frames, 30);
   EXPECT_GT(stats.seconds, 0);
   EXPECT_GT(stats.encode_fps, 0);
@@ -86,7 +95,8 @@ TEST_F(RenderTest, ClipDecodesAsH264Yuv420pWithExactFramesAndDuration) {
   EXPECT_DOUBLE_EQ(p.fps, 30);
   EXPECT_NEAR(p.duration, 1.0, 1.0 / 30);
   EXPECT_TRUE(p.moov_before_mdat) << "+faststart puts the index first";
-  EXPECT_EQ(Files(out.parent_path()), std::vector<fs::path>{out}) << "no temporary file left";
+  EXPECT_EQ(Files(out.parent_path()), std::vector<fs::path>{out})
+      << "no temporary file left";
 }
 
 TEST_F(RenderTest, DecodedFrameIsNotBlank) {
@@ -103,23 +113,27 @@ TEST_F(RenderTest, DecodedFrameIsNotBlank) {
   EXPECT_GT(variance, 200) << "luma mean " << mean;
 }
 
-// Centroid column of the pixels of one solid block colour inside one panel's scene band.
+// Mean column of one block colour's pixels in a panel's scene band.
 struct Centroid {
   double x = 0;
   long count = 0;
 };
 enum class Block { kBlue, kOrange };
 
-Centroid BlockCentroid(const std::vector<unsigned char>& rgb, int width, int height, int x0,
-                       int x1, Block block) {
+Centroid BlockCentroid(const std::vector<unsigned char>& rgb, int width,
+                       int height, int x0, int x1, Block block) {
   Centroid c;
-  // Rows bottom-up: the plot fills the lowest 36 %, the title the top; the scene is between.
-  for (int y = static_cast<int>(0.42 * height); y < static_cast<int>(0.80 * height); ++y) {
+  // Rows bottom-up: the plot fills the lowest 40 %, the title the top; the
+  // scene is between.
+  for (int y = static_cast<int>(0.42 * height);
+       y < static_cast<int>(0.85 * height); ++y) {
     for (int x = x0; x < x1; ++x) {
-      const unsigned char* p = &rgb[3 * (static_cast<std::size_t>(y) * width + x)];
+      const unsigned char* p =
+          &rgb[3 * (static_cast<std::size_t>(y) * width + x)];
       const int r = p[0], g = p[1], b = p[2];
-      const bool hit = block == Block::kBlue ? (b > 100 && r < 90 && b > r + 80 && g < b)
-                                             : (r > 120 && b < 70 && r > b + 80 && g < r);
+      const bool hit = block == Block::kBlue
+                           ? (b > 100 && r < 90 && b > r + 80 && g < b)
+                           : (r > 120 && b < 70 && r > b + 80 && g < r);
       if (hit) {
         c.x += x;
         ++c.count;
@@ -131,8 +145,9 @@ Centroid BlockCentroid(const std::vector<unsigned char>& rgb, int width, int hei
 }
 
 TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
-  // Frame 0: both bodies on their ghosts at the origin. Frame 1: oscillator 1 is 1 m to
-  // the right of its ghost. The errors shown stay zero so the text and plot do not change.
+  // Frame 0: both bodies on their ghosts at the origin. Frame 1: oscillator 1
+  // is 1 m to the right of its ghost. The errors shown stay zero so the text
+  // and plot do not change.
   PanelTrack track;
   track.label = "forced";
   track.error_range = 1e-3;
@@ -141,26 +156,32 @@ TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   track.frames[1].q = Vec2(1.0, 0.0);
   const std::vector<PanelTrack> tracks = {track, track};
 
-  FrameRenderer renderer(*plant_, tracks, kSmall.width, kSmall.height, Quality::kDraft);
-  std::vector<unsigned char> together(3 * kSmall.width * kSmall.height);
+  // Two 320-pixel panels, tall enough for a clear view.
+  constexpr int kWidth = 640;
+  constexpr int kHeight = 480;
+  FrameRenderer renderer(*plant_, tracks, kWidth, kHeight, Quality::kDraft);
+  std::vector<unsigned char> together(3 * kWidth * kHeight);
   std::vector<unsigned char> apart(together.size());
   renderer.Render(0, together.data());
   renderer.Render(1, apart.data());
 
-  const int panel = kSmall.width / 2;
-  const Centroid blue0 = BlockCentroid(together, kSmall.width, kSmall.height, 0, panel, Block::kBlue);
-  const Centroid blue1 = BlockCentroid(apart, kSmall.width, kSmall.height, 0, panel, Block::kBlue);
+  const int panel = kWidth / 2;
+  const Centroid blue0 =
+      BlockCentroid(together, kWidth, kHeight, 0, panel, Block::kBlue);
+  const Centroid blue1 =
+      BlockCentroid(apart, kWidth, kHeight, 0, panel, Block::kBlue);
   const Centroid orange0 =
-      BlockCentroid(together, kSmall.width, kSmall.height, 0, panel, Block::kOrange);
+      BlockCentroid(together, kWidth, kHeight, 0, panel, Block::kOrange);
   const Centroid orange1 =
-      BlockCentroid(apart, kSmall.width, kSmall.height, 0, panel, Block::kOrange);
+      BlockCentroid(apart, kWidth, kHeight, 0, panel, Block::kOrange);
   ASSERT_GT(blue0.count, 30) << "oscillator 1 is visible";
   ASSERT_GT(blue1.count, 30);
   ASSERT_GT(orange0.count, 30) << "oscillator 2 is visible";
-  // The camera's x axis is the world's: +1 m along the slide is to the right on screen.
+  // The camera's x axis is the world's: +1 m on the slide is to the right.
   EXPECT_GT(blue1.x - blue0.x, 20) << "from " << blue0.x << " to " << blue1.x;
   EXPECT_NEAR(orange1.x, orange0.x, 1.0) << "oscillator 2 stayed on its ghost";
-  EXPECT_NEAR(blue0.x, orange0.x, 3.0) << "at q = qN = 0 both sit at the origin";
+  EXPECT_NEAR(blue0.x, orange0.x, 3.0)
+      << "at q = qN = 0 both sit at the origin";
 }
 
 TEST_F(RenderTest, OddSizeIsRejectedAndWritesNothing) {
@@ -171,7 +192,8 @@ TEST_F(RenderTest, OddSizeIsRejectedAndWritesNothing) {
     RenderVideo(*plant_, TwoTracks(3, 30), options, dir / "odd.mp4");
     FAIL() << "no error";
   } catch (const RenderError& e) {
-    EXPECT_STREQ(e.what(), "width and height must be even (yuv420p), got 641x240");
+    EXPECT_STREQ(e.what(),
+                 "width and height must be even (yuv420p), got 641x240");
   }
   EXPECT_TRUE(Files(dir).empty());
 }
@@ -180,7 +202,8 @@ TEST_F(RenderTest, BadRateAndTracksAreRejected) {
   const fs::path out = ScratchDir("bad_args") / "x.mp4";
   VideoOptions options = kSmall;
   options.fps = 0;
-  EXPECT_THROW(RenderVideo(*plant_, TwoTracks(3, 30), options, out), RenderError);
+  EXPECT_THROW(RenderVideo(*plant_, TwoTracks(3, 30), options, out),
+               RenderError);
   EXPECT_THROW(RenderVideo(*plant_, {}, kSmall, out), RenderError);
   std::vector<PanelTrack> uneven = TwoTracks(3, 30);
   uneven[1].frames.pop_back();
@@ -188,19 +211,24 @@ TEST_F(RenderTest, BadRateAndTracksAreRejected) {
     RenderVideo(*plant_, uneven, kSmall, out);
     FAIL() << "no error";
   } catch (const RenderError& e) {
-    EXPECT_STREQ(e.what(), "tracks differ in length: 'pd' has 3 frames, 'rfpt-maidcr' has 2");
+    EXPECT_STREQ(
+        e.what(),
+        "tracks differ in length: 'pd' has 3 frames, 'rfpt-maidcr' has 2");
   }
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(RenderTest, UnwritableFolderFailsBeforeRenderingAndNamesThePath) {
-  const fs::path missing = ScratchDir("unwritable") / "no" / "such" / "folder" / "out.mp4";
+  const fs::path missing =
+      ScratchDir("unwritable") / "no" / "such" / "folder" / "out.mp4";
   for (const fs::path& out : {fs::path("/proc/rfptbench-test.mp4"), missing}) {
     try {
       RenderVideo(*plant_, TwoTracks(3, 30), kSmall, out);
       FAIL() << "no error for " << out;
     } catch (const RenderError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("cannot write " + out.string() + ": ", 0), 0)
+      EXPECT_EQ(
+          std::string(e.what()).rfind("cannot write " + out.string() + ": ", 0),
+          0)
           << e.what();
     }
     EXPECT_FALSE(fs::exists(out));
@@ -211,13 +239,16 @@ TEST_F(RenderTest, UnwritableFolderFailsBeforeRenderingAndNamesThePath) {
     RenderVideo(*plant_, TwoTracks(3, 30), kSmall, folder);
     FAIL() << "no error";
   } catch (const RenderError& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot write " + folder.string() + ": is a directory");
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write " + folder.string() + ": is a directory");
   }
 }
 
-// Runs a render whose writes fail after `limit` bytes (RLIMIT_FSIZE, so the kernel refuses
-// them with EFBIG) in a child process, and exits 0 if it failed with a RenderError.
-void RenderWithFileSizeLimit(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
+// Runs a render whose writes fail after `limit` bytes (RLIMIT_FSIZE, so the
+// kernel refuses them with EFBIG) in a child process, and exits 0 if it failed
+// with a RenderError.
+void RenderWithFileSizeLimit(const PlantModel& plant,
+                             const std::vector<PanelTrack>& tracks,
                              const fs::path& out, rlim_t limit) {
   InstallMujocoErrorHandlers();
   std::signal(SIGXFSZ, SIG_IGN);
@@ -236,7 +267,8 @@ TEST_F(RenderTest, FailingEncodeLeavesNoFile) {
   const fs::path dir = ScratchDir("encode_fails");
   const fs::path out = dir / "out.mp4";
   EXPECT_EXIT(RenderWithFileSizeLimit(*plant_, TwoTracks(30, 30), out, 4096),
-              ::testing::ExitedWithCode(0), "cannot write .*out.mp4: .*File too large");
+              ::testing::ExitedWithCode(0),
+              "cannot write .*out.mp4: .*File too large");
   EXPECT_TRUE(Files(dir).empty()) << "neither the video nor its temporary file";
 }
 
@@ -247,6 +279,66 @@ TEST_F(RenderTest, FailingEncodeKeepsThePreviousVideo) {
               ::testing::ExitedWithCode(0), "cannot write");
   EXPECT_EQ(Files(dir), std::vector<fs::path>{out});
   EXPECT_EQ(testing_util::ReadFile(out), "previous");
+}
+
+TEST_F(RenderTest, ParallelWorkersDeliverTheFramesInOrder) {
+  const std::vector<PanelTrack> tracks = TwoTracks(6, 30);
+  constexpr int kWidth = 320;
+  constexpr int kHeight = 240;
+  std::vector<std::vector<unsigned char>> expected(
+      6, std::vector<unsigned char>(3 * kWidth * kHeight));
+  {
+    FrameRenderer renderer(*plant_, tracks, kWidth, kHeight, Quality::kDraft);
+    for (std::size_t f = 0; f < expected.size(); ++f)
+      renderer.Render(f, expected[f].data());
+  }
+  PipelineSettings settings{kWidth, kHeight, Quality::kDraft, 3};
+  std::vector<std::size_t> order;
+  RenderFramesInOrder(
+      *plant_, tracks, settings, [&](std::size_t f, const unsigned char* rgb) {
+        order.push_back(f);
+        EXPECT_TRUE(std::equal(expected[f].begin(), expected[f].end(), rgb))
+            << "frame " << f;
+      });
+  EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+}
+
+TEST_F(RenderTest, AnErrorInTheConsumerStopsTheWorkers) {
+  PipelineSettings settings{320, 240, Quality::kDraft, 2};
+  int calls = 0;
+  EXPECT_THROW(RenderFramesInOrder(*plant_, TwoTracks(20, 30), settings,
+                                   [&](std::size_t f, const unsigned char*) {
+                                     ++calls;
+                                     if (f == 2)
+                                       throw RenderError("sink failed");
+                                   }),
+               RenderError);
+  EXPECT_EQ(calls, 3);
+}
+
+TEST_F(RenderTest, OversizeIsRejectedAndAGlFailureIsARenderError) {
+  const fs::path dir = ScratchDir("too_wide");
+  VideoOptions options = kSmall;
+  options.width = 2 * 16384;
+  options.height = 16;
+  try {
+    RenderVideo(*plant_, TwoTracks(3, 30), options, dir / "wide.mp4");
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_STREQ(e.what(),
+                 "width and height must be at most 16384, got 32768x16");
+  }
+  EXPECT_TRUE(Files(dir).empty());
+  // Past the validation, GL itself refuses such a framebuffer.
+  try {
+    FrameRenderer renderer(*plant_, TwoTracks(3, 30), options.width,
+                           options.height, Quality::kDraft);
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cannot create the GL context: ", 0),
+              0)
+        << e.what();
+  }
 }
 
 TEST(TempOutputTest, RemovesItsFileUnlessCommitted) {
@@ -271,7 +363,8 @@ TEST(TempOutputTest, RemovesItsFileUnlessCommitted) {
 TEST(ErrorRangeTest, IgnoresTheStartUpTransient) {
   std::vector<PanelSample> frames(100);
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    frames[k].e = Vec2(k < 10 ? 0.5 : 3e-4 * std::sin(0.3 * static_cast<double>(k)), 1e-4);
+    frames[k].e = Vec2(
+        k < 10 ? 0.5 : 3e-4 * std::sin(0.3 * static_cast<double>(k)), 1e-4);
   }
   const double range = ChooseErrorRange(frames);
   EXPECT_GE(range, 3e-4 * 0.99);

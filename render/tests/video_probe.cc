@@ -12,18 +12,20 @@ extern "C" {
 namespace rfpt::render::testing {
 namespace {
 
-[[noreturn]] void Fail(const std::filesystem::path& file, const std::string& what) {
+[[noreturn]] void Fail(const std::filesystem::path& file,
+                       const std::string& what) {
   throw std::runtime_error(file.string() + ": " + what);
 }
 
-// The order of the top-level MP4 boxes: faststart moves "moov" in front of "mdat".
+// The order of the top-level MP4 boxes: faststart moves "moov" in front of
+// "mdat".
 bool MoovBeforeMdat(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   for (;;) {
     unsigned char header[8];
     if (!in.read(reinterpret_cast<char*>(header), 8)) return false;
-    const std::uint64_t size = (std::uint64_t{header[0]} << 24) | (header[1] << 16) |
-                               (header[2] << 8) | header[3];
+    const std::uint64_t size = (std::uint64_t{header[0]} << 24) |
+                               (header[1] << 16) | (header[2] << 8) | header[3];
     const std::string type(reinterpret_cast<char*>(header) + 4, 4);
     if (type == "moov") return true;
     if (type == "mdat" || size < 8) return false;
@@ -36,12 +38,14 @@ bool MoovBeforeMdat(const std::filesystem::path& file) {
 VideoProbe ProbeVideo(const std::filesystem::path& file, long luma_frame) {
   VideoProbe p;
   AVFormatContext* format = nullptr;
-  if (avformat_open_input(&format, file.c_str(), nullptr, nullptr) < 0) Fail(file, "cannot open");
+  if (avformat_open_input(&format, file.c_str(), nullptr, nullptr) < 0)
+    Fail(file, "cannot open");
   if (avformat_find_stream_info(format, nullptr) < 0) {
     avformat_close_input(&format);
     Fail(file, "no stream info");
   }
-  const int index = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  const int index =
+      av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
   if (index < 0) {
     avformat_close_input(&format);
     Fail(file, "no video stream");
@@ -49,12 +53,15 @@ VideoProbe ProbeVideo(const std::filesystem::path& file, long luma_frame) {
   const AVStream* stream = format->streams[index];
   const AVCodecParameters* par = stream->codecpar;
   p.codec = avcodec_get_name(par->codec_id);
-  const char* pix = av_get_pix_fmt_name(static_cast<AVPixelFormat>(par->format));
+  const char* pix =
+      av_get_pix_fmt_name(static_cast<AVPixelFormat>(par->format));
   p.pix_fmt = pix ? pix : "";
   p.width = par->width;
   p.height = par->height;
   p.stream_frames = static_cast<long>(stream->nb_frames);
-  p.duration = format->duration > 0 ? static_cast<double>(format->duration) / AV_TIME_BASE : 0;
+  p.duration = format->duration > 0
+                   ? static_cast<double>(format->duration) / AV_TIME_BASE
+                   : 0;
   p.fps = av_q2d(stream->avg_frame_rate);
 
   const AVCodec* codec = avcodec_find_decoder(par->codec_id);
@@ -72,8 +79,10 @@ VideoProbe ProbeVideo(const std::filesystem::path& file, long luma_frame) {
       if (p.decoded_frames == luma_frame) {
         p.luma.resize(static_cast<std::size_t>(frame->width) * frame->height);
         for (int y = 0; y < frame->height; ++y) {
-          const std::uint8_t* row = frame->data[0] + static_cast<long>(y) * frame->linesize[0];
-          std::copy(row, row + frame->width, p.luma.begin() + static_cast<long>(y) * frame->width);
+          const std::uint8_t* row =
+              frame->data[0] + static_cast<long>(y) * frame->linesize[0];
+          std::copy(row, row + frame->width,
+                    p.luma.begin() + static_cast<long>(y) * frame->width);
         }
       }
       ++p.decoded_frames;

@@ -1,4 +1,5 @@
-// Test oracle: what an MP4 file holds, read back with libavformat and libavcodec.
+// Test oracle: what an MP4 file holds, read back with libavformat and
+// libavcodec.
 #pragma once
 
 #include <cstdint>
@@ -9,16 +10,17 @@
 namespace rfpt::render::testing {
 
 struct VideoProbe {
-  std::string codec;         // e.g. "h264"
-  std::string pix_fmt;       // e.g. "yuv420p"
+  std::string codec;    // e.g. "h264"
+  std::string pix_fmt;  // e.g. "yuv420p"
   int width = 0;
   int height = 0;
-  long decoded_frames = 0;   // frames the decoder produced
-  long stream_frames = 0;    // the stream's own frame count (nb_frames)
-  double duration = 0;       // container duration [s]
-  double fps = 0;            // average frame rate of the stream
-  bool moov_before_mdat = false;  // +faststart: the index precedes the media data
-  std::vector<std::uint8_t> luma;  // Y plane of frame `luma_frame`, width*height, top-down
+  long decoded_frames = 0;        // frames the decoder produced
+  long stream_frames = 0;         // the stream's own frame count (nb_frames)
+  double duration = 0;            // container duration [s]
+  double fps = 0;                 // average frame rate of the stream
+  bool moov_before_mdat = false;  // +faststart: index before the media data
+  std::vector<std::uint8_t>
+      luma;  // Y plane of frame `luma_frame`, width*height, top-down
 };
 
 // Decodes every frame of `file`; keeps the luma of frame `luma_frame`. Throws
