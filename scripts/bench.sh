@@ -3,6 +3,7 @@
 set -euo pipefail
 build=${1:-build}
 results=${2:-results}
+shift $(( $# < 2 ? $# : 2 ))  # the rest goes to step_bench
 mkdir -p "$results"
 tmp="$results/bench.json.tmp"
 # Repetitions give a median that a second process on the machine disturbs less.
