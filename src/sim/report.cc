@@ -149,7 +149,7 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
   if (markdown) {
     auto line = [&](const std::vector<std::string>& cells) {
       out += "|";
-      for (const std::string& c : cells) out += " " + c + " |";
+      for (const std::string& c : cells) out += " " + MarkdownCell(c) + " |";
       out += "\n";
     };
     line(header);

@@ -23,4 +23,14 @@ inline std::string PadLeft(const std::string& s, size_t width) {
   return n >= width ? s : std::string(width - n, ' ') + s;
 }
 
+// A Markdown table cell: '|' would end the cell, so it is escaped.
+inline std::string MarkdownCell(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
 }  // namespace rfpt

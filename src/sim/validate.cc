@@ -185,9 +185,10 @@ std::string ValidationTable(const std::vector<ClaimCheck>& checks,
         "| id | paper | check | measured | threshold | result "
         "|\n|---|---|---|---|---|---|\n";
     for (const ClaimCheck& c : checks) {
-      out += "| " + c.id + " | " + c.paper + " | " + c.check + " | " +
-             c.measured + " | " + c.threshold + " | " +
-             (c.pass ? "pass" : "FAIL") + " |\n";
+      out += "| " + c.id + " | " + MarkdownCell(c.paper) + " | " +
+             MarkdownCell(c.check) + " | " + MarkdownCell(c.measured) + " | " +
+             MarkdownCell(c.threshold) + " | " + (c.pass ? "pass" : "FAIL") +
+             " |\n";
     }
     return out;
   }
