@@ -11,6 +11,7 @@ add_library(rfpt_render STATIC
   render_video.cc
   temp_output.cc
   video_writer.cc
+  view_fit.cc
 )
 target_include_directories(rfpt_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rfpt_render

@@ -1,6 +1,5 @@
 #include "render/frame_pipeline.h"
 
-#include <algorithm>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -11,8 +10,8 @@
 namespace rfpt::render {
 namespace {
 
-// The hand-over between the workers and the consumer. Frame f lives in slot
-// f % n; a worker may start frame f once frame f - n has been consumed.
+// The hand-over between the render thread and the consumer. Frame f lives in
+// slot f % n; rendering frame f may start once frame f - n has been consumed.
 class Slots {
  public:
   Slots(int count, std::size_t bytes)
@@ -81,13 +80,15 @@ class Slots {
   std::exception_ptr error_;
 };
 
-void Work(int k, const PlantModel& plant, const std::vector<PanelTrack>& tracks,
+constexpr int kBuffers = 3;  // frames in flight between render and encode
+
+void Work(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
           const PipelineSettings& settings, Slots& slots) {
   try {
     FrameRenderer renderer(plant, tracks, settings.width, settings.height,
                            settings.quality);
     const std::size_t frames = tracks.front().frames.size();
-    for (std::size_t f = k; f < frames; f += settings.workers) {
+    for (std::size_t f = 0; f < frames; ++f) {
       unsigned char* rgb = slots.Claim(f);
       if (rgb == nullptr) return;
       renderer.Render(f, rgb);
@@ -98,19 +99,22 @@ void Work(int k, const PlantModel& plant, const std::vector<PanelTrack>& tracks,
   }
 }
 
-// Stops and joins the workers however the consumer leaves.
-class Workers {
+// Stops and joins the render thread however the consumer leaves.
+class RenderThread {
  public:
-  explicit Workers(Slots& slots) : slots_(slots) {}
-  ~Workers() {
+  RenderThread(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
+               const PipelineSettings& settings, Slots& slots)
+      : slots_(slots),
+        thread_(Work, std::cref(plant), std::cref(tracks), std::cref(settings),
+                std::ref(slots)) {}
+  ~RenderThread() {
     slots_.Abort(nullptr);
-    for (std::thread& t : threads_) t.join();
+    thread_.join();
   }
-  void Add(std::thread t) { threads_.push_back(std::move(t)); }
 
  private:
   Slots& slots_;
-  std::vector<std::thread> threads_;
+  std::thread thread_;
 };
 
 }  // namespace
@@ -120,21 +124,14 @@ void RenderFramesInOrder(const PlantModel& plant,
                          const PipelineSettings& settings,
                          const FrameSink& sink) {
   const std::size_t frames = tracks.front().frames.size();
-  const int workers = static_cast<int>(std::min<std::size_t>(
-      std::max(settings.workers, 1), std::max<std::size_t>(frames, 1)));
-  PipelineSettings s = settings;
-  s.workers = workers;
-  Slots slots(2 * workers, 3 * static_cast<std::size_t>(s.width) * s.height);
+  Slots slots(kBuffers,
+              3 * static_cast<std::size_t>(settings.width) * settings.height);
   {
-    Workers threads(slots);
-    for (int k = 0; k < workers; ++k) {
-      threads.Add(std::thread(Work, k, std::cref(plant), std::cref(tracks),
-                              std::cref(s), std::ref(slots)));
-    }
+    RenderThread thread(plant, tracks, settings, slots);
     try {
       for (std::size_t f = 0; f < frames; ++f) {
         const unsigned char* rgb = slots.Take(f);
-        if (rgb == nullptr) break;  // a worker failed: rethrown below
+        if (rgb == nullptr) break;  // the render thread failed: rethrown below
         sink(f, rgb);
         slots.Release(f);
       }

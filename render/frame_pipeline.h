@@ -1,4 +1,4 @@
-// Renders a video's frames on several threads and hands them over in order.
+// Renders a video's frames on a render thread and hands them over in order.
 #pragma once
 
 #include <cstddef>
@@ -15,8 +15,6 @@ struct PipelineSettings {
   int width = 0;
   int height = 0;
   Quality quality = Quality::kHigh;
-  // Render threads, each with its own OSMesa context and two frame buffers.
-  int workers = 1;
 };
 
 // Called on the calling thread with frame 0, 1, 2, ... in order; `rgb` holds
@@ -24,13 +22,13 @@ struct PipelineSettings {
 using FrameSink =
     std::function<void(std::size_t frame, const unsigned char* rgb)>;
 
-// Renders every frame of `tracks` (non-empty, of equal length) and passes each
-// to `sink`. One llvmpipe context's work is largely serial (its rasteriser
-// threads mostly wait for the thread issuing GL calls), so one context per
-// worker thread is what uses several cores; meanwhile the calling thread
-// encodes. Worker k renders frames k, k + n, k + 2n, ... into two buffers of
-// its own, so at most 2n frames are in flight. An exception from a worker or
-// from `sink` stops all threads and is rethrown here.
+// Renders every frame of `tracks` (non-empty, of equal length) on one render
+// thread with its own OSMesa context, and passes each to `sink` on the calling
+// thread, so encoding overlaps rendering; a few frames are in flight at most.
+// One context only: llvmpipe (Mesa 22.3) crashes now and then when two draw at
+// once (in its texture sampler views), and one context's rasteriser threads
+// and the encoder already keep two cores busy. An exception from the render
+// thread or from `sink` stops both and is rethrown here.
 void RenderFramesInOrder(const PlantModel& plant,
                          const std::vector<PanelTrack>& tracks,
                          const PipelineSettings& settings,

@@ -25,22 +25,29 @@ FrameRenderer::FrameRenderer(const PlantModel& plant,
   }
 }
 
+mjrRect FrameRenderer::PanelRect(int i) const {
+  const int n = static_cast<int>(panels_.size());
+  const int left = i * width_ / n;
+  return mjrRect{left, 0, (i + 1) * width_ / n - left, height_};
+}
+
+PanelLayout FrameRenderer::layout(int i) const {
+  return panels_[i]->Layout(PanelRect(i), context_.con());
+}
+
 void FrameRenderer::Render(std::size_t frame, unsigned char* rgb) {
   try {
     const int n = static_cast<int>(panels_.size());
-    std::vector<mjrRect> panels(n);
     std::vector<mjrRect> scenes(n);
-    for (int i = 0; i < n; ++i) {
-      const int left = i * width_ / n;
-      panels[i] = mjrRect{left, 0, (i + 1) * width_ / n - left, height_};
-      scenes[i] = LayoutPanel(panels[i], context_.con()).scene;
-    }
+    for (int i = 0; i < n; ++i) scenes[i] = layout(i).scene;
     context_.BindScene();
-    for (int i = 0; i < n; ++i)
-      panels_[i]->DrawScene(frame, panels[i], context_.con());
+    for (int i = 0; i < n; ++i) {
+      panels_[i]->DrawScene(frame, PanelRect(i), context_.con());
+    }
     context_.BindOverlay(scenes);
-    for (int i = 0; i < n; ++i)
-      panels_[i]->DrawOverlay(frame, panels[i], context_.con());
+    for (int i = 0; i < n; ++i) {
+      panels_[i]->DrawOverlay(frame, PanelRect(i), context_.con());
+    }
     context_.ReadPixels(rgb);
   } catch (const MujocoError& e) {
     throw RenderError(std::string("cannot render frame ") +

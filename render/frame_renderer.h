@@ -29,8 +29,12 @@ class FrameRenderer {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  // Where panel `i`'s parts are drawn, rows counted from the bottom.
+  PanelLayout layout(int i) const;
 
  private:
+  mjrRect PanelRect(int i) const;
+
   int width_;
   int height_;
   RenderContext context_;

@@ -4,13 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace rfpt::render {
 namespace {
 
-// [m] the rails span ±2.2 m; the margin keeps the wall and the near rail's ends
-// in view.
-constexpr double kSceneHalfWidth = 2.6;
 constexpr double kArrowMetresPerNewton = 0.025;
 constexpr double kArrowWidth = 0.05;  // [m]
 constexpr double kArrowLift = 0.2;    // [m] above the body's centre
@@ -38,19 +36,6 @@ bool Active(const Vec2& fd) { return fd(0) != 0 || fd(1) != 0; }
 
 }  // namespace
 
-PanelLayout LayoutPanel(mjrRect panel, const mjrContext* con) {
-  const int pad = std::max(2, con->charHeight / 4);
-  const int title_h = std::min(con->charHeightBig + 2 * pad, panel.height / 6);
-  const int plot_h = static_cast<int>(std::lround(0.40 * panel.height));
-  PanelLayout l;
-  l.title = {panel.left, panel.bottom + panel.height - title_h, panel.width,
-             title_h};
-  l.plot = {panel.left, panel.bottom, panel.width, plot_h};
-  l.scene = {panel.left, panel.bottom + plot_h, panel.width,
-             panel.height - plot_h - title_h};
-  return l;
-}
-
 PanelRenderer::PanelRenderer(const PlantModel& plant,
                              const mjModel* render_model,
                              const PanelTrack& track, Quality quality)
@@ -75,9 +60,7 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
   mjv_makeScene(m, &scene_, m->ngeom + 16);  // room for the arrows too
   scene_.flags[mjRND_SHADOW] = quality == Quality::kHigh ? 1 : 0;
   // Reflections stay off in both qualities: the issue asks high quality for
-  // antialiasing and shadows only, reflections cost llvmpipe another pass, and
-  // with multisampling llvmpipe (Mesa 22.3) now and then crashes when two
-  // contexts draw them at once.
+  // antialiasing and shadows, and reflections cost llvmpipe another pass.
   scene_.flags[mjRND_REFLECTION] = 0;
 
   mjv_defaultCamera(&camera_);
@@ -117,6 +100,48 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
     std::copy(kErrorColour[i], kErrorColour[i] + 3, f.linergb[i]);
     std::snprintf(f.linename[i], sizeof(f.linename[i]), "e%d", i + 1);
   }
+  MeasureTrack();
+}
+
+// The camera never moves, so what it must show is measured once, at the
+// model's reference pose, with room above each body for its arrow.
+void PanelRenderer::MeasureTrack() {
+  Pose(PanelSample{});
+  mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL,
+                  &scene_);
+  std::vector<std::array<double, 3>> arrows;
+  for (int i = 0; i < kDof; ++i) {
+    const mjtNum* p = data_->xpos + 3 * body_[i];
+    for (const double dz : {-2 * kArrowWidth, 2 * kArrowWidth}) {
+      arrows.push_back({p[0], p[1], p[2] + kArrowLift + dz});
+    }
+  }
+  track_view_ = MeasureView(
+      scene_, mjv_averageCamera(scene_.camera, scene_.camera + 1), arrows);
+}
+
+PanelLayout PanelRenderer::Layout(mjrRect panel, const mjrContext* con) const {
+  const int h = panel.height;
+  const int pad = std::max(2, con->charHeight / 4);
+  const int title_h = std::min(con->charHeightBig + 2 * pad, h / 6);
+  // The scene as tall as the track needs at this width (at most 45 %).
+  const double aspect = track_view_.valid() ? track_view_.aspect() : 2.0;
+  const int scene_h =
+      std::clamp(static_cast<int>(std::lround(panel.width / aspect)), 1,
+                 std::max(1, h * 45 / 100));
+  // Four lines of mjr_overlay text (5 pixels apart), if the plot keeps 30 %.
+  const int text_h = 4 * (con->charHeight + 5) + 5 + pad;
+  const int info_h =
+      std::clamp(text_h, 0, std::max(0, h - title_h - scene_h - h * 30 / 100));
+  const int plot_h = std::max(1, h - title_h - info_h - scene_h);
+  const int top = panel.bottom + h;
+  PanelLayout l;
+  l.title = {panel.left, top - title_h, panel.width, title_h};
+  l.info = {panel.left, top - title_h - info_h, panel.width, info_h};
+  l.scene = {panel.left, top - title_h - info_h - scene_h, panel.width,
+             scene_h};
+  l.plot = {panel.left, panel.bottom, panel.width, plot_h};
+  return l;
 }
 
 PanelRenderer::~PanelRenderer() { mjv_freeScene(&scene_); }
@@ -143,22 +168,11 @@ void PanelRenderer::UpdateScene(const PanelSample& s, const mjrRect& viewport) {
   mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL,
                   &scene_);
 
-  // The model's camera is framed for one wide view; a panel's viewport has its
-  // own aspect. Slide the camera along its own axis until the track just spans
-  // the viewport's width: narrow panels do not crop the rails' ends, wide ones
-  // do not shrink the bodies.
+  // The model's camera, from where it stands, but with the frustum narrowed to
+  // the track: no empty sky above it or floor below, which would cost llvmpipe
+  // fill (four samples per pixel in high quality) for nothing.
   const double aspect = static_cast<double>(viewport.width) / viewport.height;
-  for (mjvGLCamera& cam : scene_.camera) {
-    const double tan_half =
-        (cam.frustum_top - cam.frustum_bottom) / (2.0 * cam.frustum_near);
-    const double distance =
-        -(cam.pos[0] * cam.forward[0] + cam.pos[1] * cam.forward[1] +
-          cam.pos[2] * cam.forward[2]);
-    const double wanted = kSceneHalfWidth / (tan_half * aspect);
-    for (int k = 0; k < 3; ++k) {
-      cam.pos[k] -= static_cast<float>((wanted - distance) * cam.forward[k]);
-    }
-  }
+  for (mjvGLCamera& cam : scene_.camera) FitFrustum(track_view_, aspect, &cam);
   AddDisturbanceArrows(s);
 }
 
@@ -194,7 +208,13 @@ void PanelRenderer::DrawText(const PanelSample& s, const PanelLayout& layout,
     std::snprintf(values, sizeof(values), "\n%.1f, %.1f N", s.fd(0), s.fd(1));
     value_text += values;
   }
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, layout.scene, names.c_str(),
+  // The text starts in the info band and, in a small frame, runs on over the
+  // scene's top.
+  mjr_rectangle(layout.info, 0.05f, 0.05f, 0.06f, 1.0f);
+  const mjrRect text_area = {layout.scene.left, layout.scene.bottom,
+                             layout.scene.width,
+                             layout.scene.height + layout.info.height};
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, text_area, names.c_str(),
               value_text.c_str(), con);
 
   if (Active(s.fd)) {
@@ -202,9 +222,8 @@ void PanelRenderer::DrawText(const PanelSample& s, const PanelLayout& layout,
     const int pad = con->charHeight / 2;
     const int w = TextWidth(con, text, false) + 2 * pad;
     const int h = con->charHeight + pad;
-    const mjrRect box = {layout.scene.left + layout.scene.width - w - pad,
-                         layout.scene.bottom + layout.scene.height - h - pad, w,
-                         h};
+    const mjrRect box = {text_area.left + text_area.width - w - pad,
+                         text_area.bottom + text_area.height - h - pad, w, h};
     mjr_label(box, mjFONT_NORMAL, text.c_str(), kDisturbanceColour[0],
               kDisturbanceColour[1], kDisturbanceColour[2], 0.9f, 1.0f, 1.0f,
               1.0f, con);
@@ -249,7 +268,7 @@ void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot,
 void PanelRenderer::DrawScene(std::size_t frame, mjrRect panel,
                               const mjrContext* con) {
   const PanelSample& s = track_.frames[frame];
-  const PanelLayout layout = LayoutPanel(panel, con);
+  const PanelLayout layout = Layout(panel, con);
   Pose(s);
   UpdateScene(s, layout.scene);
   mjr_render(layout.scene, &scene_, con);
@@ -257,7 +276,7 @@ void PanelRenderer::DrawScene(std::size_t frame, mjrRect panel,
 
 void PanelRenderer::DrawOverlay(std::size_t frame, mjrRect panel,
                                 const mjrContext* con) {
-  const PanelLayout layout = LayoutPanel(panel, con);
+  const PanelLayout layout = Layout(panel, con);
   DrawText(track_.frames[frame], layout, con);
   DrawPlot(frame, layout.plot, con);
   if (panel.left > 0) {

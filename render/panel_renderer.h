@@ -11,17 +11,18 @@
 #include "plant/mujoco_plant.h"
 #include "render/panel_track.h"
 #include "render/video_options.h"
+#include "render/view_fit.h"
 
 namespace rfpt::render {
 
-// Where the parts of a panel go, in offscreen-buffer pixels (origin bottom
-// left).
+// Where the parts of a panel go, top to bottom, in offscreen-buffer pixels
+// (origin bottom left).
 struct PanelLayout {
-  mjrRect title;  // controller name, across the top
-  mjrRect scene;  // the 3D view
-  mjrRect plot;   // the error plot, across the bottom
+  mjrRect title;  // controller name
+  mjrRect info;   // time, |e1|, |e2|, the disturbance label
+  mjrRect scene;  // the 3D view, as tall as the track needs
+  mjrRect plot;   // the error plot
 };
-PanelLayout LayoutPanel(mjrRect panel, const mjrContext* con);
 
 class PanelRenderer {
  public:
@@ -33,6 +34,10 @@ class PanelRenderer {
   PanelRenderer(const PanelRenderer&) = delete;
   PanelRenderer& operator=(const PanelRenderer&) = delete;
 
+  // The layout of `panel`: the scene gets the height at which the track fills
+  // its width, the title and text what they need, the plot the rest.
+  PanelLayout Layout(mjrRect panel, const mjrContext* con) const;
+
   // Draws frame `frame` of the track into `panel` of the bound framebuffer, in
   // two passes: the 3D scene, then (after RenderContext::BindOverlay) the text
   // and plot.
@@ -41,6 +46,7 @@ class PanelRenderer {
 
  private:
   void Pose(const PanelSample& s);
+  void MeasureTrack();
   void UpdateScene(const PanelSample& s, const mjrRect& viewport);
   void AddDisturbanceArrows(const PanelSample& s);
   void DrawText(const PanelSample& s, const PanelLayout& layout,
@@ -56,6 +62,7 @@ class PanelRenderer {
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
+  ViewWindow track_view_;  // what the camera must show; the camera is fixed
   std::unique_ptr<mjvFigure> figure_;  // ~800 kB: heap, not stack
 };
 

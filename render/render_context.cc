@@ -15,7 +15,7 @@ namespace rfpt::render {
 namespace {
 
 // [texels] On a 640-pixel panel the model's 2048 looks no better and costs
-// llvmpipe about 15 % more time per high-quality frame.
+// llvmpipe about 10 % more CPU time per high-quality frame.
 constexpr int kMaxShadowSize = 1024;
 
 // MuJoCo's bitmap fonts come in fixed scales; one that reads well here.

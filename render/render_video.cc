@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <mutex>
 #include <string>
-#include <thread>
 
 #include "render/frame_pipeline.h"
 #include "render/temp_output.h"
@@ -65,21 +63,6 @@ EncoderSettings Encoder(const VideoOptions& o) {
   return s;
 }
 
-// One render thread per core: llvmpipe keeps each GL context's work mostly on
-// its own threads, and encoding on the calling thread overlaps with them. Each
-// extra context costs about half a second of set-up (buffers, shader
-// compilation), which a short clip does not win back. RFPT_RENDER_WORKERS
-// overrides the count.
-int RenderWorkers(std::size_t frames) {
-  constexpr std::size_t kFramesPerWorker = 60;
-  if (const char* w = std::getenv("RFPT_RENDER_WORKERS"))
-    return std::max(1, std::atoi(w));
-  const auto cores =
-      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 4);
-  return static_cast<int>(
-      std::clamp<std::size_t>(frames / kFramesPerWorker, 1, cores));
-}
-
 // Mesa's upload buffers and llvmpipe's scene bins are allocated and freed many
 // times per frame. glibc returns freed memory at the top of the heap to the
 // kernel above 128 kB by default, so every frame pays page faults to get it
@@ -134,7 +117,6 @@ VideoStats RenderVideo(const PlantModel& plant,
   pipeline.width = options.width;
   pipeline.height = options.height;
   pipeline.quality = options.quality;
-  pipeline.workers = RenderWorkers(tracks.front().frames.size());
   RenderFramesInOrder(
       plant, tracks, pipeline,
       [&](std::size_t, const unsigned char* rgb) { writer.WriteFrame(rgb); });

@@ -35,10 +35,9 @@ void CheckOutputWritable(const std::filesystem::path& out);
 // +faststart to `out`, through a temporary file in the same folder that is
 // renamed onto `out` only when complete and removed on any failure. Frame i
 // shows sample i of every track, at 1/fps per frame. Needs
-// rfpt::InstallMujocoErrorHandlers() to have run. Renders on one thread per
-// core (each with its own OSMesa context; RFPT_RENDER_WORKERS=n overrides the
-// count) while the calling thread encodes; nothing GL remains current on the
-// caller. Throws RenderError.
+// rfpt::InstallMujocoErrorHandlers() to have run. Renders on a thread of
+// its own (with its own OSMesa context) while the calling thread encodes;
+// nothing GL is left current on the caller. Throws RenderError.
 VideoStats RenderVideo(const PlantModel& plant,
                        const std::vector<PanelTrack>& tracks,
                        const VideoOptions& options,

@@ -113,31 +113,39 @@ TEST_F(RenderTest, DecodedFrameIsNotBlank) {
   EXPECT_GT(variance, 200) << "luma mean " << mean;
 }
 
-// Mean column of one block colour's pixels in a panel's scene band.
+// Which pixels of a scene band show a block's colour: oscillator 1's blue or
+// oscillator 2's orange (solid, or its translucent ghost over dark floor).
+enum class Block { kBlue, kOrange };
+std::vector<bool> ColourMask(const std::vector<unsigned char>& rgb, int width,
+                             const mjrRect& scene, Block block) {
+  std::vector<bool> mask(static_cast<std::size_t>(scene.width) * scene.height);
+  for (int y = 0; y < scene.height; ++y) {
+    for (int x = 0; x < scene.width; ++x) {
+      const unsigned char* p =
+          &rgb[3 * (static_cast<std::size_t>(y + scene.bottom) * width + x +
+                    scene.left)];
+      const int r = p[0], g = p[1], b = p[2];
+      mask[static_cast<std::size_t>(y) * scene.width + x] =
+          block == Block::kBlue ? (b > 100 && r < 90 && b > r + 80 && g < b)
+                                : (r > 120 && b < 70 && r > b + 80 && g < r);
+    }
+  }
+  return mask;
+}
+
+// Mean column (within the band) and count of the pixels where `in` is set and
+// `out` is not.
 struct Centroid {
   double x = 0;
   long count = 0;
 };
-enum class Block { kBlue, kOrange };
-
-Centroid BlockCentroid(const std::vector<unsigned char>& rgb, int width,
-                       int height, int x0, int x1, Block block) {
+Centroid Where(const std::vector<bool>& in, const std::vector<bool>& out,
+               int band_width) {
   Centroid c;
-  // Rows bottom-up: the plot fills the lowest 40 %, the title the top; the
-  // scene is between.
-  for (int y = static_cast<int>(0.42 * height);
-       y < static_cast<int>(0.85 * height); ++y) {
-    for (int x = x0; x < x1; ++x) {
-      const unsigned char* p =
-          &rgb[3 * (static_cast<std::size_t>(y) * width + x)];
-      const int r = p[0], g = p[1], b = p[2];
-      const bool hit = block == Block::kBlue
-                           ? (b > 100 && r < 90 && b > r + 80 && g < b)
-                           : (r > 120 && b < 70 && r > b + 80 && g < r);
-      if (hit) {
-        c.x += x;
-        ++c.count;
-      }
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (in[i] && !out[i]) {
+      c.x += static_cast<double>(i % band_width);
+      ++c.count;
     }
   }
   if (c.count > 0) c.x /= static_cast<double>(c.count);
@@ -165,23 +173,33 @@ TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   renderer.Render(0, together.data());
   renderer.Render(1, apart.data());
 
-  const int panel = kWidth / 2;
-  const Centroid blue0 =
-      BlockCentroid(together, kWidth, kHeight, 0, panel, Block::kBlue);
-  const Centroid blue1 =
-      BlockCentroid(apart, kWidth, kHeight, 0, panel, Block::kBlue);
-  const Centroid orange0 =
-      BlockCentroid(together, kWidth, kHeight, 0, panel, Block::kOrange);
-  const Centroid orange1 =
-      BlockCentroid(apart, kWidth, kHeight, 0, panel, Block::kOrange);
-  ASSERT_GT(blue0.count, 30) << "oscillator 1 is visible";
-  ASSERT_GT(blue1.count, 30);
-  ASSERT_GT(orange0.count, 30) << "oscillator 2 is visible";
+  const mjrRect scene = renderer.layout(0).scene;
+  ASSERT_GT(scene.height, 20);
+  const int w = scene.width;
+  const std::vector<bool> none(static_cast<std::size_t>(w) * scene.height);
+  const auto blue0 = ColourMask(together, kWidth, scene, Block::kBlue);
+  const auto blue1 = ColourMask(apart, kWidth, scene, Block::kBlue);
+  const Centroid origin = Where(blue0, none, w);
+  const Centroid moved = Where(blue1, blue0, w);  // blue only once apart
+  std::vector<bool> stayed(blue0.size());         // blue in both frames
+  for (std::size_t i = 0; i < stayed.size(); ++i)
+    stayed[i] = blue0[i] && blue1[i];
+  const Centroid ghost = Where(stayed, none, w);
+  ASSERT_GT(origin.count, 30) << "oscillator 1 is visible";
+  ASSERT_GT(moved.count, 30) << "the body shows up elsewhere";
   // The camera's x axis is the world's: +1 m on the slide is to the right.
-  EXPECT_GT(blue1.x - blue0.x, 20) << "from " << blue0.x << " to " << blue1.x;
+  EXPECT_GT(moved.x - origin.x, 30)
+      << "body from column " << origin.x << " to " << moved.x;
+  EXPECT_GT(ghost.count, 10) << "the ghost stayed visible at the origin";
+  EXPECT_NEAR(ghost.x, origin.x, 5);
+
+  const Centroid orange0 =
+      Where(ColourMask(together, kWidth, scene, Block::kOrange), none, w);
+  const Centroid orange1 =
+      Where(ColourMask(apart, kWidth, scene, Block::kOrange), none, w);
+  ASSERT_GT(orange0.count, 30) << "oscillator 2 is visible";
   EXPECT_NEAR(orange1.x, orange0.x, 1.0) << "oscillator 2 stayed on its ghost";
-  EXPECT_NEAR(blue0.x, orange0.x, 3.0)
-      << "at q = qN = 0 both sit at the origin";
+  EXPECT_NEAR(origin.x, orange0.x, 3.0) << "at q = qN = 0 both sit at x = 0";
 }
 
 TEST_F(RenderTest, OddSizeIsRejectedAndWritesNothing) {
@@ -281,7 +299,7 @@ TEST_F(RenderTest, FailingEncodeKeepsThePreviousVideo) {
   EXPECT_EQ(testing_util::ReadFile(out), "previous");
 }
 
-TEST_F(RenderTest, ParallelWorkersDeliverTheFramesInOrder) {
+TEST_F(RenderTest, TheRenderThreadDeliversTheFramesInOrder) {
   const std::vector<PanelTrack> tracks = TwoTracks(6, 30);
   constexpr int kWidth = 320;
   constexpr int kHeight = 240;
@@ -292,7 +310,7 @@ TEST_F(RenderTest, ParallelWorkersDeliverTheFramesInOrder) {
     for (std::size_t f = 0; f < expected.size(); ++f)
       renderer.Render(f, expected[f].data());
   }
-  PipelineSettings settings{kWidth, kHeight, Quality::kDraft, 3};
+  const PipelineSettings settings{kWidth, kHeight, Quality::kDraft};
   std::vector<std::size_t> order;
   RenderFramesInOrder(
       *plant_, tracks, settings, [&](std::size_t f, const unsigned char* rgb) {
@@ -303,8 +321,8 @@ TEST_F(RenderTest, ParallelWorkersDeliverTheFramesInOrder) {
   EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
 }
 
-TEST_F(RenderTest, AnErrorInTheConsumerStopsTheWorkers) {
-  PipelineSettings settings{320, 240, Quality::kDraft, 2};
+TEST_F(RenderTest, AnErrorInTheConsumerStopsTheRenderThread) {
+  const PipelineSettings settings{320, 240, Quality::kDraft};
   int calls = 0;
   EXPECT_THROW(RenderFramesInOrder(*plant_, TwoTracks(20, 30), settings,
                                    [&](std::size_t f, const unsigned char*) {
@@ -314,6 +332,21 @@ TEST_F(RenderTest, AnErrorInTheConsumerStopsTheWorkers) {
                                    }),
                RenderError);
   EXPECT_EQ(calls, 3);
+}
+
+TEST_F(RenderTest, AnErrorInTheRenderThreadReachesTheCaller) {
+  const PipelineSettings settings{2 * 16384, 16, Quality::kDraft};
+  int calls = 0;
+  try {
+    RenderFramesInOrder(*plant_, TwoTracks(3, 30), settings,
+                        [&](std::size_t, const unsigned char*) { ++calls; });
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cannot create the GL context: ", 0),
+              0)
+        << e.what();
+  }
+  EXPECT_EQ(calls, 0);
 }
 
 TEST_F(RenderTest, OversizeIsRejectedAndAGlFailureIsARenderError) {
