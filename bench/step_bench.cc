@@ -51,7 +51,7 @@ void BM_BareStep(benchmark::State& state) {
     DriveForce(*plant, d.get());
     mj_step(plant->model(), d.get());
   }
-  InstallHooks();
+  RestoreHooksAfterBenchmark();
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_BareStep);

@@ -43,13 +43,7 @@ std::vector<std::string> ParseControllerList(const std::string& list) {
     return names;
   }
   for (std::string& name : SplitList(list, "controller")) {
-    if (FindController(name) == nullptr) {
-      std::string known;
-      for (const ControllerInfo& c : AllControllers())
-        known += (known.empty() ? "" : ", ") + std::string(c.name);
-      throw std::invalid_argument("unknown controller \"" + name +
-                                  "\" (known: " + known + ")");
-    }
+    ControllerNamed(name);  // throws for an unknown name
     names.push_back(std::move(name));
   }
   return names;

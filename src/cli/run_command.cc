@@ -47,7 +47,7 @@ Command AddRunCommand(CLI::App& app) {
         std::vector<ScenarioOverride> overrides;
         for (const std::string& s : opt->sets)
           overrides.push_back(ParseOverride(s));
-        ParseControllerList(opt->controller);  // validates the name
+        ControllerNamed(opt->controller);  // fails early on an unknown name
         Scenario scenario =
             LoadScenarioFile(ResolveScenario(opt->scenario), overrides);
         if (opt->duration > 0)

@@ -70,17 +70,19 @@ const ControllerInfo* FindController(std::string_view name) {
   return nullptr;
 }
 
+const ControllerInfo& ControllerNamed(std::string_view name) {
+  if (const ControllerInfo* info = FindController(name)) return *info;
+  std::string known;
+  for (const ControllerInfo& c : kControllers) {
+    known += (known.empty() ? "" : ", ") + std::string(c.name);
+  }
+  throw std::invalid_argument("unknown controller \"" + std::string(name) +
+                              "\" (known: " + known + ")");
+}
+
 std::unique_ptr<Controller> MakeController(std::string_view name,
                                            const ControllerConfig& config) {
-  const ControllerInfo* info = FindController(name);
-  if (info == nullptr) {
-    std::string known;
-    for (const ControllerInfo& c : kControllers)
-      known += (known.empty() ? "" : ", ") + std::string(c.name);
-    throw std::invalid_argument("unknown controller \"" + std::string(name) +
-                                "\" (known: " + known + ")");
-  }
-  return info->make(config);
+  return ControllerNamed(name).make(config);
 }
 
 }  // namespace rfpt

@@ -19,8 +19,10 @@ struct ControllerInfo {
 std::span<const ControllerInfo> AllControllers();
 // nullptr when `name` is unknown.
 const ControllerInfo* FindController(std::string_view name);
-// Throws std::invalid_argument naming the unknown controller and the known
-// ones.
+// The entry for `name`; throws std::invalid_argument naming the unknown
+// controller and the known ones.
+const ControllerInfo& ControllerNamed(std::string_view name);
+// ControllerNamed(name).make(config).
 std::unique_ptr<Controller> MakeController(std::string_view name,
                                            const ControllerConfig& config);
 

@@ -1,6 +1,7 @@
 #include "sim/hooks.h"
 
 #include <array>
+#include <mutex>
 #include <stdexcept>
 
 namespace rfpt {
@@ -33,23 +34,21 @@ void ControlCallback(const mjModel* m, mjData* d) {
 }  // namespace
 
 void InstallHooks() {
-  // Plain stores of the same two values; MuJoCo reads them only inside
-  // mj_step/mj_forward.
-  static const bool installed = [] {
+  static std::once_flag once;
+  std::call_once(once, [] {
     mjcb_passive = PassiveCallback;
     mjcb_control = ControlCallback;
-    return true;
-  }();
-  (void)installed;
-  if (mjcb_passive == nullptr) {
-    mjcb_passive = PassiveCallback;
-    mjcb_control = ControlCallback;
-  }
+  });
 }
 
 void UninstallHooksForBenchmark() {
   mjcb_passive = nullptr;
   mjcb_control = nullptr;
+}
+
+void RestoreHooksAfterBenchmark() {
+  mjcb_passive = PassiveCallback;
+  mjcb_control = ControlCallback;
 }
 
 HookBinding::HookBinding(const mjData* data, StepHooks* hooks) : data_(data) {

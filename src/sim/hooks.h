@@ -38,8 +38,9 @@ class HookBinding {
 
 // Installs the dispatching callbacks (idempotent). HookBinding calls it.
 void InstallHooks();
-// Clears both callbacks; for the bare-step benchmark only. InstallHooks()
-// restores them.
+// For the bare-step benchmark only (single-threaded): clear both callbacks,
+// then put them back.
 void UninstallHooksForBenchmark();
+void RestoreHooksAfterBenchmark();
 
 }  // namespace rfpt
