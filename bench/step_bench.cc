@@ -1,12 +1,22 @@
 // Run-time benchmarks (issue 5): the engine's own step, the plant's passive
 // hook, a full control cycle per controller, each controller alone, and whole
-// episodes.
+// episodes. The unqualified names are the paper's plant (coupled_vdp); the
+// ".../vdp_chain3/<controller>" ones the three-oscillator chain of §8.1.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "control/controller.h"
 #include "control/registry.h"
+#include "plant/plant.h"
+#include "plants/registry.h"
 #include "sim/batch.h"
 #include "sim/episode.h"
 #include "sim/hooks.h"
@@ -17,27 +27,38 @@
 namespace rfpt {
 namespace {
 
+// The plants the per-controller benchmarks run on: the paper's under the
+// unqualified names (scripts/bench.sh and tools/bench_table.py read them), the
+// chain under "vdp_chain3/"; each on its disturbed scenario.
+struct BenchPlant {
+  const char* prefix;
+  const char* scenario;
+};
+constexpr BenchPlant kBenchPlants[] = {{"", "disturbed"},
+                                       {"vdp_chain3/", "chain3-disturbed"}};
+
+// A shipped scenario (with its plant), loaded once on first use. Episodes keep
+// a reference to it, so it lives until the process exits.
+const Scenario& ShippedScenario(const std::string& name) {
+  static std::map<std::string, Scenario, std::less<>> loaded;
+  auto it = loaded.find(name);
+  if (it == loaded.end()) {
+    it = loaded.emplace(name, LoadScenarioFile(ResolveScenario(name))).first;
+  }
+  return it->second;
+}
+
+// The paper's plant, the two coupled oscillators.
 std::shared_ptr<const PlantModel> Plant() {
-  static const auto plant =
-      PlantModel::Load(DataDir() / "models/coupled_vdp.xml");
+  static const auto plant = LoadPlant(DataDir() / "models/coupled_vdp.xml");
   return plant;
 }
 
-const Scenario& ShippedScenario(const std::string& name) {
-  static const Scenario nominal = LoadScenarioFile(ResolveScenario("nominal"));
-  static const Scenario disturbed =
-      LoadScenarioFile(ResolveScenario("disturbed"));
-  return name == "nominal" ? nominal : disturbed;
-}
-
-ControllerConfig Config(const Scenario& s, const std::string& controller) {
-  return {Plant()->model()->opt.timestep, s.GainsFor(controller), s.theta0};
-}
-
-// Keeps the state on a bounded orbit: the oscillators driven by a sine force.
+// Keeps the state on a bounded orbit: the two oscillators driven by a sine
+// force.
 void DriveForce(const PlantModel& plant, mjData* d) {
-  SetControl(plant, d,
-             Vec2(50 * std::sin(2 * d->time), -30 * std::cos(3 * d->time)));
+  plant.SetControl(
+      d, AxisValues(50 * std::sin(2 * d->time), -30 * std::cos(3 * d->time)));
 }
 
 // mj_step with no callbacks installed: the floor every other number is a ratio
@@ -45,7 +66,7 @@ void DriveForce(const PlantModel& plant, mjData* d) {
 void BM_BareStep(benchmark::State& state) {
   auto plant = Plant();
   MjDataPtr d = plant->MakeData();
-  SetJointState(*plant, d.get(), Vec2(0.5, -0.3), Vec2::Zero());
+  plant->SetState(d.get(), AxisValues(0.5, -0.3), AxisVector::Zero(2));
   UninstallHooksForBenchmark();
   for (auto _ : state) {
     DriveForce(*plant, d.get());
@@ -60,8 +81,8 @@ BENCHMARK(BM_BareStep);
 void BM_PlantStep(benchmark::State& state) {
   auto plant = Plant();
   MjDataPtr d = plant->MakeData();
-  SetJointState(*plant, d.get(), Vec2(0.5, -0.3), Vec2::Zero());
-  PassivePlantHooks hooks(*plant);
+  plant->SetState(d.get(), AxisValues(0.5, -0.3), AxisVector::Zero(2));
+  PassiveOnlyHooks hooks(*plant);
   HookBinding bind(d.get(), &hooks);
   for (auto _ : state) {
     DriveForce(*plant, d.get());
@@ -74,11 +95,11 @@ BENCHMARK(BM_PlantStep);
 // One full control cycle on the engine: nominal state, disturbance, mj_step
 // with the passive hook and the controller in mjcb_control, metrics. The
 // episode restarts when it ends.
-void BM_ClosedLoopStep(benchmark::State& state, std::string controller) {
-  const Scenario& s = ShippedScenario("disturbed");
+void BM_ClosedLoopStep(benchmark::State& state, std::string scenario,
+                       std::string controller) {
+  const Scenario& s = ShippedScenario(scenario);
   auto make = [&] {
-    return std::make_unique<Episode>(
-        Plant(), s, MakeController(controller, Config(s, controller)));
+    return std::make_unique<Episode>(s, MakeController(s, controller));
   };
   auto episode = make();
   for (auto _ : state) {
@@ -91,19 +112,21 @@ void BM_ClosedLoopStep(benchmark::State& state, std::string controller) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// The controller alone on a recorded stream of observations (no engine).
-void BM_ControllerCompute(benchmark::State& state, std::string controller) {
-  const Scenario& s = ShippedScenario("disturbed");
+// The controller alone on a recorded stream of observations (no engine): one
+// whole cycle, Compute then Advance, per iteration.
+void BM_ControllerCompute(benchmark::State& state, std::string scenario,
+                          std::string controller) {
+  const Scenario& s = ShippedScenario(scenario);
+  const int n = s.plant->dof();
   constexpr int kRecorded = 4096;
   std::vector<Observation> stream;
   stream.reserve(kRecorded);
   {
-    Episode episode(Plant(), s,
-                    MakeController(controller, Config(s, controller)));
-    for (int n = 0; n < kRecorded; ++n) {
-      Observation o;
-      o.cycle = n;
-      o.t = n * episode.timestep();
+    Episode episode(s, MakeController(s, controller));
+    for (int k = 0; k < kRecorded; ++k) {
+      Observation o(n);
+      o.cycle = k;
+      o.t = k * episode.timestep();
       const NominalState nom = s.nominal.At(o.t);
       o.q = episode.q();
       o.qd = episode.qd();
@@ -115,10 +138,12 @@ void BM_ControllerCompute(benchmark::State& state, std::string controller) {
       episode.Step();
     }
   }
-  auto c = MakeController(controller, Config(s, controller));
+  auto c = MakeController(s, controller);
+  c->Reset();
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(c->Compute(stream[i]));
+    const double* force = c->Step(stream[i]).force.data();
+    benchmark::DoNotOptimize(force);
     if (++i == stream.size()) {
       i = 0;
       c->Reset();
@@ -135,11 +160,10 @@ void BM_Episode(benchmark::State& state, std::string controller,
   std::filesystem::create_directories(dir);
   double steps = 0, wall = 0, simulated = 0;
   for (auto _ : state) {
-    const EpisodeResult r = RunOne({controller, &s, dir}, Plant());
+    const EpisodeResult r = RunOne({controller, &s, dir});
     steps += static_cast<double>(r.cycles_run);
     wall += r.timing.wall_s;
-    simulated +=
-        static_cast<double>(r.cycles_run) * Plant()->model()->opt.timestep;
+    simulated += static_cast<double>(r.cycles_run) * s.plant->timestep();
   }
   state.counters["ns_per_step"] = wall * 1e9 / steps;
   state.counters["realtime_factor"] = simulated / wall;
@@ -148,15 +172,21 @@ void BM_Episode(benchmark::State& state, std::string controller,
 }
 
 void RegisterPerController() {
-  for (const ControllerInfo& info : AllControllers()) {
-    const std::string name(info.name);
-    benchmark::RegisterBenchmark(("BM_ClosedLoopStep/" + name).c_str(),
-                                 BM_ClosedLoopStep, name);
+  for (const BenchPlant& p : kBenchPlants) {
+    for (const ControllerInfo& info : AllControllers()) {
+      const std::string name(info.name);
+      benchmark::RegisterBenchmark(
+          (std::string("BM_ClosedLoopStep/") + p.prefix + name).c_str(),
+          BM_ClosedLoopStep, std::string(p.scenario), name);
+    }
   }
-  for (const ControllerInfo& info : AllControllers()) {
-    const std::string name(info.name);
-    benchmark::RegisterBenchmark(("BM_ControllerCompute/" + name).c_str(),
-                                 BM_ControllerCompute, name);
+  for (const BenchPlant& p : kBenchPlants) {
+    for (const ControllerInfo& info : AllControllers()) {
+      const std::string name(info.name);
+      benchmark::RegisterBenchmark(
+          (std::string("BM_ControllerCompute/") + p.prefix + name).c_str(),
+          BM_ControllerCompute, std::string(p.scenario), name);
+    }
   }
   for (const ControllerInfo& info : AllControllers()) {
     for (const char* scenario : {"nominal", "disturbed"}) {

@@ -1,4 +1,4 @@
-<!-- Two coupled van der Pol oscillators (paper eq. 1, SPEC §1).
+<!-- Two coupled van der Pol oscillators (paper eq. 1, docs/method.md §1).
 
      m_i q̈_i + μ_i (q1² + q2² − c) q̇_i + k_i q_i + β_i q_i³ + λ_i q_i⁵ = F_i + Fd_i
 
@@ -14,6 +14,8 @@
   <size nuserdata="0"/>
 
   <custom>
+    <!-- Which of rfptbench's plants this file is (`rfptbench list`). -->
+    <text name="rfpt_plant" data="coupled_vdp"/>
     <numeric name="osc1_damping_mu" data="1"/>
     <numeric name="osc1_limit_cycle_c" data="3"/>
     <numeric name="osc1_stiffness_k" data="100"/>

@@ -29,7 +29,7 @@ double ChooseErrorRange(const std::vector<PanelSample>& frames, double floor) {
   std::vector<double> peaks;
   for (std::size_t k = skipped; k < frames.size(); ++k) {
     double peak = -1;
-    for (int i = 0; i < kDof; ++i) {
+    for (int i = 0; i < frames[k].e.size(); ++i) {
       if (std::isfinite(frames[k].e(i)))
         peak = std::max(peak, std::fabs(frames[k].e(i)));
     }

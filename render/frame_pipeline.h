@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "plant/mujoco_plant.h"
+#include "plant/plant.h"
 #include "render/panel_track.h"
 #include "render/video_options.h"
 

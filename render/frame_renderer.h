@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "plant/mujoco_plant.h"
+#include "plant/plant.h"
 #include "render/panel_renderer.h"
 #include "render/panel_track.h"
 #include "render/render_context.h"

@@ -14,8 +14,9 @@ constexpr double kArrowWidth = 0.05;  // [m]
 constexpr double kArrowLift = 0.2;    // [m] above the body's centre
 constexpr double kPlotWindow = 5.0;   // [s] of history in the live error plot
 constexpr double kMaxDrawnPosition = 1e3;  // [m] keeps diverged runs drawable
-constexpr float kErrorColour[kDof][3] = {{0.35f, 0.62f, 1.0f},
-                                         {1.0f, 0.58f, 0.2f}};
+constexpr float kErrorColour[kMaxAxes][3] = {
+    {0.35f, 0.62f, 1.0f}, {1.0f, 0.58f, 0.2f}, {0.45f, 0.85f, 0.4f},
+    {0.9f, 0.4f, 0.8f},   {0.95f, 0.9f, 0.3f}, {0.5f, 0.9f, 0.9f}};
 constexpr float kDisturbanceColour[4] = {0.88f, 0.12f, 0.10f, 1.0f};
 
 double Drawable(double x) {
@@ -32,7 +33,9 @@ int TextWidth(const mjrContext* con, const std::string& text, bool big) {
   return width;
 }
 
-bool Active(const Vec2& fd) { return fd(0) != 0 || fd(1) != 0; }
+bool Active(const AxisVector& fd) {
+  return fd.size() > 0 && (fd.array() != 0).any();
+}
 
 }  // namespace
 
@@ -45,7 +48,8 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
       data_(plant.MakeData()),
       figure_(std::make_unique<mjvFigure>()) {
   const mjModel* m = model_;
-  for (int i = 0; i < kDof; ++i) {
+  dof_ = plant.dof();
+  for (int i = 0; i < dof_; ++i) {
     for (int j = 0; j < m->njnt; ++j) {
       if (m->jnt_qposadr[j] == plant.qpos_adr(i)) body_[i] = m->jnt_bodyid[j];
     }
@@ -92,11 +96,12 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
   std::copy(legend_rgba, legend_rgba + 4, f.legendrgba);
   const float grid_rgb[3] = {0.32f, 0.32f, 0.36f};
   std::copy(grid_rgb, grid_rgb + 3, f.gridrgb);
-  std::snprintf(f.title, sizeof(f.title), "tracking error e = qN - q [mm]");
+  std::snprintf(f.title, sizeof(f.title), "tracking error e = qN - q [m%s]",
+                plant.axes()[0].unit.c_str());
   std::snprintf(f.xformat, sizeof(f.xformat), "%%.1f");
   std::snprintf(f.yformat, sizeof(f.yformat), "%%.3g");
   std::snprintf(f.minwidth, sizeof(f.minwidth), "-0.000");
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < dof_; ++i) {
     std::copy(kErrorColour[i], kErrorColour[i] + 3, f.linergb[i]);
     std::snprintf(f.linename[i], sizeof(f.linename[i]), "e%d", i + 1);
   }
@@ -106,11 +111,13 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
 // The camera never moves, so what it must show is measured once, at the
 // model's reference pose, with room above each body for its arrow.
 void PanelRenderer::MeasureTrack() {
-  Pose(PanelSample{});
+  PanelSample rest;
+  rest.q = rest.q_nominal = rest.e = rest.fd = AxisVector::Zero(dof_);
+  Pose(rest);
   mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL,
                   &scene_);
   std::vector<std::array<double, 3>> arrows;
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < dof_; ++i) {
     const mjtNum* p = data_->xpos + 3 * body_[i];
     for (const double dz : {-2 * kArrowWidth, 2 * kArrowWidth}) {
       arrows.push_back({p[0], p[1], p[2] + kArrowLift + dz});
@@ -129,8 +136,9 @@ PanelLayout PanelRenderer::Layout(mjrRect panel, const mjrContext* con) const {
   const int scene_h =
       std::clamp(static_cast<int>(std::lround(panel.width / aspect)), 1,
                  std::max(1, h * 45 / 100));
-  // Four lines of mjr_overlay text (5 pixels apart), if the plot keeps 30 %.
-  const int text_h = 4 * (con->charHeight + 5) + 5 + pad;
+  // t, one line per axis and Fd in mjr_overlay text (5 pixels apart), if
+  // the plot keeps 30 %.
+  const int text_h = (dof_ + 2) * (con->charHeight + 5) + 5 + pad;
   const int info_h =
       std::clamp(text_h, 0, std::max(0, h - title_h - scene_h - h * 30 / 100));
   const int plot_h = std::max(1, h - title_h - info_h - scene_h);
@@ -149,12 +157,14 @@ PanelRenderer::~PanelRenderer() { mjv_freeScene(&scene_); }
 void PanelRenderer::Pose(const PanelSample& s) {
   const mjModel* m = model_;
   mjData* d = data_.get();
-  for (int i = 0; i < kDof; ++i) {
-    d->qpos[plant_.qpos_adr(i)] = Drawable(s.q(i));
+  for (int i = 0; i < dof_; ++i) {
+    // A sample with fewer entries than the plant has axes shows the rest at 0.
+    d->qpos[plant_.qpos_adr(i)] = Drawable(i < s.q.size() ? s.q(i) : 0.0);
     const int mocap = plant_.ghost_mocap(i);
     if (mocap < 0 || ghost_body_[i] < 0) continue;
     const mjtNum* home = m->body_pos + 3 * ghost_body_[i];
-    d->mocap_pos[3 * mocap + 0] = Drawable(s.q_nominal(i));
+    d->mocap_pos[3 * mocap + 0] =
+        Drawable(i < s.q_nominal.size() ? s.q_nominal(i) : 0.0);
     d->mocap_pos[3 * mocap + 1] = home[1];
     d->mocap_pos[3 * mocap + 2] = home[2];
   }
@@ -178,7 +188,7 @@ void PanelRenderer::UpdateScene(const PanelSample& s, const mjrRect& viewport) {
 
 void PanelRenderer::AddDisturbanceArrows(const PanelSample& s) {
   const mjData* d = data_.get();
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < std::min<int>(dof_, static_cast<int>(s.fd.size())); ++i) {
     const double fd = s.fd(i);
     if (fd == 0 || !std::isfinite(fd) || scene_.ngeom >= scene_.maxgeom)
       continue;
@@ -198,15 +208,26 @@ void PanelRenderer::DrawText(const PanelSample& s, const PanelLayout& layout,
   mjr_label(layout.title, mjFONT_BIG, track_.label.c_str(), 0.07f, 0.07f, 0.09f,
             1.0f, 1.0f, 1.0f, 1.0f, con);
 
-  std::string names = "t\n|e1|\n|e2|";
-  char values[200];
-  std::snprintf(values, sizeof(values), "%.2f s\n%.2e m\n%.2e m", s.t,
-                std::fabs(s.e(0)), std::fabs(s.e(1)));
+  const auto axes = plant_.axes();
+  std::string names = "t";
+  char values[64];
+  std::snprintf(values, sizeof(values), "%.2f s", s.t);
   std::string value_text = values;
+  for (int i = 0; i < std::min<int>(dof_, static_cast<int>(s.e.size())); ++i) {
+    names += "\n|e" + std::to_string(i + 1) + "|";
+    std::snprintf(values, sizeof(values), "\n%.2e %s", std::fabs(s.e(i)),
+                  axes[i].unit.c_str());
+    value_text += values;
+  }
   if (Active(s.fd)) {
     names += "\nFd";
-    std::snprintf(values, sizeof(values), "\n%.1f, %.1f N", s.fd(0), s.fd(1));
-    value_text += values;
+    value_text += "\n";
+    for (int i = 0; i < s.fd.size(); ++i) {
+      std::snprintf(values, sizeof(values), "%s%.1f", i > 0 ? ", " : "",
+                    s.fd(i));
+      value_text += values;
+    }
+    value_text += " " + axes[0].force_unit;
   }
   // The text starts in the info band and, in a small frame, runs on over the
   // scene's top.
@@ -248,11 +269,11 @@ void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot,
   while (first > 0 && frames[first - 1].t >= lo) --first;
   const std::size_t count = frame - first + 1;
   const std::size_t stride = (count + mjMAXLINEPNT - 1) / mjMAXLINEPNT;
-  for (int i = 0; i < kDof; ++i) {
+  for (int i = 0; i < dof_; ++i) {
     int n = 0;
     for (std::size_t k = first; k <= frame; k += stride) {
       // Clamped, so an error beyond the range runs along the plot's edge.
-      const double e_mm = 1e3 * frames[k].e(i);
+      const double e_mm = i < frames[k].e.size() ? 1e3 * frames[k].e(i) : 0.0;
       const float y = std::isfinite(e_mm) ? std::clamp(static_cast<float>(e_mm),
                                                        -range_mm, range_mm)
                                           : 0.0f;

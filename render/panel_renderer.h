@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <memory>
 
-#include "plant/mujoco_plant.h"
+#include "plant/plant.h"
 #include "render/panel_track.h"
 #include "render/video_options.h"
 #include "render/view_fit.h"
@@ -57,8 +57,10 @@ class PanelRenderer {
   const mjModel* model_;
   const PanelTrack& track_;
   MjDataPtr data_;
-  std::array<int, kDof> body_{};        // oscillator bodies
-  std::array<int, kDof> ghost_body_{};  // their ghosts' bodies, -1 if absent
+  int dof_ = 0;
+  std::array<int, kMaxAxes> body_{};  // the bodies the joints move
+  std::array<int, kMaxAxes>
+      ghost_body_{};  // their ghosts' bodies, -1 if absent
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;

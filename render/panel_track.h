@@ -4,17 +4,18 @@
 #include <string>
 #include <vector>
 
-#include "plant/types.h"
+#include "plant/axes.h"
 
 namespace rfpt::render {
 
 // One video frame of one panel, in SI units.
 struct PanelSample {
-  double t = 0;           // simulated time [s]
-  Vec2 q = Vec2::Zero();  // realised positions [m] (the oscillator bodies)
-  Vec2 q_nominal = Vec2::Zero();  // nominal qN [m] (the ghost mocap bodies)
-  Vec2 e = Vec2::Zero();          // tracking error qN - q [m]
-  Vec2 fd = Vec2::Zero();  // disturbance force [N]; nonzero = window active
+  double t = 0;  // simulated time [s]
+  // One entry per axis of the plant (the same count in every sample).
+  AxisVector q;          // realised positions (the plant's bodies)
+  AxisVector q_nominal;  // nominal qN (the ghost mocap bodies)
+  AxisVector e;          // tracking error qN - q
+  AxisVector fd;         // disturbance force; nonzero = window active
 };
 
 struct PanelTrack {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "plants/registry.h"
 #include "render/error_range.h"
 #include "render/render_video.h"
 #include "sim/mujoco_errors.h"
@@ -30,12 +31,13 @@ std::vector<PanelTrack> ThreeTracks(int frames) {
       // From the disturbance window on, so arrows and labels are drawn too.
       PanelSample s;
       s.t = 4.0 + k / 30.0;
-      s.q_nominal = Vec2(std::sin(s.t) + 0.3 * std::sin(2.3 * s.t),
-                         0.8 * std::cos(1.7 * s.t) + 0.2 * std::sin(3.1 * s.t));
-      s.e = scales[i] * Vec2(std::sin(5 * s.t), std::cos(4 * s.t));
+      s.q_nominal =
+          AxisValues(std::sin(s.t) + 0.3 * std::sin(2.3 * s.t),
+                     0.8 * std::cos(1.7 * s.t) + 0.2 * std::sin(3.1 * s.t));
+      s.e = scales[i] * AxisValues(std::sin(5 * s.t), std::cos(4 * s.t));
       s.q = s.q_nominal - s.e;
       if (s.t < 8.0)
-        s.fd = Vec2(30 * std::sin(3 * s.t), -40 * std::cos(2 * s.t));
+        s.fd = AxisValues(30 * std::sin(3 * s.t), -40 * std::cos(2 * s.t));
       track.frames.push_back(s);
     }
     track.error_range = ChooseErrorRange(track.frames);
@@ -46,8 +48,8 @@ std::vector<PanelTrack> ThreeTracks(int frames) {
 
 void BM_RenderVideo(benchmark::State& state, Quality quality) {
   InstallMujocoErrorHandlers();
-  const auto plant = PlantModel::Load(
-      std::filesystem::path(RFPT_DEFAULT_DATA_DIR) / "models/coupled_vdp.xml");
+  const auto plant = LoadPlant(std::filesystem::path(RFPT_DEFAULT_DATA_DIR) /
+                               "models/coupled_vdp.xml");
   const std::vector<PanelTrack> tracks =
       ThreeTracks(static_cast<int>(state.range(0)));
   VideoOptions options;  // 1920x720 at 30 fps, as `make run` writes them

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "plant/mujoco_plant.h"
+#include "plant/plant.h"
 #include "render/osmesa_context.h"
 #include "render/video_options.h"
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "plant/mujoco_plant.h"
+#include "plant/plant.h"
 #include "render/error_range.h"
 #include "render/panel_track.h"
 #include "render/render_error.h"

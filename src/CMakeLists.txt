@@ -1,22 +1,18 @@
 # rfpt_core: plant, controllers, simulation. Knows MuJoCo and Eigen, nothing of the CLI.
 add_library(rfpt_core STATIC
-  plant/vdp_params.cc
-  plant/regressor.cc
-  plant/mujoco_plant.cc
-  control/inverse_dynamics_controller.cc
-  control/pd_controller.cc
-  control/slotine_li.cc
+  plant/plant.cc
+  control/gains.cc
   control/registry.cc
+  plants/vdp/eq1_oracle.cc
+  plants/vdp/vdp_plant.cc
+  plants/registry.cc
   sim/mujoco_errors.cc
   sim/hooks.cc
-  sim/eq1_integrator.cc
-  sim/plant_check.cc
   sim/scenario.cc
   sim/metrics.cc
   sim/atomic_file.cc
   sim/trace.cc
   sim/episode.cc
-  sim/closed_loop.cc
   sim/scenario_file.cc
   sim/report.cc
   sim/batch.cc

@@ -1,5 +1,6 @@
 add_library(rfpt_test_main STATIC test_main.cc)
 target_link_libraries(rfpt_test_main PUBLIC rfpt_core GTest::gtest GTest::gmock)
+target_compile_definitions(rfpt_test_main PRIVATE RFPT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
 function(rfpt_test name)
   add_executable(${name} ${ARGN})
@@ -21,6 +22,12 @@ rfpt_test(metrics_test metrics_test.cc)
 rfpt_test(cli_test cli_test.cc)
 target_compile_definitions(cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
 add_dependencies(cli_test rfptbench)
+
+# The paper's numbers on the coupled_vdp plant, unchanged since the plant-generic redesign.
+add_test(NAME coupled_vdp_regression
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_coupled_vdp.py
+                 $<TARGET_FILE:rfptbench> ${CMAKE_CURRENT_BINARY_DIR}/tmp/regression)
+set_tests_properties(coupled_vdp_regression PROPERTIES TIMEOUT 120)
 
 # The figures and the results page, on a real short results folder.
 set(PAGE_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/tmp/page_results)

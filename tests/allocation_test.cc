@@ -7,6 +7,7 @@
 #include <new>
 
 #include "control/registry.h"
+#include "sim/batch.h"
 #include "sim/episode.h"
 #include "test_util.h"
 
@@ -36,42 +37,51 @@ TEST(Allocation, CounterSeesAnAllocation) {
   EXPECT_GE(g_allocations.load() - before, 2);
 }
 
-TEST(Allocation, NoControllerAllocatesPerCycle) {
-  const Scenario s = BuiltinScenario(true, testing_util::ShippedModel());
+class EveryPlant : public ::testing::TestWithParam<testing_util::PlantCase> {};
+
+TEST_P(EveryPlant, NoControllerAllocatesPerCycle) {
+  const Scenario s = testing_util::ShippedScenario(GetParam().disturbed);
+  const int n = s.plant->dof();
   for (const ControllerInfo& info : AllControllers()) {
-    auto controller = MakeController(info.name, {1e-4, s.gains, s.theta0});
-    Observation obs;
+    auto controller = MakeController(s, info.name);
+    Observation obs(n);
     const long before = g_allocations.load();
-    for (long n = 0; n < 1000; ++n) {
-      obs.cycle = n;
-      obs.t = 1e-4 * static_cast<double>(n);
+    for (long k = 0; k < 1000; ++k) {
+      obs.cycle = k;
+      obs.t = 1e-4 * static_cast<double>(k);
       const NominalState nom = s.nominal.At(obs.t);
       obs.q_nominal = nom.q;
       obs.qd_nominal = nom.qd;
       obs.qdd_nominal = nom.qdd;
       obs.q = nom.q * 0.99;
       obs.qd = nom.qd * 1.01;
-      const Vec2 f = controller->Compute(obs);
+      const AxisVector f = controller->Compute(obs).force;
+      controller->Advance();
       obs.qdd_prev = 0.1 * f;
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << info.name;
   }
 }
 
-TEST(Allocation, EpisodeStepsDoNotAllocate) {
-  auto plant = PlantModel::Load(testing_util::ShippedModel());
-  const Scenario s = BuiltinScenario(true, plant->path());
-  const auto path = testing_util::ScratchDir("alloc") / "trace.csv";
+TEST_P(EveryPlant, EpisodeStepsDoNotAllocate) {
+  const Scenario s = testing_util::ShippedScenario(GetParam().disturbed);
+  const auto path =
+      testing_util::ScratchDir("alloc_" + GetParam().plant) / "trace.csv";
   for (const ControllerInfo& info : AllControllers()) {
-    TraceWriter trace(path);
-    Episode ep(plant, s, MakeController(info.name, {1e-4, s.gains, s.theta0}),
-               &trace);
+    TraceWriter trace(path, *s.plant);
+    Episode ep(s, MakeController(s, info.name), &trace);
     ep.Step();  // the first cycle may touch lazily allocated buffers (stdio)
     const long before = g_allocations.load();
-    for (int n = 0; n < 1000; ++n) ep.Step();
+    for (int k = 0; k < 1000; ++k) ep.Step();
     EXPECT_EQ(g_allocations.load() - before, 0) << info.name;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Plants, EveryPlant,
+                         ::testing::ValuesIn(testing_util::AllPlantCases()),
+                         [](const auto& param_info) {
+                           return param_info.param.plant;
+                         });
 
 }  // namespace
 }  // namespace rfpt

@@ -4,6 +4,8 @@
 #include <thread>
 
 #include "control/registry.h"
+#include "plants/registry.h"
+#include "sim/batch.h"
 #include "sim/episode.h"
 #include "test_util.h"
 
@@ -14,11 +16,9 @@ namespace {
 EpisodeResult RunOne(std::shared_ptr<const PlantModel> plant,
                      const std::string& controller, bool disturbed,
                      double duration) {
-  Scenario s = BuiltinScenario(disturbed, plant->path());
+  Scenario s = BuiltinScenario(disturbed, plant);
   s.duration = duration;
-  Episode ep(plant, s,
-             MakeController(controller,
-                            {plant->model()->opt.timestep, s.gains, s.theta0}));
+  Episode ep(s, MakeController(s, controller));
   return ep.Run();
 }
 
@@ -32,7 +32,7 @@ void ExpectSameNumbers(const EpisodeResult& a, const EpisodeResult& b) {
 }
 
 TEST(Bridge, TwoThreadsGiveTheSameResultsAsOneAfterTheOther) {
-  auto plant = PlantModel::Load(tu::ShippedModel());
+  auto plant = LoadPlant(tu::ShippedModel());
   const EpisodeResult seq_a = RunOne(plant, "rfpt-maidcr", false, 2.0);
   const EpisodeResult seq_b = RunOne(plant, "aidcr", true, 2.0);
   EpisodeResult par_a, par_b;
@@ -49,13 +49,11 @@ TEST(Bridge, ControllerAdvancesOncePerStepUnderRk4) {
   const std::string xml =
       tu::ReplaceOnce(tu::ReadFile(tu::ShippedModel()), R"(integrator="Euler")",
                       R"(integrator="RK4")");
-  auto plant =
-      PlantModel::Load(tu::WriteFile(tu::ScratchDir("rk4") / "rk4.xml", xml));
+  auto plant = LoadPlant(tu::WriteFile(tu::ScratchDir("rk4") / "rk4.xml", xml));
   ASSERT_EQ(plant->model()->opt.integrator, mjINT_RK4);
-  Scenario s = BuiltinScenario(false, plant->path());
+  Scenario s = BuiltinScenario(false, plant);
   s.duration = 0.5;
-  Episode ep(plant, s,
-             MakeController("rfpt-maidcr", {1e-4, s.gains, s.theta0}));
+  Episode ep(s, MakeController(s, "rfpt-maidcr"));
   const EpisodeResult r = ep.Run();
   EXPECT_EQ(r.cycles_run, 5000);
   EXPECT_EQ(ep.control_computations(), 5000);
@@ -65,12 +63,11 @@ TEST(Bridge, ControllerAdvancesOncePerStepUnderRk4) {
 }
 
 TEST(Bridge, AnExtraForwardBetweenStepsChangesNothing) {
-  auto plant = PlantModel::Load(tu::ShippedModel());
+  auto plant = LoadPlant(tu::ShippedModel());
   const EpisodeResult plain = RunOne(plant, "rfpt-maidcr", true, 1.0);
-  Scenario s = BuiltinScenario(true, plant->path());
+  Scenario s = BuiltinScenario(true, plant);
   s.duration = 1.0;
-  Episode ep(plant, s,
-             MakeController("rfpt-maidcr", {1e-4, s.gains, s.theta0}));
+  Episode ep(s, MakeController(s, "rfpt-maidcr"));
   ep.Forward();  // before the first step, too
   while (ep.Step()) ep.Forward();
   EXPECT_EQ(ep.control_computations(), 10000);
@@ -79,9 +76,9 @@ TEST(Bridge, AnExtraForwardBetweenStepsChangesNothing) {
 }
 
 TEST(Bridge, UnboundDataIsIgnoredWhileAnEpisodeRuns) {
-  auto plant = PlantModel::Load(tu::ShippedModel());
-  Scenario s = BuiltinScenario(false, plant->path());
-  Episode ep(plant, s, MakeController("ct", {1e-4, s.gains, s.theta0}));
+  auto plant = LoadPlant(tu::ShippedModel());
+  Scenario s = BuiltinScenario(false, plant);
+  Episode ep(s, MakeController(s, "ct"));
   ep.Step();
   MjDataPtr stranger = plant->MakeData();
   stranger->qpos[0] = 1;
@@ -92,11 +89,12 @@ TEST(Bridge, UnboundDataIsIgnoredWhileAnEpisodeRuns) {
 }
 
 TEST(Episode, DivergenceIsReportedNotCrashed) {
-  auto plant = PlantModel::Load(tu::ShippedModel());
-  Scenario s = BuiltinScenario(false, plant->path());
+  auto plant = LoadPlant(tu::ShippedModel());
+  Scenario s = BuiltinScenario(false, plant);
   s.duration = 2.0;
-  s.gains.rfpt_Kc = 1e12;  // the wrong sign and a huge gain: RFPT blows up
-  Episode ep(plant, s, MakeController("rfpt", {1e-4, s.gains, s.theta0}));
+  s.gains["rfpt_Kc"] = 1e12;  // the wrong sign and a huge gain: RFPT blows up
+  Episode ep(s, MakeController(s, "rfpt"));
+  tu::ScopedAllowMujocoWarnings allow;  // MuJoCo may report the bad numbers
   const EpisodeResult r = ep.Run();
   ASSERT_TRUE(r.diverged_at.has_value());
   EXPECT_LT(*r.diverged_at, 2.0);

@@ -1,38 +1,42 @@
-// The named controllers on the MuJoCo plant.
+// The named controllers, on every plant: the registry, their declared gains,
+// Reset, and tracking bounds near the measured values.
+#include "control/controllers.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
 #include "control/registry.h"
-#include "control/slotine_li.h"
-#include "plant/regressor.h"
-#include "sim/closed_loop.h"
+#include "plants/vdp/vdp_model.h"
+#include "sim/batch.h"
+#include "sim/episode.h"
 #include "test_util.h"
 
 namespace rfpt {
 namespace {
 
-std::shared_ptr<const PlantModel> Plant() {
-  static const auto plant = PlantModel::Load(testing_util::ShippedModel());
-  return plant;
-}
+namespace tu = testing_util;
 
-TEST(Registry, HasTheSevenControllersOfTheSpec) {
+TEST(Registry, HasTheSevenControllersOfTheMethod) {
   std::vector<std::string> names;
   for (const ControllerInfo& c : AllControllers()) names.emplace_back(c.name);
   EXPECT_THAT(names,
               ::testing::ElementsAre("pd", "ct", "aidcr", "maidcr", "rfpt",
                                      "rfpt-maidcr", "slotine-li"));
+  const Scenario s = tu::ShippedScenario("nominal");
   for (const ControllerInfo& c : AllControllers()) {
-    EXPECT_EQ(MakeController(c.name, {})->name(), c.name);
+    EXPECT_EQ(MakeController(s, c.name)->name(), c.name);
     EXPECT_FALSE(c.description.empty());
+    EXPECT_TRUE(c.Has(Gain::kLambda)) << c.name;
   }
 }
 
 TEST(Registry, UnknownNameIsAnErrorListingTheKnownOnes) {
+  const Scenario s = tu::ShippedScenario("nominal");
   try {
-    MakeController("pid", {});
+    MakeController(s, "pid");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("unknown controller \"pid\""));
@@ -40,64 +44,241 @@ TEST(Registry, UnknownNameIsAnErrorListingTheKnownOnes) {
   }
 }
 
-class EveryController : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(EveryController, TracksOnThePlantAndResetRestartsIt) {
-  const ClosedLoopRun a = RunClosedLoop(Plant(), GetParam(), 1.0, false);
-  EXPECT_FALSE(a.result.diverged_at.has_value());
-  EXPECT_EQ(a.result.cycles_run, 10000);
-  EXPECT_LT(a.result.metrics.max_e, 0.25);
-  const ClosedLoopRun b = RunClosedLoop(Plant(), GetParam(), 1.0, false);
-  EXPECT_EQ(a.theta_end, b.theta_end);  // deterministic
+TEST(Gains, EachIsDeclaredOnceWithItsDefaultAndBounds) {
+  EXPECT_EQ(AllGains().size(), static_cast<size_t>(kGainCount));
+  const GainValues defaults;
+  EXPECT_EQ(defaults[Gain::kLambda], 10.0);
+  EXPECT_EQ(defaults[Gain::kRfptKc], -1e6);
+  EXPECT_EQ(defaults[Gain::kMaidcrAlpha], 5.0);
+  EXPECT_EQ(defaults[Gain::kSlKD], 100.0);
+  for (const GainSpec& g : AllGains()) {
+    EXPECT_EQ(&SpecOf(g.id), &g);
+    EXPECT_EQ(FindGain(g.name), &g);
+    EXPECT_EQ(GainProblem(g, g.default_value), "") << g.name;
+    if (g.tunable) {
+      EXPECT_LT(g.tune_min, g.tune_max) << g.name;
+      EXPECT_TRUE(GainProblem(g, g.tune_min).empty()) << g.name;
+    }
+  }
+  // Which controller reads which gain is declared, not guessed.
+  EXPECT_FALSE(ControllerNamed("pd").Has(Gain::kRfptKc));
+  EXPECT_TRUE(ControllerNamed("rfpt-maidcr").Has(Gain::kMaidcrAlpha));
+  EXPECT_FALSE(ControllerNamed("aidcr").Has(Gain::kMaidcrAlpha));
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EveryController,
-                         ::testing::Values("pd", "ct", "aidcr", "maidcr",
-                                           "rfpt", "rfpt-maidcr", "slotine-li"),
+TEST(Gains, InvalidValuesAreRejectedWhenTheControllerIsBuilt) {
+  GainValues g;
+  g.Set(Gain::kLambda, 0);  // K1 = 0: the Lyapunov tuner would divide by it
+  ControllerConfig config{1e-4, g, ParamVector::Ones(12)};
+  EXPECT_THROW(MakeControllerFor<VdpModel<2>>("aidcr", config),
+               std::invalid_argument);
+  config.gains = GainValues();
+  config.gains.Set(Gain::kSlGamma, -1);
+  EXPECT_THROW(MakeControllerFor<VdpModel<2>>("slotine-li", config),
+               std::invalid_argument);
+  // A gain the controller does not read is not its business.
+  EXPECT_NO_THROW(MakeControllerFor<VdpModel<2>>("pd", config));
+  config.gains = GainValues();
+  config.theta0 = ParamVector::Ones(18);  // the chain's Θ on the pair
+  EXPECT_THROW(MakeControllerFor<VdpModel<2>>("ct", config),
+               std::invalid_argument);
+}
+
+TEST(Gains, ScenarioOverridesResolvePerController) {
+  const GainOverrides common = {{"lambda", 12.0}, {"maidcr_alpha", 8.0}};
+  const GainOverrides own = {{"maidcr_alpha", 2.0}};
+  const GainValues pd = ResolveGains(ControllerNamed("pd"), common, {});
+  EXPECT_EQ(pd[Gain::kLambda], 12.0);
+  const GainValues sym =
+      ResolveGains(ControllerNamed("rfpt-maidcr"), common, own);
+  EXPECT_EQ(sym[Gain::kMaidcrAlpha], 2.0);
+  EXPECT_THROW(ResolveGains(ControllerNamed("pd"), {}, own),
+               std::invalid_argument);
+}
+
+// A synthetic observation stream (no engine): the nominal state and a plant
+// response that lags the command. Enough to drive every state a controller
+// has.
+struct Stream {
+  std::vector<Observation> obs;
+};
+Stream MakeStream(const Scenario& s, int cycles) {
+  Stream st;
+  const int n = s.plant->dof();
+  for (int k = 0; k < cycles; ++k) {
+    Observation o(n);
+    o.cycle = k;
+    o.t = 1e-4 * k;
+    const NominalState nom = s.nominal.At(o.t);
+    o.q_nominal = nom.q;
+    o.qd_nominal = nom.qd;
+    o.qdd_nominal = nom.qdd;
+    o.q = 0.98 * nom.q;
+    o.qd = 1.03 * nom.qd;
+    o.qdd_prev = 0.9 * nom.qdd + AxisVector::Constant(n, 0.05);
+    st.obs.push_back(o);
+  }
+  return st;
+}
+
+std::vector<AxisVector> Drive(Controller& c, const Stream& st) {
+  std::vector<AxisVector> forces;
+  for (const Observation& o : st.obs) forces.push_back(c.Step(o).force);
+  return forces;
+}
+
+struct ControllerOnPlant {
+  std::string controller;
+  tu::PlantCase plant;
+};
+
+std::vector<ControllerOnPlant> AllPairs() {
+  std::vector<ControllerOnPlant> pairs;
+  for (const tu::PlantCase& p : tu::AllPlantCases()) {
+    for (const ControllerInfo& c : AllControllers()) {
+      pairs.push_back({std::string(c.name), p});
+    }
+  }
+  return pairs;
+}
+
+class EveryControllerOnEveryPlant
+    : public ::testing::TestWithParam<ControllerOnPlant> {};
+
+TEST_P(EveryControllerOnEveryPlant, ResetRestartsItExactly) {
+  const Scenario s = tu::ShippedScenario(GetParam().plant.nominal);
+  const Stream st = MakeStream(s, 2000);
+  auto c = MakeController(s, GetParam().controller);
+  const std::vector<AxisVector> first = Drive(*c, st);
+  const std::vector<double> theta_first(c->theta_hat().begin(),
+                                        c->theta_hat().end());
+  // Without Reset, the same stream meets the state the first run left.
+  const std::vector<AxisVector> continued = Drive(*c, st);
+  c->Reset();
+  std::vector<double> theta0(c->theta_hat().begin(), c->theta_hat().end());
+  EXPECT_EQ(theta0, std::vector<double>(s.theta0.data(),
+                                        s.theta0.data() + s.theta0.size()));
+  const std::vector<AxisVector> again = Drive(*c, st);
+  ASSERT_EQ(first.size(), again.size());
+  for (size_t k = 0; k < first.size(); ++k) {
+    ASSERT_EQ(first[k], again[k]) << "cycle " << k;
+  }
+  EXPECT_EQ(theta_first,
+            std::vector<double>(c->theta_hat().begin(), c->theta_hat().end()));
+  const bool stateful =
+      GetParam().controller != "pd" && GetParam().controller != "ct";
+  if (stateful) {
+    EXPECT_NE(first.back(), continued.back())
+        << "the stream cannot tell a reset from none";
+  }
+}
+
+TEST_P(EveryControllerOnEveryPlant, ComputeIsRepeatableUntilAdvance) {
+  const Scenario s = tu::ShippedScenario(GetParam().plant.nominal);
+  const Stream st = MakeStream(s, 50);
+  auto c = MakeController(s, GetParam().controller);
+  for (const Observation& o : st.obs) {
+    const AxisVector f1 = c->Compute(o).force;
+    const AxisVector f2 = c->Compute(o).force;  // an RK4 stage, a re-render
+    ASSERT_EQ(f1, f2);
+    c->Advance();
+  }
+}
+
+// rms_e and ‖Θ̂ − Θ‖ after 2 s on the nominal scenario, as measured with
+// `rfptbench compare -s nominal,chain3-nominal --duration 2`. The band is
+// tight enough that a controller with its adaptation, its RFPT deformation
+// or its model terms switched off falls outside it.
+struct Measured {
+  double rms_e;
+  double theta_err;  // 0: not adaptive, Θ̂ stays Θ̂_0
+};
+const std::map<std::string, std::map<std::string, Measured>> kMeasured = {
+    {"coupled_vdp",
+     {{"pd", {1.331e-1, 0}},
+      {"ct", {5.215e-2, 0}},
+      {"aidcr", {1.893e-3, 16.173}},
+      {"maidcr", {7.497e-3, 15.150}},
+      {"rfpt", {1.632e-3, 0}},
+      {"rfpt-maidcr", {7.008e-4, 15.060}},
+      {"slotine-li", {2.253e-3, 15.566}}}},
+    {"vdp_chain3",
+     {{"pd", {1.412e-1, 0}},
+      {"ct", {5.465e-2, 0}},
+      {"aidcr", {2.952e-3, 18.124}},
+      {"maidcr", {8.799e-3, 16.246}},
+      {"rfpt", {1.755e-3, 0}},
+      {"rfpt-maidcr", {7.919e-4, 16.181}},
+      {"slotine-li", {3.438e-3, 16.876}}}},
+};
+
+TEST_P(EveryControllerOnEveryPlant, TracksAsMeasured) {
+  Scenario s = tu::ShippedScenario(GetParam().plant.nominal);
+  s.duration = 2.0;
+  Episode ep(s, MakeController(s, GetParam().controller));
+  const EpisodeResult r = ep.Run();
+  ASSERT_FALSE(r.diverged_at.has_value());
+  EXPECT_EQ(r.cycles_run, 20000);
+  const Measured m =
+      kMeasured.at(GetParam().plant.plant).at(GetParam().controller);
+  EXPECT_GT(r.metrics.rms_e, 0.8 * m.rms_e);
+  EXPECT_LT(r.metrics.rms_e, 1.25 * m.rms_e);
+  const double initial = (s.theta0 - s.plant->theta_true()).norm();
+  if (m.theta_err > 0) {
+    EXPECT_LT(r.metrics.theta_err, m.theta_err + 0.3);
+    EXPECT_GT(r.metrics.theta_err, m.theta_err - 0.3);
+  } else {
+    EXPECT_NEAR(r.metrics.theta_err, initial, 1e-12);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryControllerOnEveryPlant,
+                         ::testing::ValuesIn(AllPairs()),
                          [](const auto& param_info) {
-                           std::string n = param_info.param;
+                           std::string n = param_info.param.plant.plant + "_" +
+                                           param_info.param.controller;
                            std::replace(n.begin(), n.end(), '-', '_');
                            return n;
                          });
 
 TEST(ComputedTorque, WithTheExactModelRealisesTheDesiredAcceleration) {
-  auto plant = Plant();
-  Scenario s = BuiltinScenario(false, plant->path());
-  s.duration = 1.0;
-  s.theta0 = TrueTheta();
-  const ControllerConfig config{1e-4, s.gains, s.theta0};
-  Episode ep(plant, s, MakeController("ct", config));
-  double worst = 0;
-  while (ep.Step()) {
-    worst = std::max(worst, (ep.last_realised_acceleration() -
-                             ep.controller().last().r_desired)
-                                .cwiseAbs()
-                                .maxCoeff());
+  for (const tu::PlantCase& p : tu::AllPlantCases()) {
+    Scenario s = tu::ShippedScenario(p.nominal);
+    s.duration = 1.0;
+    s.theta0 = s.plant->theta_true();
+    Episode ep(s, MakeController(s, "ct"));
+    double worst = 0;
+    while (ep.Step()) {
+      worst = std::max(worst, (ep.last_realised_acceleration() -
+                               ep.controller().last().r_desired)
+                                  .cwiseAbs()
+                                  .maxCoeff());
+    }
+    EXPECT_EQ(ep.cycle(), 10000) << p.plant;
+    EXPECT_LE(worst, 1e-9) << p.plant;
   }
-  EXPECT_EQ(ep.cycle(), 10000);
-  EXPECT_LE(worst, 1e-9);
 }
 
 TEST(SlotineLi, LyapunovFunctionDecreasesOnTheUndisturbedPlant) {
-  // V = ½ sᵀ M s + ½ Θ̃ᵀ Γ⁻¹ Θ̃ with the true M = diag(m1, m2). SPEC §5's update
-  // is one cycle delayed (Θ̂_{n+1} absorbs s_n), so s_n is paired with Θ̂_{n+1}:
-  // pairing it with Θ̂_n instead shows an O(h) lag artefact (a rise of ~3e-6
-  // relative over the first 30 cycles).
-  auto plant = Plant();
-  Scenario s = BuiltinScenario(false, plant->path());
+  // V = ½ sᵀ M s + ½ Θ̃ᵀ Γ⁻¹ Θ̃ with the true M = diag(m1, m2). Method §5's
+  // update is one cycle delayed (Θ̂_{n+1} absorbs s_n), so s_n is paired with
+  // Θ̂_{n+1}: pairing it with Θ̂_n instead shows an O(h) lag artefact (a rise
+  // of ~3e-6 relative over the first 30 cycles).
+  Scenario s = tu::ShippedScenario("nominal");
   s.duration = 3.0;
-  const ControllerConfig config{1e-4, s.gains, s.theta0};
-  Episode ep(plant, s, MakeController("slotine-li", config));
-  const auto& sl = dynamic_cast<const SlotineLiController&>(ep.controller());
-  const Theta theta_true = TrueTheta();
-  const Vec2 mass(theta_true(0), theta_true(6));
-  Vec2 s_prev = Vec2::Zero();
+  Episode ep(s, MakeController(s, "slotine-li"));
+  const auto& sl =
+      dynamic_cast<const SlotineLiController<VdpModel<2>>&>(ep.controller());
+  const Eigen::Matrix<double, 12, 1> theta_true = s.plant->theta_true();
+  const Eigen::Vector2d mass(theta_true(0), theta_true(6));
+  const double gamma = s.GainsFor("slotine-li")[Gain::kSlGamma];
+  Eigen::Vector2d s_prev = Eigen::Vector2d::Zero();
   auto step_and_lyapunov = [&] {  // V(s_{n−1}, Θ̂_n) after cycle n
     ep.Step();
-    const Theta err = sl.theta_hat() - theta_true;
+    const Eigen::Matrix<double, 12, 1> err = sl.state().theta_hat - theta_true;
     const double v = 0.5 * s_prev.dot(mass.cwiseProduct(s_prev)) +
-                     0.5 * err.squaredNorm() / s.gains.sl_gamma;
-    s_prev = sl.sliding();
+                     0.5 * err.squaredNorm() / gamma;
+    s_prev = sl.state().s;
     return v;
   };
   step_and_lyapunov();
@@ -111,18 +292,6 @@ TEST(SlotineLi, LyapunovFunctionDecreasesOnTheUndisturbedPlant) {
   EXPECT_EQ(ep.cycle(), 30000);
   EXPECT_LT(v_end, 0.9 * v0);
   EXPECT_LE(v_max, v0 * (1 + 1e-6));
-}
-
-TEST(RfptMaidcr, TracksAndLearnsOverTwentySeconds) {
-  const ClosedLoopRun symbiosis =
-      RunClosedLoop(Plant(), "rfpt-maidcr", 20.0, false);
-  const ClosedLoopRun ct = RunClosedLoop(Plant(), "ct", 20.0, false);
-  ASSERT_FALSE(symbiosis.result.diverged_at.has_value());
-  EXPECT_LT(symbiosis.result.metrics.rms_e, 1e-3);
-  const double initial_error = (InitialModelTheta() - TrueTheta()).norm();
-  EXPECT_NEAR(initial_error, 18.581, 1e-3);
-  EXPECT_LE((symbiosis.theta_end - TrueTheta()).norm(), 0.5 * initial_error);
-  EXPECT_GE(ct.result.metrics.rms_e, 5 * symbiosis.result.metrics.rms_e);
 }
 
 }  // namespace

@@ -35,16 +35,16 @@ TEST(Metrics, KnownRmsMaxAndWindows) {
   };
   for (long n = 0; n < n_total; ++n) {
     const double t = static_cast<double>(n) * h;
-    CycleRecord rec;
-    rec.e = Vec2(value(t), 0);
-    rec.r_desired = Vec2(1, 1);
-    rec.r = Vec2(1, 1 + (t < 2 ? 4.0 : (t >= 8 ? 1.0 : 0.0)));
-    rec.force = Vec2(3, 4);
+    CycleRecord rec(2);
+    rec.e = AxisValues(value(t), 0);
+    rec.r_desired = AxisValues(1, 1);
+    rec.r = AxisValues(1, 1 + (t < 2 ? 4.0 : (t >= 8 ? 1.0 : 0.0)));
+    rec.force = AxisValues(3, 4);
     acc.Add(n, rec);
   }
-  const Theta truth = Theta::Ones();
-  Theta end = Theta::Ones();
-  end(0) = 4;  // ‖Θ̂ − Θ‖ = 3
+  const std::vector<double> truth(12, 1.0);
+  std::vector<double> end(12, 1.0);
+  end[0] = 4;  // ‖Θ̂ − Θ‖ = 3
   const Metrics m = acc.Finish(end, truth);
   // 200 cycles of 1, 400 of 9, 400 of 4 → mean square (200 + 3600 + 1600)/1000
   // = 5.4.
@@ -62,8 +62,9 @@ TEST(Metrics, KnownRmsMaxAndWindows) {
 
 TEST(Metrics, EmptyWindowIsNotANumber) {
   MetricsAccumulator acc(MetricWindows{}, 1e-4, 20000);
-  acc.Add(0, CycleRecord{});
-  const Metrics m = acc.Finish(Theta::Zero(), Theta::Zero());
+  acc.Add(0, CycleRecord(2));
+  const std::vector<double> zeros(12, 0.0);
+  const Metrics m = acc.Finish(zeros, zeros);
   EXPECT_TRUE(std::isnan(m.rms_e_window));
   EXPECT_EQ(m.rms_e, 0.0);
 }

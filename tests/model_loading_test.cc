@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "plant/mujoco_plant.h"
+#include "plants/registry.h"
 #include "test_util.h"
 
 namespace rfpt {
@@ -14,8 +14,9 @@ using ::testing::HasSubstr;
 namespace tu = testing_util;
 
 std::string LoadError(const std::filesystem::path& path) {
+  tu::ScopedAllowMujocoWarnings allow;  // e.g. a NaN in the XML
   try {
-    PlantModel::Load(path);
+    LoadPlant(path);
   } catch (const ModelError& e) {
     return e.what();
   }
@@ -30,7 +31,10 @@ std::filesystem::path Variant(const std::string& name, const std::string& from,
 }
 
 TEST(ModelLoading, ShippedModelLoads) {
-  auto plant = PlantModel::Load(tu::ShippedModel());
+  auto plant = LoadPlant(tu::ShippedModel());
+  EXPECT_EQ(plant->type_name(), "coupled_vdp");
+  EXPECT_EQ(plant->dof(), 2);
+  EXPECT_EQ(plant->num_params(), 12);
   const mjModel* m = plant->model();
   EXPECT_EQ(m->opt.timestep, 1e-4);
   EXPECT_EQ(m->opt.integrator, mjINT_EULER);
@@ -114,6 +118,71 @@ TEST(ModelLoading, MissingMotor) {
       "");
   EXPECT_THAT(LoadError(path), AllOf(HasSubstr("one_motor.xml"),
                                      HasSubstr("expected 2 motors")));
+}
+
+TEST(ModelLoading, ChainLoadsAsThreeOscillators) {
+  auto plant = LoadPlant(tu::ShippedModel("vdp_chain3.xml"));
+  EXPECT_EQ(plant->type_name(), "vdp_chain3");
+  EXPECT_EQ(plant->dof(), 3);
+  EXPECT_EQ(plant->num_params(), 18);
+  EXPECT_EQ(plant->parameters()[12].key, "osc3.m");
+  EXPECT_EQ(plant->theta_true()(14), 1.5 * 3);  // μ3·c
+  for (int i = 0; i < 3; ++i) EXPECT_GE(plant->ghost_mocap(i), 0);
+}
+
+TEST(ModelLoading, PlantTypeIsNamedByTheFile) {
+  EXPECT_THAT(
+      LoadError(Variant("no_type",
+                        R"(<text name="rfpt_plant" data="coupled_vdp"/>)", "")),
+      AllOf(HasSubstr("no_type.xml"), HasSubstr("rfpt_plant"),
+            HasSubstr("known: coupled_vdp, vdp_chain3")));
+  EXPECT_THAT(LoadError(Variant("bad_type", R"(data="coupled_vdp")",
+                                R"(data="coupled_vdq")")),
+              AllOf(HasSubstr("bad_type.xml"),
+                    HasSubstr("unknown plant type \"coupled_vdq\"")));
+}
+
+TEST(ModelLoading, UnusableTimestepsAreRejected) {
+  for (const char* h : {"0", "-1e-4", "nan", "1e-300", "5"}) {
+    const std::string name =
+        std::string("timestep_") + (h[0] == '-' ? "neg" : h);
+    EXPECT_THAT(LoadError(Variant(name, R"(timestep="1e-4")",
+                                  std::string("timestep=\"") + h + "\"")),
+                AllOf(HasSubstr(name + ".xml"), HasSubstr("timestep")))
+        << h;
+  }
+}
+
+TEST(ModelLoading, TermsEq1DoesNotModelAreRejected) {
+  struct Case {
+    const char* name;
+    const char* from;
+    const char* to;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"damping", R"(name="slide1" type="slide" axis="1 0 0" damping="0")",
+       R"(name="slide1" type="slide" axis="1 0 0" damping="0.5")", "damping"},
+      {"armature", R"(damping="0" armature="0" limited="false"/>
+      <inertial pos="0 0 0" mass="15")",
+       R"(damping="0" armature="0.1" limited="false"/>
+      <inertial pos="0 0 0" mass="15")",
+       "armature"},
+      {"limited", R"(armature="0" limited="false")",
+       R"(armature="0" limited="true" range="-1 1")", "limited"},
+      {"gear", R"(joint="slide1" gear="1")", R"(joint="slide1" gear="2")",
+       "gear 1"},
+      {"ctrlrange", R"(joint="slide2" gear="1" ctrllimited="false")",
+       R"(joint="slide2" gear="1" ctrllimited="true" ctrlrange="-5 5")",
+       "ctrllimited"},
+      {"gravity", R"(gravity="0 0 0")", R"(gravity="-9.81 0 0")", "gravity"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_THAT(
+        LoadError(Variant(c.name, c.from, c.to)),
+        AllOf(HasSubstr(std::string(c.name) + ".xml"), HasSubstr(c.says)))
+        << c.name;
+  }
 }
 
 }  // namespace

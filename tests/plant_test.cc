@@ -1,125 +1,240 @@
-// The plant: regressor of eq. 3, passive hook of eq. 1, and P0 (MuJoCo vs eq.
-// 1).
+// The plants: regressors of eq. 3 (and §8.1), passive hooks of eq. 1, M̂ from
+// Y, and each plant's P0 (MuJoCo vs an independent integration).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "plant/mujoco_plant.h"
-#include "plant/regressor.h"
-#include "sim/plant_check.h"
+#include "control/inertia.h"
+#include "plants/registry.h"
+#include "plants/vdp/vdp_model.h"
 #include "sim/plant_hooks.h"
 #include "test_util.h"
 
 namespace rfpt {
 namespace {
 
-// Eq. 1's left-hand side written out by hand, term by term.
-Vec2 Eq1LeftHandSide(const VdpParams& p, const Vec2& q, const Vec2& qd,
-                     const Vec2& qdd) {
-  Vec2 f;
-  for (int i = 0; i < 2; ++i) {
-    const OscillatorParams& o = p.osc[i];
-    f(i) = o.mass * qdd(i) + o.mu * (q(0) * q(0) + q(1) * q(1) - o.c) * qd(i) +
-           o.k * q(i) + o.beta * std::pow(q(i), 3) +
-           o.lambda * std::pow(q(i), 5);
+namespace tu = testing_util;
+
+// One oscillator of eq. 1, written out by hand in method §1's columns.
+struct Osc {
+  double m, mu, c, k, beta, lambda;
+};
+const std::vector<Osc> kPairTruth = {{10, 1, 3, 100, 1, 2},
+                                     {15, 2, 3, 120, 2, 3}};
+const std::vector<Osc> kChainTruth = {
+    {10, 1, 3, 100, 1, 2}, {15, 2, 3, 120, 2, 3}, {12, 1.5, 3, 90, 1.5, 2.5}};
+
+// Eq. 1's left-hand side, term by term.
+std::vector<double> Eq1LeftHandSide(const std::vector<Osc>& p,
+                                    const std::vector<double>& q,
+                                    const std::vector<double>& qd,
+                                    const std::vector<double>& qdd) {
+  double r2 = 0;
+  for (double x : q) r2 += x * x;
+  std::vector<double> f(p.size());
+  for (size_t i = 0; i < p.size(); ++i) {
+    f[i] = p[i].m * qdd[i] + p[i].mu * (r2 - p[i].c) * qd[i] + p[i].k * q[i] +
+           p[i].beta * std::pow(q[i], 3) + p[i].lambda * std::pow(q[i], 5);
   }
   return f;
 }
 
-TEST(Theta, LayoutMatchesSpec) {
-  const Theta t = TrueTheta();
-  const VdpParams p = VdpParams::FromTheta(t);
-  EXPECT_DOUBLE_EQ(p.osc[0].mass, 10);
-  EXPECT_DOUBLE_EQ(p.osc[1].mass, 15);
-  EXPECT_DOUBLE_EQ(p.osc[1].mu, 2);
-  EXPECT_DOUBLE_EQ(p.osc[1].c, 3);
-  EXPECT_DOUBLE_EQ(p.osc[1].lambda, 3);
-  EXPECT_EQ(p.theta(), t);
-  EXPECT_NEAR((InitialModelTheta() - TrueTheta()).norm(), 18.581, 5e-4);
+template <int N>
+void ExpectRegressorReproducesEq1(const std::vector<Osc>& truth,
+                                  const ParamVector& theta_true) {
+  using Model = VdpModel<N>;
+  using Vec = typename Model::Vec;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2, 2);
+  const typename Model::Theta theta = theta_true;
+  for (int trial = 0; trial < 200; ++trial) {
+    Vec q, qd, qdd;
+    for (int i = 0; i < N; ++i) {
+      q(i) = u(rng);
+      qd(i) = u(rng);
+      qdd(i) = u(rng);
+    }
+    const Vec via_y = Model::Y(q, qd, qd, qdd) * theta;
+    const std::vector<double> by_hand = Eq1LeftHandSide(
+        truth, {q.data(), q.data() + N}, {qd.data(), qd.data() + N},
+        {qdd.data(), qdd.data() + N});
+    for (int i = 0; i < N; ++i) {
+      EXPECT_NEAR(via_y(i), by_hand[i], 1e-9 * (1 + std::abs(by_hand[i])));
+    }
+  }
+}
+
+TEST(Plants, TrueParametersComeFromTheModelFile) {
+  const auto pair = LoadPlant(tu::ShippedModel());
+  Eigen::Matrix<double, 12, 1> expected;
+  expected << 10, 1, 3, 100, 1, 2, 15, 2, 6, 120, 2, 3;
+  EXPECT_EQ(Eigen::VectorXd(pair->theta_true()), Eigen::VectorXd(expected));
+  EXPECT_NEAR((pair->theta_initial() - pair->theta_true()).norm(), 18.581,
+              5e-4);
+  const auto chain = LoadPlant(tu::ShippedModel("vdp_chain3.xml"));
+  EXPECT_NEAR((chain->theta_initial() - chain->theta_true()).norm(), 22.097,
+              5e-4);
+  EXPECT_EQ(chain->theta_true()(12), 12);
+  EXPECT_EQ(chain->parameters()[17].symbol, "lambda3");
+  EXPECT_EQ(chain->parameters()[17].unit, "N/m⁵");
 }
 
 TEST(Regressor, ReproducesEq1OnRandomStates) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-2, 2);
-  const VdpParams p = VdpParams::FromTheta(TrueTheta());
-  for (int trial = 0; trial < 200; ++trial) {
-    const Vec2 q(u(rng), u(rng)), qd(u(rng), u(rng)), qdd(u(rng), u(rng));
-    const Vec2 via_regressor = VdpRegressor(q, qd, qdd) * TrueTheta();
-    const Vec2 by_hand = Eq1LeftHandSide(p, q, qd, qdd);
-    EXPECT_NEAR((via_regressor - by_hand).norm(), 0,
-                1e-9 * (1 + by_hand.norm()));
-  }
+  ExpectRegressorReproducesEq1<2>(kPairTruth,
+                                  LoadPlant(tu::ShippedModel())->theta_true());
+  ExpectRegressorReproducesEq1<3>(
+      kChainTruth, LoadPlant(tu::ShippedModel("vdp_chain3.xml"))->theta_true());
 }
 
 TEST(Regressor, RowsTouchOnlyTheirOwnBlock) {
-  const Regressor y =
-      VdpRegressor(Vec2(0.3, -0.7), Vec2(1.1, 0.2), Vec2(-2, 5));
-  EXPECT_EQ((y.block<1, 6>(0, 6).norm()), 0);
-  EXPECT_EQ((y.block<1, 6>(1, 0).norm()), 0);
-  EXPECT_DOUBLE_EQ(y(0, 0), -2);
-  EXPECT_DOUBLE_EQ(y(1, 6), 5);
+  const auto y = VdpModel<3>::Y(Eigen::Vector3d(0.3, -0.7, 0.2),
+                                Eigen::Vector3d(9, 9, 9),  // unused: v counts
+                                Eigen::Vector3d(1.1, 0.2, -0.4),
+                                Eigen::Vector3d(-2, 5, 7));
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (i != j) {
+        EXPECT_EQ((y.block<1, 6>(i, 6 * j).norm()), 0);
+      }
+    }
+  }
+  EXPECT_EQ(y(0, 0), -2);
+  EXPECT_EQ(y(1, 6), 5);
+  EXPECT_EQ(y(2, 12), 7);
+  EXPECT_DOUBLE_EQ(y(0, 1), 1.1 * (0.09 + 0.49 + 0.04));  // v1 Σ q²
 }
 
-TEST(PassiveHook, ForceEqualsEq1ForTrueParameters) {
-  auto plant = PlantModel::Load(testing_util::ShippedModel());
-  EXPECT_EQ(plant->params().theta(), TrueTheta());
-  MjDataPtr d = plant->MakeData();
-  PassivePlantHooks hooks(*plant);
-  HookBinding bind(d.get(), &hooks);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1.5, 1.5);
-  const VdpParams p = VdpParams::FromTheta(TrueTheta());
-  for (int trial = 0; trial < 50; ++trial) {
-    const Vec2 q(u(rng), u(rng)), qd(u(rng), u(rng)),
-        f(10 * u(rng), 10 * u(rng));
-    SetJointState(*plant, d.get(), q, qd);
-    SetControl(*plant, d.get(), f);
-    mj_forward(plant->model(), d.get());
-    const Vec2 expected_passive = -(Eq1LeftHandSide(p, q, qd, Vec2::Zero()));
-    EXPECT_NEAR(d->qfrc_passive[0], expected_passive(0),
-                1e-9 * (1 + std::abs(expected_passive(0))));
-    EXPECT_NEAR(d->qfrc_passive[1], expected_passive(1),
-                1e-9 * (1 + std::abs(expected_passive(1))));
-    // And MuJoCo's acceleration is eq. 1 solved for q̈.
-    const Vec2 qdd = JointAccelerations(*plant, d.get());
-    EXPECT_NEAR((Eq1LeftHandSide(p, q, qd, qdd) - f).norm(), 0,
-                1e-9 * (1 + f.norm()));
+TEST(Inertia, FromTheRegressorIsTheMassDiagonalExactly) {
+  Eigen::Matrix<double, 18, 1> theta;
+  theta.setConstant(0.7);
+  theta(0) = 10;
+  theta(6) = -3;  // a collapsed estimate: clamped
+  theta(12) = 12.5;
+  const Eigen::Matrix3d m =
+      InertiaByDifferences<VdpModel<3>>(Eigen::Vector3d(0.4, -1.2, 2), theta);
+  EXPECT_EQ(m, Eigen::Vector3d(10, -3, 12.5).asDiagonal().toDenseMatrix());
+  const ClampedInertia<3> clamped(m);
+  EXPECT_EQ(clamped.matrix().diagonal(), Eigen::Vector3d(10, 1e-6, 12.5));
+  EXPECT_EQ(clamped.Apply(Eigen::Vector3d(1, 2, 3)),
+            Eigen::Vector3d(10, 2e-6, 37.5));
+  EXPECT_EQ(clamped.Solve(Eigen::Vector3d(10, 2e-6, 25)),
+            Eigen::Vector3d(1, 2, 2));
+}
+
+template <int N>
+void ExpectClosedFormInertiaEqualsTheRegressorDifferences() {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int trial = 0; trial < 100; ++trial) {
+    typename VdpModel<N>::Vec q;
+    typename VdpModel<N>::Theta theta;
+    for (int i = 0; i < N; ++i) q(i) = u(rng);
+    for (int i = 0; i < VdpModel<N>::kParams; ++i) theta(i) = 10 * u(rng);
+    EXPECT_EQ(VdpModel<N>::Inertia(q, theta),
+              (InertiaByDifferences<VdpModel<N>>(q, theta)));
   }
 }
 
-TEST(PassiveHook, IgnoresDataItWasNotBoundTo) {
-  auto plant = PlantModel::Load(testing_util::ShippedModel());
+TEST(Inertia, ClosedFormEqualsTheRegressorDifferences) {
+  ExpectClosedFormInertiaEqualsTheRegressorDifferences<2>();
+  ExpectClosedFormInertiaEqualsTheRegressorDifferences<3>();
+}
+
+TEST(Inertia, AGeneralMatrixIsSymmetrisedAndItsEigenvaluesClamped) {
+  Eigen::Matrix2d m;
+  m << 2, 1.2, 0.8, -1;  // symmetric part [[2, 1], [1, -1]]: one negative λ
+  const ClampedInertia<2> clamped(m);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(clamped.matrix());
+  EXPECT_NEAR(eig.eigenvalues()(0), 1e-6, 1e-12);
+  EXPECT_GT(eig.eigenvalues()(1), 2);
+  EXPECT_LE((clamped.matrix() - clamped.matrix().transpose()).norm(), 1e-15);
+  const Eigen::Vector2d v(0.3, -0.2);
+  EXPECT_NEAR((clamped.Solve(clamped.Apply(v)) - v).norm(), 0, 1e-6);
+  // A symmetric positive definite matrix is kept as it is.
+  Eigen::Matrix2d spd;
+  spd << 3, 1, 1, 2;
+  EXPECT_NEAR((ClampedInertia<2>(spd).matrix() - spd).norm(), 0, 1e-14);
+}
+
+class EveryPlant : public ::testing::TestWithParam<tu::PlantCase> {};
+
+TEST_P(EveryPlant, PassiveHookAndMujocoSolveEq1) {
+  const auto plant = LoadPlant(tu::ShippedModel(GetParam().model));
+  const std::vector<Osc>& truth = plant->dof() == 2 ? kPairTruth : kChainTruth;
+  const int n = plant->dof();
+  MjDataPtr d = plant->MakeData();
+  PassiveOnlyHooks hooks(*plant);
+  HookBinding bind(d.get(), &hooks);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int trial = 0; trial < 50; ++trial) {
+    AxisVector q(n), qd(n), f(n);
+    for (int i = 0; i < n; ++i) {
+      q(i) = u(rng);
+      qd(i) = u(rng);
+      f(i) = 10 * u(rng);
+    }
+    plant->SetState(d.get(), q, qd);
+    plant->SetControl(d.get(), f);
+    mj_forward(plant->model(), d.get());
+    const std::vector<double> qv(q.data(), q.data() + n),
+        qdv(qd.data(), qd.data() + n);
+    const std::vector<double> passive =
+        Eq1LeftHandSide(truth, qv, qdv, std::vector<double>(n, 0.0));
+    const AxisVector qdd = plant->Accelerations(d.get());
+    const std::vector<double> lhs = Eq1LeftHandSide(
+        truth, qv, qdv, std::vector<double>(qdd.data(), qdd.data() + n));
+    for (int i = 0; i < n; ++i) {
+      EXPECT_NEAR(d->qfrc_passive[plant->dof_adr(i)], -passive[i],
+                  1e-9 * (1 + std::abs(passive[i])));
+      EXPECT_NEAR(lhs[i], f(i), 1e-9 * (1 + std::abs(f(i))));
+    }
+  }
+}
+
+TEST_P(EveryPlant, PassiveHookIgnoresDataItWasNotBoundTo) {
+  const auto plant = LoadPlant(tu::ShippedModel(GetParam().model));
   MjDataPtr bound = plant->MakeData();
   MjDataPtr other = plant->MakeData();
-  PassivePlantHooks hooks(*plant);
+  PassiveOnlyHooks hooks(*plant);
   HookBinding bind(bound.get(), &hooks);
-  SetJointState(*plant, other.get(), Vec2(1, 1), Vec2(1, 1));
+  plant->SetState(other.get(), AxisVector::Ones(plant->dof()),
+                  AxisVector::Ones(plant->dof()));
   mj_forward(plant->model(), other.get());
-  EXPECT_EQ(other->qfrc_passive[0], 0);
-  EXPECT_EQ(other->qfrc_passive[1], 0);
+  for (int i = 0; i < plant->model()->nv; ++i) {
+    EXPECT_EQ(other->qfrc_passive[i], 0);
+  }
 }
 
-TEST(PlantCheck, MujocoAgreesWithIndependentEq1Integration) {
-  auto plant = PlantModel::Load(testing_util::ShippedModel());
-  const PlantCheckResult r = RunPlantCheck(*plant, 20.0);
+TEST_P(EveryPlant, MujocoAgreesWithItsIndependentOracle) {
+  const auto plant = LoadPlant(tu::ShippedModel(GetParam().model));
+  const PlantCheckResult r = plant->SelfCheck(20.0);
   EXPECT_TRUE(r.finite);
   EXPECT_EQ(r.steps, 200000);
-  EXPECT_LE(r.max_abs_dq, kPlantCheckTolerance);
+  EXPECT_LE(r.max_error, 1e-9);
+  EXPECT_GT(r.max_error, 0);  // two different integrations, not one copied
+  EXPECT_TRUE(r.pass());
 }
 
-TEST(PlantCheck, DetectsAWrongPlant) {
-  // A model whose k1 differs from SPEC's table must fail P0: the check can
-  // fail.
-  const std::string xml = testing_util::ReplaceOnce(
-      testing_util::ReadFile(testing_util::ShippedModel()),
-      R"(name="osc1_stiffness_k" data="100")",
-      R"(name="osc1_stiffness_k" data="100.01")");
-  const auto path = testing_util::WriteFile(
-      testing_util::ScratchDir("wrong_plant") / "coupled_vdp.xml", xml);
-  auto plant = PlantModel::Load(path);
-  EXPECT_GT(RunPlantCheck(*plant, 2.0).max_abs_dq, 1e-6);
+TEST_P(EveryPlant, TheCheckDetectsAWrongPlant) {
+  // A model whose k1 differs from the method's table must fail P0.
+  const std::string xml =
+      tu::ReplaceOnce(tu::ReadFile(tu::ShippedModel(GetParam().model)),
+                      R"(name="osc1_stiffness_k" data="100")",
+                      R"(name="osc1_stiffness_k" data="100.01")");
+  const auto path = tu::WriteFile(
+      tu::ScratchDir("wrong_" + GetParam().plant) / GetParam().model, xml);
+  const PlantCheckResult r = LoadPlant(path)->SelfCheck(2.0);
+  EXPECT_GT(r.max_error, 1e-6);
+  EXPECT_FALSE(r.pass());
 }
+
+INSTANTIATE_TEST_SUITE_P(Plants, EveryPlant,
+                         ::testing::ValuesIn(tu::AllPlantCases()),
+                         [](const auto& param_info) {
+                           return param_info.param.plant;
+                         });
 
 }  // namespace
 }  // namespace rfpt

@@ -27,28 +27,15 @@ void ExpectSameSines(const SineSum& a, const SineSum& b) {
   }
 }
 
-void ExpectSameGains(const ControllerGains& a, const ControllerGains& b) {
-  EXPECT_EQ(a.lambda, b.lambda);
-  EXPECT_EQ(a.rfpt_Kc, b.rfpt_Kc);
-  EXPECT_EQ(a.rfpt_Bc, b.rfpt_Bc);
-  EXPECT_EQ(a.rfpt_Ac, b.rfpt_Ac);
-  EXPECT_EQ(a.maidcr_alpha, b.maidcr_alpha);
-  EXPECT_EQ(a.maidcr_epsilon, b.maidcr_epsilon);
-  EXPECT_EQ(a.aidcr_gamma, b.aidcr_gamma);
-  EXPECT_EQ(a.sl_KD, b.sl_KD);
-  EXPECT_EQ(a.sl_gamma, b.sl_gamma);
-}
-
 class ShippedScenario : public ::testing::TestWithParam<bool> {};
 
 TEST_P(ShippedScenario, EqualsTheSpecDefaults) {
   const bool disturbed = GetParam();
   const Scenario file =
       LoadScenarioFile(Shipped(disturbed ? "disturbed" : "nominal"));
-  const Scenario spec = BuiltinScenario(disturbed, tu::ShippedModel());
+  const Scenario spec = BuiltinScenario(disturbed, file.plant);
   EXPECT_EQ(file.name, spec.name);
-  EXPECT_EQ(std::filesystem::weakly_canonical(file.model),
-            std::filesystem::weakly_canonical(spec.model));
+  EXPECT_EQ(file.plant->type_name(), "coupled_vdp");
   EXPECT_EQ(file.duration, 20.0);
   EXPECT_EQ(file.trace_every, 10);
   for (int i = 0; i < 2; ++i)
@@ -61,7 +48,8 @@ TEST_P(ShippedScenario, EqualsTheSpecDefaults) {
       ExpectSameSines(file.disturbance.force[i], spec.disturbance.force[i]);
   }
   EXPECT_EQ(file.theta0, spec.theta0);
-  ExpectSameGains(file.gains, ControllerGains{});
+  EXPECT_EQ(file.theta0, file.plant->theta_initial());
+  EXPECT_TRUE(file.gains.empty());  // every gain at its declared default
   EXPECT_TRUE(file.controller_gains.empty());
   EXPECT_EQ(file.windows.window_start, 4.0);
   EXPECT_EQ(file.windows.window_end, 8.0);
@@ -120,8 +108,27 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
                     HasSubstr("unknown key")));
 }
 
+TEST(ShippedChain, HasThreeAxesAndTheThirdDisturbance) {
+  const Scenario s = LoadScenarioFile(Shipped("chain3-disturbed"));
+  EXPECT_EQ(s.plant->type_name(), "vdp_chain3");
+  ASSERT_EQ(s.nominal.axis.size(), 3u);
+  const double t = 5.5, w = std::sin(M_PI * (t - 4) / 4);
+  EXPECT_NEAR(s.nominal.At(t).q(2),
+              0.6 * std::sin(1.3 * t + 0.5) + 0.25 * std::cos(2.7 * t), 1e-15);
+  EXPECT_NEAR(s.disturbance.At(t)(2), 10 * w * std::sin(1.9 * t), 1e-12);
+  EXPECT_NEAR(s.disturbance.At(t)(0), 30 * w * std::sin(3 * t), 1e-12);
+  EXPECT_EQ(s.theta0, s.plant->theta_initial());
+  const Scenario hard = LoadScenarioFile(Shipped("chain3-hard"));
+  EXPECT_NEAR(hard.disturbance.At(t)(2), 25 * w * std::sin(2.5 * t), 1e-12);
+  // The pair's axis names do not fit the chain.
+  EXPECT_THROW(LoadScenarioFile(Shipped("chain3-nominal"),
+                                {ParseOverride("nominal.q4=[]")}),
+               ScenarioError);
+}
+
 TEST(ScenarioErrors, UnknownNestedKey) {
-  const auto f = Variant("unknown_gain", "sl_gamma = 300.0", "sl_gama = 300.0");
+  const auto f = Variant("unknown_gain", "[metrics]",
+                         "[gains]\nsl_gama = 300.0\n\n[metrics]");
   EXPECT_THAT(LoadError(f),
               AllOf(HasSubstr("unknown_gain.toml:"), HasSubstr("gains.sl_gama"),
                     HasSubstr("unknown gain")));
@@ -143,7 +150,8 @@ TEST(ScenarioErrors, WrongType) {
 }
 
 TEST(ScenarioErrors, NonFiniteNumber) {
-  const auto f = Variant("nan_gain", "lambda = 10.0", "lambda = nan");
+  const auto f =
+      Variant("nan_gain", "[metrics]", "[gains]\nlambda = nan\n\n[metrics]");
   EXPECT_THAT(LoadError(f),
               AllOf(HasSubstr("nan_gain.toml:"), HasSubstr("gains.lambda"),
                     HasSubstr("must be finite")));
@@ -188,6 +196,39 @@ TEST(ScenarioErrors, UnknownControllerInGains) {
               AllOf(HasSubstr("gains.pid"), HasSubstr("unknown controller")));
 }
 
+TEST(ScenarioErrors, AGainTheControllerDoesNotHave) {
+  const auto f =
+      Variant("pd_kc", "[metrics]", "[gains.pd]\nrfpt_Kc = -2e6\n\n[metrics]");
+  EXPECT_THAT(LoadError(f), AllOf(HasSubstr("gains.pd.rfpt_Kc"),
+                                  HasSubstr("pd has no such gain"),
+                                  HasSubstr("its gains: lambda")));
+}
+
+TEST(ScenarioErrors, TablesNestedUnderAControllersGains) {
+  const auto f =
+      Variant("nested", "[metrics]", "[gains.pd.x]\nlambda = 3.0\n\n[metrics]");
+  EXPECT_THAT(LoadError(f), AllOf(HasSubstr("gains.pd.x"),
+                                  HasSubstr("a table is not allowed here")));
+  EXPECT_THAT(
+      LoadError(Shipped("nominal"), {ParseOverride("gains.pd.x.lambda=3")}),
+      HasSubstr("a table is not allowed here"));
+}
+
+TEST(ScenarioErrors, AGainOutsideItsBounds) {
+  EXPECT_THAT(LoadError(Shipped("nominal"), {ParseOverride("gains.lambda=0")}),
+              AllOf(HasSubstr("--set gains.lambda"), HasSubstr("positive")));
+}
+
+TEST(ScenarioErrors, ABadModelIsNamed) {
+  const auto f = Variant("bad_model", "", "");
+  const std::string text = tu::ReplaceOnce(
+      tu::ReadFile(f), tu::ShippedModel().string(), "/nonexistent/m.xml");
+  tu::WriteFile(f, text);
+  EXPECT_THAT(LoadError(f), AllOf(HasSubstr("bad_model.toml:"),
+                                  HasSubstr("/nonexistent/m.xml"),
+                                  HasSubstr("no such file")));
+}
+
 TEST(ScenarioErrors, MissingFile) {
   EXPECT_THAT(
       LoadError(tu::ScratchDir("nofile") / "gone.toml"),
@@ -211,10 +252,11 @@ TEST(ScenarioOverrides, SetGlobalAndPerControllerGains) {
                            ParseOverride("gains.rfpt-maidcr.maidcr_alpha=8"),
                            ParseOverride("duration=5")});
   EXPECT_EQ(s.duration, 5.0);
-  EXPECT_EQ(s.gains.lambda, 12.0);
-  EXPECT_EQ(s.GainsFor("ct").maidcr_alpha, 5.0);
-  EXPECT_EQ(s.GainsFor("rfpt-maidcr").maidcr_alpha, 8.0);
-  EXPECT_EQ(s.GainsFor("rfpt-maidcr").lambda,
+  EXPECT_EQ(s.gains.at("lambda"), 12.0);
+  EXPECT_EQ(s.GainsFor("ct")[Gain::kLambda], 12.0);
+  EXPECT_EQ(s.GainsFor("maidcr")[Gain::kMaidcrAlpha], 5.0);
+  EXPECT_EQ(s.GainsFor("rfpt-maidcr")[Gain::kMaidcrAlpha], 8.0);
+  EXPECT_EQ(s.GainsFor("rfpt-maidcr")[Gain::kLambda],
             12.0);  // the global override underneath
 }
 

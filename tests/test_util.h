@@ -6,13 +6,44 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "sim/scenario_file.h"
 
 namespace rfpt::testing_util {
 
 inline std::filesystem::path DataDir() { return RFPT_DEFAULT_DATA_DIR; }
-inline std::filesystem::path ShippedModel() {
-  return DataDir() / "models/coupled_vdp.xml";
+inline std::filesystem::path ShippedModel(
+    const std::string& file = "coupled_vdp.xml") {
+  return DataDir() / "models" / file;
 }
+// A shipped scenario by name, e.g. "disturbed", "chain3-nominal".
+inline Scenario ShippedScenario(const std::string& name) {
+  return LoadScenarioFile(DataDir() / "scenarios" / (name + ".toml"));
+}
+
+// Every shipped plant with its nominal and disturbed scenarios: the generic
+// suites run over all of them.
+struct PlantCase {
+  std::string plant;
+  std::string model;
+  std::string nominal;
+  std::string disturbed;
+};
+inline std::vector<PlantCase> AllPlantCases() {
+  return {
+      {"coupled_vdp", "coupled_vdp.xml", "nominal", "disturbed"},
+      {"vdp_chain3", "vdp_chain3.xml", "chain3-nominal", "chain3-disturbed"}};
+}
+
+// MuJoCo warnings fail the running test (test_main.cc) unless one of these
+// is alive: for the tests that provoke them on purpose.
+int& AllowedMujocoWarnings();
+class ScopedAllowMujocoWarnings {
+ public:
+  ScopedAllowMujocoWarnings() { ++AllowedMujocoWarnings(); }
+  ~ScopedAllowMujocoWarnings() { --AllowedMujocoWarnings(); }
+};
 
 inline std::string ReadFile(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

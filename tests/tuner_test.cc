@@ -109,9 +109,10 @@ TEST(Lyapunov, UpdateIsHGammaPhiTransposeS) {
   y << 1, 2, 3, 4, 5, 6;
   Eigen::Vector3d theta = Eigen::Vector3d::Zero();
   const Eigen::Vector2d m_hat(2, 4), e(0.1, 0.2), ed(-0.3, 0.5);
-  LyapunovUpdate<2, 3, Eigen::ColMajor>(y, m_hat, e, ed, 0.5, 0.25, 10.0,
-                                        theta);
-  const Eigen::Vector2d s = 0.5 * e + 0.25 * ed;
+  const Eigen::Vector2d s = LyapunovSliding<2>(e, ed, 0.5, 0.25);
+  EXPECT_EQ(s, Eigen::Vector2d(0.5 * e + 0.25 * ed));
+  // M̂⁻¹ s for M̂ = diag(m̂), as the controllers pass it.
+  LyapunovUpdate<2, 3, Eigen::ColMajor>(y, s.cwiseQuotient(m_hat), 10.0, theta);
   const Eigen::Vector3d expected =
       10.0 * (m_hat.cwiseInverse().asDiagonal() * y).transpose() * s;
   EXPECT_NEAR((theta - expected).norm(), 0, 1e-14);

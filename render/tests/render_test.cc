@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "plants/registry.h"
 #include "render/error_range.h"
 #include "render/frame_pipeline.h"
 #include "render/frame_renderer.h"
@@ -37,12 +38,13 @@ PanelTrack MakeTrack(const std::string& label, int frames, int fps,
   for (int k = 0; k < frames; ++k) {
     PanelSample s;
     s.t = static_cast<double>(k) / fps;
-    s.q_nominal = Vec2(std::sin(s.t) + 0.3 * std::sin(2.3 * s.t),
-                       0.8 * std::cos(1.7 * s.t) + 0.2 * std::sin(3.1 * s.t));
-    s.e = error_scale * Vec2(std::sin(5 * s.t), std::cos(4 * s.t));
+    s.q_nominal =
+        AxisValues(std::sin(s.t) + 0.3 * std::sin(2.3 * s.t),
+                   0.8 * std::cos(1.7 * s.t) + 0.2 * std::sin(3.1 * s.t));
+    s.e = error_scale * AxisValues(std::sin(5 * s.t), std::cos(4 * s.t));
     s.q = s.q_nominal - s.e;
     if (disturbed && s.t >= 0.3 && s.t < 0.7)
-      s.fd = Vec2(30 * std::sin(3 * s.t), -40);
+      s.fd = AxisValues(30 * std::sin(3 * s.t), -40);
     track.frames.push_back(s);
   }
   track.error_range = ChooseErrorRange(track.frames);
@@ -60,7 +62,7 @@ std::vector<fs::path> Files(const fs::path& dir) {
 class RenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    plant_ = PlantModel::Load(testing_util::ShippedModel());
+    plant_ = LoadPlant(testing_util::ShippedModel());
   }
   static void TearDownTestSuite() { plant_.reset(); }
 
@@ -161,7 +163,7 @@ TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   track.error_range = 1e-3;
   track.frames.resize(2);
   track.frames[1].t = 1.0 / 30;
-  track.frames[1].q = Vec2(1.0, 0.0);
+  track.frames[1].q = AxisValues(1.0, 0.0);
   const std::vector<PanelTrack> tracks = {track, track};
 
   // Two 320-pixel panels, tall enough for a clear view.
@@ -396,7 +398,7 @@ TEST(TempOutputTest, RemovesItsFileUnlessCommitted) {
 TEST(ErrorRangeTest, IgnoresTheStartUpTransient) {
   std::vector<PanelSample> frames(100);
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    frames[k].e = Vec2(
+    frames[k].e = AxisValues(
         k < 10 ? 0.5 : 3e-4 * std::sin(0.3 * static_cast<double>(k)), 1e-4);
   }
   const double range = ChooseErrorRange(frames);
@@ -408,7 +410,7 @@ TEST(ErrorRangeTest, IgnoresTheStartUpTransient) {
 TEST(ErrorRangeTest, HasAFloorAndIgnoresNonFiniteErrors) {
   std::vector<PanelSample> frames(20);
   EXPECT_DOUBLE_EQ(ChooseErrorRange(frames, 1e-5), 1e-5);
-  for (auto& f : frames) f.e = Vec2(NAN, 1e-2);
+  for (auto& f : frames) f.e = AxisValues(NAN, 1e-2);
   EXPECT_DOUBLE_EQ(ChooseErrorRange(frames), 2e-2);
   EXPECT_DOUBLE_EQ(ChooseErrorRange({}, 1e-4), 1e-4);
 }

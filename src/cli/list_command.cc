@@ -3,14 +3,24 @@
 
 #include "cli/commands.h"
 #include "control/registry.h"
+#include "plants/registry.h"
 #include "sim/scenario_file.h"
 
 namespace rfpt::cli {
 
 Command AddListCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
-      "list", "List the controllers and the shipped scenarios");
+      "list", "List the plants, controllers and shipped scenarios");
   return {sub, [] {
+            std::printf("plants:\n");
+            for (const PlantType& p : AllPlants()) {
+              std::printf(
+                  "  %-12s %.*s (method %.*s; models/%.*s)\n",
+                  std::string(p.name).c_str(),
+                  static_cast<int>(p.description.size()), p.description.data(),
+                  static_cast<int>(p.method.size()), p.method.data(),
+                  static_cast<int>(p.model_file.size()), p.model_file.data());
+            }
             std::printf("controllers:\n");
             for (const ControllerInfo& c : AllControllers()) {
               std::printf("  %-12s %.*s\n", std::string(c.name).c_str(),
@@ -25,7 +35,7 @@ Command AddListCommand(CLI::App& app) {
               } catch (const ScenarioError& e) {
                 what = std::string("INVALID: ") + e.what();
               }
-              std::printf("  %-12s %s\n", name.c_str(), what.c_str());
+              std::printf("  %-17s %s\n", name.c_str(), what.c_str());
             }
             return static_cast<int>(kOk);
           }};

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "plant/mujoco_plant.h"
+#include "plant/mujoco_util.h"
 #include "render/render_error.h"
 #include "sim/atomic_file.h"
 #include "sim/mujoco_errors.h"

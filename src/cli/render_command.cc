@@ -47,16 +47,13 @@ int Render(RenderOptions opt) {
     EnsureWritableDirectory(folder);  // like --out of compare
   render::CheckOutputWritable(opt.out);
 
-  const auto plants = LoadPlants({&scenario});
-  const std::shared_ptr<const PlantModel> plant = plants.begin()->second;
-  const double h = plant->model()->opt.timestep;
+  const std::shared_ptr<const PlantModel> plant = scenario.plant;
+  const double h = plant->timestep();
   std::vector<std::unique_ptr<Episode>> episodes;
   std::vector<render::PanelTrack> tracks(controllers.size());
   for (size_t i = 0; i < controllers.size(); ++i) {
-    const ControllerConfig config{h, scenario.GainsFor(controllers[i]),
-                                  scenario.theta0};
     episodes.push_back(std::make_unique<Episode>(
-        plant, scenario, MakeController(controllers[i], config)));
+        scenario, MakeController(scenario, controllers[i])));
     tracks[i].label = controllers[i];
   }
 

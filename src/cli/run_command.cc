@@ -56,10 +56,10 @@ Command AddRunCommand(CLI::App& app) {
             opt->out.empty() ? std::filesystem::path("results/runs") /
                                    scenario.name / opt->controller
                              : std::filesystem::path(opt->out);
+        // Fail on a bad gain before any folder is made.
+        scenario.GainsFor(opt->controller);
         EnsureWritableDirectory(out);
-        const auto plants = LoadPlants({&scenario});
-        const EpisodeResult r =
-            RunOne({opt->controller, &scenario, out}, plants.begin()->second);
+        const EpisodeResult r = RunOne({opt->controller, &scenario, out});
         std::fputs(RunSummaryText(r).c_str(), stdout);
         std::printf("  wrote          %s, %s\n", (out / "summary.json").c_str(),
                     (out / "trace.csv").c_str());

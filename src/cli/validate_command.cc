@@ -1,12 +1,12 @@
-// rfptbench validate (P0, C1–C7 of SPEC §7) and rfptbench plant-check (P0 on
-// any model).
+// rfptbench validate (P0, C1–C7 of method §7) and rfptbench plant-check (a
+// plant's own P0 on any model file).
 #include <algorithm>
 #include <cstdio>
 #include <thread>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
-#include "plant/mujoco_plant.h"
+#include "plants/registry.h"
 #include "sim/atomic_file.h"
 #include "sim/scenario_file.h"
 #include "sim/validate.h"
@@ -17,16 +17,37 @@ namespace {
 constexpr double kPlantCheckDuration = 20.0;
 
 struct ValidateOptions {
-  std::string nominal = "nominal";
-  std::string disturbed = "disturbed";
+  std::string plant = "coupled_vdp";
+  std::string nominal;    // default: the plant's <prefix>nominal
+  std::string disturbed;  // default: the plant's <prefix>disturbed
   int jobs =
       static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string out = "results";
 };
 
 int Validate(const ValidateOptions& opt) {
-  const Scenario nominal = LoadScenarioFile(ResolveScenario(opt.nominal));
-  const Scenario disturbed = LoadScenarioFile(ResolveScenario(opt.disturbed));
+  const PlantType* type = FindPlant(opt.plant);
+  if (type == nullptr) {
+    std::string known;
+    for (const PlantType& t : AllPlants())
+      known += (known.empty() ? "" : ", ") + std::string(t.name);
+    throw std::invalid_argument("unknown plant \"" + opt.plant +
+                                "\" (known: " + known + ")");
+  }
+  const std::string prefix(type->scenario_prefix);
+  const Scenario nominal = LoadScenarioFile(
+      ResolveScenario(opt.nominal.empty() ? prefix + "nominal" : opt.nominal));
+  const Scenario disturbed = LoadScenarioFile(ResolveScenario(
+      opt.disturbed.empty() ? prefix + "disturbed" : opt.disturbed));
+  for (const Scenario* s : {&nominal, &disturbed}) {
+    if (s->plant->type_name() != type->name) {
+      throw std::invalid_argument("scenario " + s->name + " is for plant " +
+                                  s->plant->type_name() + ", not " + opt.plant);
+    }
+  }
+  // The paper's claims are asserted on the paper's plant only; elsewhere they
+  // are measured and reported.
+  const bool assert_claims = type->name == "coupled_vdp";
   const std::filesystem::path out(opt.out);
   EnsureWritableDirectory(out);
 
@@ -41,8 +62,7 @@ int Validate(const ValidateOptions& opt) {
     std::exception_ptr p0_failure;
     std::thread p0_thread([&] {
       try {
-        p0 = RunPlantCheck(*PlantModel::Load(nominal.model),
-                           kPlantCheckDuration);
+        p0 = nominal.plant->SelfCheck(kPlantCheckDuration);
       } catch (...) {
         p0_failure = std::current_exception();
       }
@@ -57,10 +77,10 @@ int Validate(const ValidateOptions& opt) {
     p0_thread.join();
     if (p0_failure) std::rethrow_exception(p0_failure);
   }
-  const Theta initial_error =
-      nominal.theta0 - PlantModel::Load(nominal.model)->params().theta();
+  const double initial_error =
+      (nominal.theta0 - nominal.plant->theta_true()).norm();
   const std::vector<ClaimCheck> checks =
-      EvaluateClaims(results, p0, kPlantCheckDuration, initial_error.norm());
+      EvaluateClaims(results, p0, kPlantCheckDuration, initial_error);
   std::fputs(ValidationTable(checks, false).c_str(), stdout);
   WriteFileAtomically(out / "validate.json", ValidationJson(checks));
   WriteFileAtomically(out / "validate.md", ValidationTable(checks, true));
@@ -69,6 +89,13 @@ int Validate(const ValidateOptions& opt) {
   std::printf("%ld of %zu checks pass; wrote %s and %s\n", passed,
               checks.size(), (out / "validate.json").c_str(),
               (out / "validate.md").c_str());
+  if (!assert_claims) {
+    std::printf(
+        "plant %s: the paper's claims C1-C7 are reported, not asserted; the "
+        "exit status is P0's\n",
+        opt.plant.c_str());
+    return p0.pass() ? kOk : kFailed;
+  }
   const bool diverged = std::any_of(
       results.begin(), results.end(),
       [](const EpisodeResult& r) { return r.diverged_at.has_value(); });
@@ -80,13 +107,19 @@ int Validate(const ValidateOptions& opt) {
 
 Command AddValidateCommand(CLI::App& app) {
   auto opt = std::make_shared<ValidateOptions>();
-  CLI::App* sub = app.add_subcommand("validate",
-                                     "Check the paper's claims (SPEC §7: P0, "
-                                     "C1-C7); exit 0 only when all pass");
-  sub->add_option("--nominal", opt->nominal, "The undisturbed scenario")
+  CLI::App* sub = app.add_subcommand(
+      "validate",
+      "Check the paper's claims (method §7: P0, C1-C7); exit 0 only when all "
+      "pass. On another plant (--plant) the claims are reported and only its "
+      "P0 decides the exit status");
+  sub->add_option("--plant", opt->plant, "Plant type (see `rfptbench list`)")
       ->capture_default_str();
-  sub->add_option("--disturbed", opt->disturbed, "The disturbed scenario")
-      ->capture_default_str();
+  sub->add_option("--nominal", opt->nominal,
+                  "The undisturbed scenario [default: the plant's "
+                  "<prefix>nominal, e.g. nominal, chain3-nominal]");
+  sub->add_option("--disturbed", opt->disturbed,
+                  "The disturbed scenario [default: the plant's "
+                  "<prefix>disturbed]");
   sub->add_option("-j,--jobs", opt->jobs, "Episodes run in parallel")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
@@ -101,23 +134,24 @@ Command AddPlantCheckCommand(CLI::App& app) {
   auto duration = std::make_shared<double>(kPlantCheckDuration);
   CLI::App* sub = app.add_subcommand(
       "plant-check",
-      "Check a plant model against an independent integration of eq. 1 (P0)");
+      "Run a plant model's own independent check (P0, method §7 and §8)");
   sub->add_option("-m,--model", *model, "MJCF model file")
       ->capture_default_str();
   sub->add_option("--duration", *duration, "Simulated seconds")
       ->capture_default_str()
       ->check(PositiveSeconds());
   return {sub, [model, duration] {
-            const PlantCheckResult r =
-                RunPlantCheck(*PlantModel::Load(*model), *duration);
-            const bool pass = r.finite && r.max_abs_dq <= kPlantCheckTolerance;
+            const auto plant = LoadPlant(*model);
+            const PlantCheckResult r = plant->SelfCheck(*duration);
+            const bool pass = r.pass();
+            std::printf("P0  plant %s (%s): %s; %ld steps over %.1f s\n",
+                        plant->type_name().c_str(), model->c_str(),
+                        r.check.c_str(), r.steps, *duration);
             std::printf(
-                "P0  MuJoCo plant vs independent eq. 1 integration, %ld steps "
-                "over %.1f s\n",
-                r.steps, *duration);
-            std::printf(
-                "    max |dq| = %.3e m at t = %.4f s (threshold %.0e m): %s\n",
-                r.max_abs_dq, r.at_time, kPlantCheckTolerance,
+                "    max error = %.3e %s at t = %.4f s (threshold %.0e "
+                "%s)%s: %s\n",
+                r.max_error, r.unit.c_str(), r.at_time, r.tolerance,
+                r.unit.c_str(), r.finite ? "" : ", non-finite",
                 pass ? "PASS" : "FAIL");
             return static_cast<int>(pass ? kOk : kFailed);
           }};

@@ -1,62 +1,89 @@
 // The controller interface. It knows nothing of MuJoCo: an observation in, a
-// force out.
+// force out (method §5).
+//
+// The contract that makes "the controller advances exactly once per mj_step"
+// hold whoever drives it: Compute() derives cycle n's record (and force) from
+// the state left by cycle n−1 and changes nothing that a later Compute() would
+// read, so calling it again for the same cycle (RK4 stages, a renderer's
+// mj_forward) gives the same force; Advance() then commits cycle n, once.
 #pragma once
 
+#include <span>
 #include <string_view>
 
 #include "control/gains.h"
-#include "plant/types.h"
+#include "plant/axes.h"
 
 namespace rfpt {
 
-// What the controller sees at cycle n (SPEC §5).
+// What the controller sees at cycle n. Every vector has the plant's N entries.
 struct Observation {
   long cycle = 0;          // n; t = n h
   double t = 0;            // [s]
-  Vec2 q = Vec2::Zero();   // measured q_n [m]
-  Vec2 qd = Vec2::Zero();  // measured q̇_n [m/s]
-  Vec2 qdd_prev =
-      Vec2::Zero();  // realised q̈_{n−1} [m/s²]; meaningless at n = 0
-  Vec2 q_nominal = Vec2::Zero();    // qN(t_n)
-  Vec2 qd_nominal = Vec2::Zero();   // q̇N(t_n)
-  Vec2 qdd_nominal = Vec2::Zero();  // q̈N(t_n)
+  AxisVector q;            // measured q_n
+  AxisVector qd;           // measured q̇_n
+  AxisVector qdd_prev;     // realised q̈_{n−1}; meaningless at n = 0
+  AxisVector q_nominal;    // qN(t_n)
+  AxisVector qd_nominal;   // q̇N(t_n)
+  AxisVector qdd_nominal;  // q̈N(t_n)
+
+  explicit Observation(int n = 0)
+      : q(AxisVector::Zero(n)),
+        qd(AxisVector::Zero(n)),
+        qdd_prev(AxisVector::Zero(n)),
+        q_nominal(AxisVector::Zero(n)),
+        qd_nominal(AxisVector::Zero(n)),
+        qdd_nominal(AxisVector::Zero(n)) {}
 };
 
 // What one cycle produced; the metrics and the trace read it.
 struct CycleRecord {
-  Vec2 e = Vec2::Zero();          // qN − q
-  Vec2 ed = Vec2::Zero();         // q̇N − q̇
-  Vec2 r_desired = Vec2::Zero();  // r_d = q̈N + K1 e + K2 ė
-  Vec2 r =
-      Vec2::Zero();  // the acceleration command actually used (RFPT-deformed)
-  Vec2 force = Vec2::Zero();  // F_n
+  AxisVector e;          // qN − q
+  AxisVector ed;         // q̇N − q̇
+  AxisVector r_desired;  // r_d = q̈N + K1 e + K2 ė
+  AxisVector r;          // the acceleration command used (RFPT-deformed)
+  AxisVector force;      // F_n
+
+  explicit CycleRecord(int n = 0)
+      : e(AxisVector::Zero(n)),
+        ed(AxisVector::Zero(n)),
+        r_desired(AxisVector::Zero(n)),
+        r(AxisVector::Zero(n)),
+        force(AxisVector::Zero(n)) {}
 };
 
 // Everything a controller needs at construction.
 struct ControllerConfig {
   double timestep = 1e-4;  // h [s]: one control cycle per MuJoCo step
-  ControllerGains gains;
-  Theta theta0;  // the initial model Θ̂_0
+  GainValues gains;        // validated when the controller is built
+  ParamVector theta0;      // the initial model Θ̂_0 (P entries)
 };
 
 class Controller {
  public:
   virtual ~Controller() = default;
 
-  // The CLI name (SPEC §5's table).
+  // The CLI name (method §5's table).
   virtual std::string_view name() const = 0;
   // Back to the state before cycle 0.
   virtual void Reset() = 0;
-  // Runs cycle n: advances the adaptive state exactly once and returns F_n.
-  // Observations must come in order n = 0, 1, 2, … after Reset().
-  virtual Vec2 Compute(const Observation& obs) = 0;
-  // Θ̂_n, the estimate used in the last Compute (Θ̂_0 before the first).
-  virtual const Theta& theta_hat() const = 0;
-  // The last cycle's record.
-  const CycleRecord& last() const { return last_; }
+  // Cycle n from the state after cycle n−1: the record, with F_n in
+  // record.force. Changes no state that a later Compute reads; observations
+  // come in order n = 0, 1, 2, … after Reset(), one Advance() between them.
+  virtual const CycleRecord& Compute(const Observation& obs) const = 0;
+  // Commits the last Compute as cycle n (exactly once per cycle).
+  virtual void Advance() = 0;
+  // Θ̂ of the last committed cycle (Θ̂_0 before the first).
+  virtual std::span<const double> theta_hat() const = 0;
+  // The last Compute's record.
+  virtual const CycleRecord& last() const = 0;
 
- protected:
-  CycleRecord last_;
+  // Compute then Advance: one whole cycle, for callers without an engine.
+  const CycleRecord& Step(const Observation& obs) {
+    const CycleRecord& rec = Compute(obs);
+    Advance();
+    return rec;
+  }
 };
 
 }  // namespace rfpt

@@ -1,24 +1,68 @@
-// Every gain of SPEC §5, with the SPEC default. A scenario may override any of
-// them.
+// Every gain a controller can have, declared once: name, unit, default,
+// validity bounds, and whether and where the fair tuner may search it
+// (method §5 and §11). The scenario parser, --set, construction-time
+// validation, `rfptbench describe` and the README table all read this table.
 #pragma once
+
+#include <array>
+#include <span>
+#include <string>
+#include <string_view>
 
 namespace rfpt {
 
-struct ControllerGains {
-  double lambda =
-      10.0;  // Λ [1/s] of the kinematic rule; K1 = Λ², K2 = 2Λ (SPEC §3)
-  double rfpt_Kc = -1e6;      // RFPT Kc (eq. 6)
-  double rfpt_Bc = 1.0;       // RFPT Bc
-  double rfpt_Ac = 1e-8;      // RFPT Ac
-  double maidcr_alpha = 5.0;  // modified AIDCR α [1/s] (eq. 7)
-  double maidcr_epsilon =
-      1e-6;                  // modified AIDCR ε, keeps the divisions regular
-  double aidcr_gamma = 1e6;  // original AIDCR Γ = γ I
-  double sl_KD = 100.0;      // Slotine–Li K_D [N s/m]
-  double sl_gamma = 300.0;   // Slotine–Li Γ = γ I
+enum class Gain : int {
+  kLambda,
+  kRfptKc,
+  kRfptBc,
+  kRfptAc,
+  kMaidcrAlpha,
+  kMaidcrEpsilon,
+  kAidcrGamma,
+  kSlKD,
+  kSlGamma,
+};
+inline constexpr int kGainCount = 9;
 
-  double K1() const { return lambda * lambda; }
-  double K2() const { return 2.0 * lambda; }
+struct GainSpec {
+  Gain id;
+  std::string_view name;  // the scenario key under [gains]
+  std::string_view unit;
+  std::string_view meaning;
+  double default_value;
+  // Valid values: min < v (min_exclusive) or min ≤ v, and v ≤ max.
+  double min;
+  bool min_exclusive;
+  double max;
+  // The fair tuner's search interval (method §11); log: searched on a log
+  // scale of |v| (the sign of the interval is kept).
+  bool tunable;
+  double tune_min;
+  double tune_max;
+  bool log_scale;
+};
+
+// All gains, in `Gain` order.
+std::span<const GainSpec> AllGains();
+const GainSpec& SpecOf(Gain g);
+// nullptr when no controller has a gain of that name.
+const GainSpec* FindGain(std::string_view name);
+// "" when `value` is valid for `spec`, else the problem ("must be positive").
+std::string GainProblem(const GainSpec& spec, double value);
+
+// The resolved gains of one controller: every gain at its default unless set.
+class GainValues {
+ public:
+  GainValues();
+  double operator[](Gain g) const { return values_[static_cast<int>(g)]; }
+  void Set(Gain g, double v) { values_[static_cast<int>(g)] = v; }
+
+  // K1 = Λ², K2 = 2Λ of the kinematic rule (method §3).
+  double K1() const { return (*this)[Gain::kLambda] * (*this)[Gain::kLambda]; }
+  double K2() const { return 2.0 * (*this)[Gain::kLambda]; }
+
+ private:
+  std::array<double, kGainCount> values_;
 };
 
 }  // namespace rfpt

@@ -16,16 +16,21 @@ inline Eigen::Matrix2d LyapunovP(double K1, double K2) {
   return p;
 }
 
-// Θ̂ ← Θ̂ + h γ Φᵀ s with Φ = diag(1/m̂) Y and s_i = p12 e_i + p22 ė_i.
+// s_i = p12 e_i + p22 ė_i, per axis.
+template <int N>
+Eigen::Matrix<double, N, 1> LyapunovSliding(
+    const Eigen::Matrix<double, N, 1>& e, const Eigen::Matrix<double, N, 1>& ed,
+    double p12, double p22) {
+  return p12 * e + p22 * ed;
+}
+
+// Θ̂ ← Θ̂ + h γ Φᵀ s with Φ = M̂⁻¹ Y (method §5 and §8), given
+// inertia_solve_s = M̂⁻¹ s (M̂ symmetric, so Φᵀ s = Yᵀ M̂⁻¹ s).
 template <int N, int P, int Layout>
 void LyapunovUpdate(const Eigen::Matrix<double, N, P, Layout>& y,
-                    const Eigen::Matrix<double, N, 1>& m_hat,
-                    const Eigen::Matrix<double, N, 1>& e,
-                    const Eigen::Matrix<double, N, 1>& ed, double p12,
-                    double p22, double h_gamma,
-                    Eigen::Matrix<double, P, 1>& theta_hat) {
-  const Eigen::Matrix<double, N, 1> s = p12 * e + p22 * ed;
-  theta_hat.noalias() += h_gamma * (y.transpose() * s.cwiseQuotient(m_hat));
+                    const Eigen::Matrix<double, N, 1>& inertia_solve_s,
+                    double h_gamma, Eigen::Matrix<double, P, 1>& theta_hat) {
+  theta_hat.noalias() += h_gamma * (y.transpose() * inertia_solve_s);
 }
 
 }  // namespace rfpt

@@ -1,10 +1,9 @@
 // Robust Fixed Point Transformation: the adaptive deformation of eq. 6 (MIMO
-// form).
+// form, method §5 step 2).
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
-
-#include "plant/types.h"
 
 namespace rfpt {
 
@@ -17,43 +16,20 @@ struct RfptParams {
 // σ(x) = x / (1 + |x|): the sigmoid of eq. 6.
 inline double RfptSigmoid(double x) { return x / (1.0 + std::abs(x)); }
 
-// Holds r_{n−1} and maps (q̈_{n−1}, r_d,n) to r_n:
+// r_n from r_{n−1}, the realised q̈_{n−1} and r_d,n (n ≥ 1; r_0 = r_d,0):
 //   h = q̈_{n−1} − r_d,n;  B = Bc σ(Ac ‖h‖);  r_n = (1 + B) r_{n−1} + B Kc
 //   h/‖h‖.
-// At its fixed point (q̈_{n−1} = r_d,n) the command is kept: r_n = r_{n−1}.
+// At the fixed point (q̈_{n−1} = r_d,n) the command is kept: r_n = r_{n−1}.
 template <int N>
-class RfptDeformation {
- public:
-  using Vec = Eigen::Matrix<double, N, 1>;
-
-  explicit RfptDeformation(const RfptParams& p) : p_(p) {}
-
-  void Reset() { started_ = false; }
-
-  // First cycle: there is no realised response yet, so r_0 = r_d,0.
-  const Vec& Start(const Vec& r_desired) {
-    r_ = r_desired;
-    started_ = true;
-    return r_;
-  }
-
-  const Vec& Next(const Vec& qdd_realised_prev, const Vec& r_desired) {
-    const Vec h = qdd_realised_prev - r_desired;
-    const double norm = h.norm();
-    if (norm != 0.0) {
-      const double B = p_.Bc * RfptSigmoid(p_.Ac * norm);
-      r_ = (1.0 + B) * r_ + (B * p_.Kc / norm) * h;
-    }
-    return r_;
-  }
-
-  bool started() const { return started_; }
-  const Vec& command() const { return r_; }
-
- private:
-  RfptParams p_;
-  Vec r_ = Vec::Zero();
-  bool started_ = false;
-};
+Eigen::Matrix<double, N, 1> RfptNext(
+    const RfptParams& p, const Eigen::Matrix<double, N, 1>& r_prev,
+    const Eigen::Matrix<double, N, 1>& qdd_prev,
+    const Eigen::Matrix<double, N, 1>& r_desired) {
+  const Eigen::Matrix<double, N, 1> h = qdd_prev - r_desired;
+  const double norm = h.norm();
+  if (norm == 0.0) return r_prev;
+  const double B = p.Bc * RfptSigmoid(p.Ac * norm);
+  return (1.0 + B) * r_prev + (B * p.Kc / norm) * h;
+}
 
 }  // namespace rfpt

@@ -6,39 +6,30 @@
 #include <mutex>
 #include <thread>
 
-#include "control/registry.h"
 #include "sim/atomic_file.h"
 #include "sim/report.h"
 
 namespace rfpt {
 
-std::map<std::filesystem::path, std::shared_ptr<const PlantModel>> LoadPlants(
-    const std::vector<const Scenario*>& scenarios) {
-  std::map<std::filesystem::path, std::shared_ptr<const PlantModel>> plants;
-  for (const Scenario* s : scenarios) {
-    if (plants.count(s->model) == 0)
-      plants[s->model] = PlantModel::Load(s->model);
-  }
-  return plants;
+std::unique_ptr<Controller> MakeController(const Scenario& scenario,
+                                           std::string_view controller) {
+  const ControllerConfig config{scenario.plant->timestep(),
+                                scenario.GainsFor(controller), scenario.theta0};
+  return scenario.plant->MakeController(controller, config);
 }
 
-EpisodeResult RunOne(const RunSpec& spec,
-                     std::shared_ptr<const PlantModel> plant,
-                     std::atomic<long>* cycles_done) {
+EpisodeResult RunOne(const RunSpec& spec, std::atomic<long>* cycles_done) {
   const Scenario& s = *spec.scenario;
-  const ControllerConfig config{plant->model()->opt.timestep,
-                                s.GainsFor(spec.controller), s.theta0};
-  std::unique_ptr<Controller> controller =
-      MakeController(spec.controller, config);
+  std::unique_ptr<Controller> controller = MakeController(s, spec.controller);
   if (spec.out_dir.empty()) {
-    Episode episode(plant, s, std::move(controller));
+    Episode episode(s, std::move(controller));
     return episode.Run(cycles_done);
   }
   EnsureWritableDirectory(spec.out_dir);
-  TraceWriter trace(spec.out_dir / "trace.csv");
+  TraceWriter trace(spec.out_dir / "trace.csv", *s.plant);
   EpisodeResult result;
   {
-    Episode episode(plant, s, std::move(controller), &trace);
+    Episode episode(s, std::move(controller), &trace);
     result = episode.Run(cycles_done);
   }
   trace.Commit();
@@ -49,16 +40,10 @@ EpisodeResult RunOne(const RunSpec& spec,
 std::vector<EpisodeResult> RunBatch(
     const std::vector<RunSpec>& specs, int jobs, BatchProgress* progress,
     const std::function<void(const EpisodeResult&)>& on_done) {
-  std::vector<const Scenario*> scenarios;
-  for (const RunSpec& s : specs) scenarios.push_back(s.scenario);
-  const auto plants = LoadPlants(scenarios);
   if (progress != nullptr) {
     progress->runs_total = static_cast<int>(specs.size());
-    for (const RunSpec& s : specs) {
-      progress->cycles_total +=
-          std::lround(s.scenario->duration /
-                      plants.at(s.scenario->model)->model()->opt.timestep);
-    }
+    for (const RunSpec& s : specs)
+      progress->cycles_total += s.scenario->cycles();
   }
 
   std::vector<EpisodeResult> results(specs.size());
@@ -70,9 +55,8 @@ std::vector<EpisodeResult> RunBatch(
       const size_t i = next.fetch_add(1);
       if (i >= specs.size()) return;
       try {
-        results[i] =
-            RunOne(specs[i], plants.at(specs[i].scenario->model),
-                   progress != nullptr ? &progress->cycles_done : nullptr);
+        results[i] = RunOne(
+            specs[i], progress != nullptr ? &progress->cycles_done : nullptr);
       } catch (...) {
         std::lock_guard<std::mutex> lock(done_mutex);
         if (!failure) failure = std::current_exception();

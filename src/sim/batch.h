@@ -1,5 +1,5 @@
-// Many episodes on a thread pool: one shared read-only mjModel per plant file,
-// one mjData per episode, results in the order the runs were given (so --jobs
+// Many episodes on a thread pool: the scenarios' shared read-only plants, one
+// mjData per episode, results in the order the runs were given (so --jobs
 // never changes output).
 #pragma once
 
@@ -30,10 +30,6 @@ struct BatchProgress {
   int runs_total = 0;
 };
 
-// Loads each distinct model of the scenarios once; throws ModelError.
-std::map<std::filesystem::path, std::shared_ptr<const PlantModel>> LoadPlants(
-    const std::vector<const Scenario*>& scenarios);
-
 // Runs every spec on up to `jobs` threads; fills in `progress`'s totals, then
 // advances it. `on_done` (may be empty) is called, serialised, as each run
 // finishes. Output files are written atomically. Throws on I/O errors.
@@ -44,7 +40,11 @@ std::vector<EpisodeResult> RunBatch(
 
 // Runs one spec on the calling thread (used by RunBatch and `rfptbench run`).
 EpisodeResult RunOne(const RunSpec& spec,
-                     std::shared_ptr<const PlantModel> plant,
                      std::atomic<long>* cycles_done = nullptr);
+
+// The controller of `spec` for its scenario's plant, gains and Θ̂_0; throws
+// std::invalid_argument for an unknown name or an invalid gain.
+std::unique_ptr<Controller> MakeController(const Scenario& scenario,
+                                           std::string_view controller);
 
 }  // namespace rfpt

@@ -15,28 +15,31 @@ int BadNumberWarnings(const mjData* d) {
 
 }  // namespace
 
-Episode::Episode(std::shared_ptr<const PlantModel> plant,
-                 const Scenario& scenario,
+Episode::Episode(const Scenario& scenario,
                  std::unique_ptr<Controller> controller, TraceWriter* trace)
-    : plant_(std::move(plant)),
+    : plant_(scenario.plant),
       scenario_(scenario),
       controller_(std::move(controller)),
       trace_(trace),
       data_(plant_->MakeData()),
       h_(plant_->model()->opt.timestep),
       total_cycles_(
-          std::lround(scenario.duration / h_)),  // SPEC §3: count cycles
+          std::lround(scenario.duration / h_)),  // method §3: count cycles
+      obs_(plant_->dof()),
+      disturbance_(AxisVector::Zero(plant_->dof())),
+      held_force_(AxisVector::Zero(plant_->dof())),
+      qdd_realised_(AxisVector::Zero(plant_->dof())),
       metrics_(scenario.windows, h_, total_cycles_) {
   controller_->Reset();
   const NominalState start = scenario_.nominal.At(0.0);
-  SetJointState(*plant_, data_.get(), start.q, start.qd);
+  plant_->SetState(data_.get(), start.q, start.qd);
   binding_ = std::make_unique<HookBinding>(data_.get(), this);
 }
 
 Episode::~Episode() = default;
 
 void Episode::OnPassive(const mjModel*, mjData* d) {
-  ApplyVdpPassiveForce(*plant_, d);
+  plant_->AddPassiveForce(d);
 }
 
 void Episode::OnControl(const mjModel*, mjData* d) {
@@ -44,9 +47,9 @@ void Episode::OnControl(const mjModel*, mjData* d) {
     // The first call of this step: the state is the step's start state q_n,
     // q̇_n.
     awaiting_control_ = false;
-    obs_.q = JointPositions(*plant_, d);
-    obs_.qd = JointVelocities(*plant_, d);
-    held_force_ = controller_->Compute(obs_);
+    obs_.q = plant_->Positions(d);
+    obs_.qd = plant_->Velocities(d);
+    held_force_ = controller_->Compute(obs_).force;
     ++computations_;
     // MuJoCo silently zeroes a control beyond mjMAXVAL, so catch it here.
     if (!held_force_.allFinite() ||
@@ -59,7 +62,7 @@ void Episode::OnControl(const mjModel*, mjData* d) {
   } else {
     ++reapplications_;
   }
-  SetControl(*plant_, d, held_force_);
+  plant_->SetControl(d, held_force_);
 }
 
 bool Episode::Step() {
@@ -70,7 +73,7 @@ bool Episode::Step() {
 
   nominal_ = scenario_.nominal.At(t);
   disturbance_ = scenario_.disturbance.At(t);
-  SetAppliedForce(*plant_, d, disturbance_);
+  plant_->SetAppliedForce(d, disturbance_);
   obs_.cycle = cycle_;
   obs_.t = t;
   obs_.qdd_prev = qdd_realised_;
@@ -81,13 +84,17 @@ bool Episode::Step() {
   const int bad_before = BadNumberWarnings(d);
   awaiting_control_ = true;
   mj_step(m, d);
+  // Cycle n is done for the controller, whatever the engine made of it.
+  controller_->Advance();
   if (diverged_) return false;
 
   // The acceleration this step realised: MuJoCo's own under Euler, else the
   // step's mean.
-  qdd_realised_ = m->opt.integrator == mjINT_EULER
-                      ? JointAccelerations(*plant_, d)
-                      : Vec2((JointVelocities(*plant_, d) - obs_.qd) / h_);
+  if (m->opt.integrator == mjINT_EULER) {
+    qdd_realised_ = plant_->Accelerations(d);
+  } else {
+    qdd_realised_ = (plant_->Velocities(d) - obs_.qd) / h_;
+  }
   if (BadNumberWarnings(d) != bad_before || !qdd_realised_.allFinite() ||
       !q().allFinite() || !qd().allFinite()) {
     // MuJoCo resets the state on a bad number; the run is over at this cycle.
@@ -100,8 +107,8 @@ bool Episode::Step() {
   const CycleRecord& rec = controller_->last();
   metrics_.Add(cycle_, rec);
   if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
-    trace_->Write({t, &nominal_, obs_.q, obs_.qd, qdd_realised_, &rec,
-                   disturbance_, &controller_->theta_hat()});
+    trace_->Write({t, &nominal_, &obs_.q, &obs_.qd, &qdd_realised_, &rec,
+                   &disturbance_, controller_->theta_hat()});
   }
   ++cycle_;
   return !done();
@@ -137,6 +144,7 @@ EpisodeResult Episode::Result() const {
   EpisodeResult r;
   r.controller = std::string(controller_->name());
   r.scenario = scenario_.name;
+  r.plant = plant_->type_name();
   r.duration = scenario_.duration;
   r.cycles = total_cycles_;
   r.cycles_run = cycle_;
@@ -145,7 +153,7 @@ EpisodeResult Episode::Result() const {
     r.diverged_reason = diverged_reason_;
   }
   r.metrics =
-      metrics_.Finish(controller_->theta_hat(), plant_->params().theta());
+      metrics_.Finish(controller_->theta_hat(), AsSpan(plant_->theta_true()));
   r.timing = timing_;
   return r;
 }

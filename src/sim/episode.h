@@ -1,12 +1,13 @@
-// One episode: a controller on the MuJoCo plant over a scenario (ARCHITECTURE's
-// data flow).
+// One episode: a controller on the MuJoCo plant over a scenario.
 //
-// Cycle n (SPEC §5): the disturbance Fd(t_n) goes to qfrc_applied, then mj_step
-// runs; inside it mjcb_control calls the controller once with q_n, q̇_n, q̈_{n−1}
-// and the nominal state, and any further mjcb_control call of the same step
-// (RK4 stages) re-applies the held force. After the step the realised q̈_n is
-// kept for cycle n + 1, the metrics take cycle n, and every `trace_every`
-// cycles a trace row is written.
+// Cycle n (method §5): the disturbance Fd(t_n) goes to qfrc_applied, then
+// mj_step runs; inside it the first mjcb_control call has the controller
+// Compute cycle n from q_n, q̇_n, q̈_{n−1} and the nominal state, and any further
+// call of the same step (RK4 stages, a renderer's mj_forward) re-applies the
+// held force. After the step the controller Advances (once), the realised q̈_n
+// is kept for cycle n + 1, the metrics take cycle n, and every `trace_every`
+// cycles a trace row is written. The plant's passive forces come from
+// mjcb_passive.
 #pragma once
 
 #include <atomic>
@@ -15,7 +16,7 @@
 #include <string>
 
 #include "control/controller.h"
-#include "plant/mujoco_plant.h"
+#include "plant/plant.h"
 #include "sim/hooks.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
@@ -32,6 +33,7 @@ struct Timing {
 struct EpisodeResult {
   std::string controller;
   std::string scenario;
+  std::string plant;    // the plant type
   double duration = 0;  // requested [s]
   long cycles = 0;      // requested N
   long cycles_run = 0;  // completed before the end or the divergence
@@ -44,9 +46,10 @@ struct EpisodeResult {
 
 class Episode final : public StepHooks {
  public:
-  // `trace` may be null (no trace). The plant must outlive the episode.
-  Episode(std::shared_ptr<const PlantModel> plant, const Scenario& scenario,
-          std::unique_ptr<Controller> controller, TraceWriter* trace = nullptr);
+  // `trace` may be null (no trace). The scenario (and its plant) must outlive
+  // the episode.
+  Episode(const Scenario& scenario, std::unique_ptr<Controller> controller,
+          TraceWriter* trace = nullptr);
   ~Episode() override;
 
   // Runs cycle n; false once the run is over (all cycles done, or diverged).
@@ -66,12 +69,12 @@ class Episode final : public StepHooks {
   const mjData* data() const { return data_.get(); }
   const PlantModel& plant() const { return *plant_; }
   // State after the last step, for the renderer and tests.
-  Vec2 q() const { return JointPositions(*plant_, data_.get()); }
-  Vec2 qd() const { return JointVelocities(*plant_, data_.get()); }
+  AxisVector q() const { return plant_->Positions(data_.get()); }
+  AxisVector qd() const { return plant_->Velocities(data_.get()); }
   // The cycle-n values of the last completed cycle.
   const NominalState& last_nominal() const { return nominal_; }
-  const Vec2& last_disturbance() const { return disturbance_; }
-  const Vec2& last_realised_acceleration() const { return qdd_realised_; }
+  const AxisVector& last_disturbance() const { return disturbance_; }
+  const AxisVector& last_realised_acceleration() const { return qdd_realised_; }
   // How often the controller was asked for a new force, and how often the held
   // one was re-applied (extra mjcb_control calls within a step or from
   // mj_forward).
@@ -107,9 +110,9 @@ class Episode final : public StepHooks {
 
   Observation obs_;
   NominalState nominal_{};
-  Vec2 disturbance_ = Vec2::Zero();
-  Vec2 held_force_ = Vec2::Zero();
-  Vec2 qdd_realised_ = Vec2::Zero();
+  AxisVector disturbance_;
+  AxisVector held_force_;
+  AxisVector qdd_realised_;
   MetricsAccumulator metrics_;
   Timing timing_;
 };

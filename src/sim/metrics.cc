@@ -45,8 +45,8 @@ void MetricsAccumulator::Add(long n, const CycleRecord& rec) {
   if (def_late_range_.Contains(n)) def_late_.Add(def_sq);
 }
 
-Metrics MetricsAccumulator::Finish(const Theta& theta_end,
-                                   const Theta& theta_true) const {
+Metrics MetricsAccumulator::Finish(std::span<const double> theta_end,
+                                   std::span<const double> theta_true) const {
   Metrics m;
   m.rms_e = e_.Value();
   m.max_e = e_.count == 0 ? kNaN : max_e_;
@@ -56,8 +56,12 @@ Metrics MetricsAccumulator::Finish(const Theta& theta_end,
   m.rms_def_early = def_early_.Value();
   m.rms_def_late = def_late_.Value();
   m.rms_F = force_.Value();
-  m.theta = theta_end;
-  m.theta_err = (theta_end - theta_true).norm();
+  m.theta.assign(theta_end.begin(), theta_end.end());
+  const Eigen::Map<const Eigen::VectorXd> end(
+      theta_end.data(), static_cast<long>(theta_end.size()));
+  const Eigen::Map<const Eigen::VectorXd> truth(
+      theta_true.data(), static_cast<long>(theta_true.size()));
+  m.theta_err = (end - truth).norm();
   return m;
 }
 

@@ -1,7 +1,9 @@
-// SPEC §6's metrics, accumulated streaming: no full-rate history is kept.
+// method §6's metrics, accumulated streaming: no full-rate history is kept.
 #pragma once
 
 #include <limits>
+#include <span>
+#include <vector>
 
 #include "control/controller.h"
 #include "sim/scenario.h"
@@ -12,7 +14,7 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Metrics {
   double rms_e = kNaN;          // RMS ‖e‖ over the run [m]
-  double max_e = kNaN;          // max over the run of max(|e1|, |e2|) [m]
+  double max_e = kNaN;          // max over the run of max_i |e_i| [m]
   double rms_e_early = kNaN;    // t < 2 s
   double rms_e_late = kNaN;     // the last 25 % of the run
   double rms_e_window = kNaN;   // 4 ≤ t < 8 s
@@ -20,7 +22,7 @@ struct Metrics {
   double rms_def_late = kNaN;   // RMS ‖r − r_d‖, the last 2 s [m/s²]
   double rms_F = kNaN;          // RMS ‖F‖ [N]
   double theta_err = kNaN;      // ‖Θ̂_end − Θ_true‖
-  Theta theta = Theta::Constant(kNaN);  // Θ̂_end
+  std::vector<double> theta;    // Θ̂_end
 };
 
 // A half-open range of cycles [begin, end).
@@ -42,7 +44,8 @@ class MetricsAccumulator {
   // Cycle n's values as that cycle's controller saw and produced them.
   void Add(long n, const CycleRecord& rec);
   // The metrics of the cycles added so far, with Θ̂_end = theta_end.
-  Metrics Finish(const Theta& theta_end, const Theta& theta_true) const;
+  Metrics Finish(std::span<const double> theta_end,
+                 std::span<const double> theta_true) const;
 
  private:
   struct Rms {

@@ -1,17 +1,17 @@
-// Hooks for stepping the bare plant: eq. 1's passive forces and no controller
-// (P0, benches).
+// Hooks for stepping the bare plant: its passive forces and no controller
+// (P0, benchmarks).
 #pragma once
 
-#include "plant/mujoco_plant.h"
+#include "plant/plant.h"
 #include "sim/hooks.h"
 
 namespace rfpt {
 
-class PassivePlantHooks final : public StepHooks {
+class PassiveOnlyHooks final : public StepHooks {
  public:
-  explicit PassivePlantHooks(const PlantModel& plant) : plant_(plant) {}
+  explicit PassiveOnlyHooks(const PlantModel& plant) : plant_(plant) {}
   void OnPassive(const mjModel*, mjData* d) override {
-    ApplyVdpPassiveForce(plant_, d);
+    plant_.AddPassiveForce(d);
   }
   void OnControl(const mjModel*, mjData*) override {}
 

@@ -42,6 +42,7 @@ void WriteRunJson(JsonWriter& w, const EpisodeResult& r) {
   w.BeginObject();
   w.Key("controller").Value(r.controller);
   w.Key("scenario").Value(r.scenario);
+  w.Key("plant").Value(r.plant);
   w.Key("duration_s").Value(r.duration);
   w.Key("cycles").Value(r.cycles);
   w.Key("cycles_run").Value(r.cycles_run);
@@ -77,21 +78,28 @@ std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs) {
 }
 
 std::string CompareSummaryCsv(const std::vector<EpisodeResult>& runs) {
+  size_t params = 0;  // the widest Θ of the runs; shorter rows stay empty
+  for (const EpisodeResult& r : runs) {
+    params = std::max(params, r.metrics.theta.size());
+  }
   std::string out =
-      "controller,scenario,duration_s,cycles,cycles_run,diverged_at";
+      "controller,scenario,plant,duration_s,cycles,cycles_run,diverged_at";
   for (const MetricField& f : kMetricFields) out += std::string(",") + f.key;
-  for (int i = 1; i <= kParams; ++i) out += ",theta_" + std::to_string(i);
+  for (size_t i = 1; i <= params; ++i) out += ",theta_" + std::to_string(i);
   out += ",wall_s,ns_per_step,realtime_factor\n";
   auto num = [](double v) {
     return std::isfinite(v) ? Format("%.17g", v) : std::string();
   };
   for (const EpisodeResult& r : runs) {
-    out += r.controller + "," + r.scenario + "," + num(r.duration) + "," +
-           std::to_string(r.cycles) + "," + std::to_string(r.cycles_run) + "," +
+    out += r.controller + "," + r.scenario + "," + r.plant + "," +
+           num(r.duration) + "," + std::to_string(r.cycles) + "," +
+           std::to_string(r.cycles_run) + "," +
            (r.diverged_at ? num(*r.diverged_at) : "");
     for (const MetricField& f : kMetricFields)
       out += "," + num(r.metrics.*(f.member));
-    for (int i = 0; i < kParams; ++i) out += "," + num(r.metrics.theta(i));
+    for (size_t i = 0; i < params; ++i) {
+      out += "," + (i < r.metrics.theta.size() ? num(r.metrics.theta[i]) : "");
+    }
     out += "," + num(r.timing.wall_s) + "," + num(r.timing.ns_per_step) + "," +
            num(r.timing.realtime_factor) + "\n";
   }

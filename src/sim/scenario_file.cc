@@ -8,16 +8,30 @@
 #include <cstdlib>
 #include <initializer_list>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "control/registry.h"
-#include "plant/vdp_params.h"
+#include "plants/registry.h"
 
 namespace rfpt {
 namespace {
 
-constexpr const char* kAxisKeys[kDof] = {"q1", "q2"};
-constexpr const char* kOscillatorKeys[kDof] = {"osc1", "osc2"};
+// One PlantModel per model file and process while anyone holds it, so that
+// the scenarios of a compare share their read-only mjModel.
+std::shared_ptr<const PlantModel> LoadPlantShared(
+    const std::filesystem::path& model) {
+  static std::mutex mutex;
+  static std::map<std::filesystem::path, std::weak_ptr<const PlantModel>> cache;
+  std::error_code ec;
+  std::filesystem::path key = std::filesystem::weakly_canonical(model, ec);
+  if (ec) key = model;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto plant = cache[key].lock()) return plant;
+  std::shared_ptr<const PlantModel> plant = LoadPlant(model);
+  cache[key] = plant;
+  return plant;
+}
 
 std::string Num(double v) {
   char buf[32];
@@ -155,45 +169,36 @@ class SchemaReader {
     return sum;
   }
 
+  // [gains] (controller == nullptr: gains shared by every controller that
+  // declares them) or [gains.<controller>] (only that controller's gains).
   void Gains(const toml::table& t, const std::string& path,
-             ControllerGains& g) const {
-    struct Field {
-      std::string_view key;
-      double ControllerGains::*member;
-      double min;     // inclusive lower bound
-      bool strictly;  // the bound is exclusive
-    };
-    constexpr double kAny = -HUGE_VAL;
-    static const Field kFields[] = {
-        {"lambda", &ControllerGains::lambda, 0, true},
-        {"rfpt_Kc", &ControllerGains::rfpt_Kc, kAny, false},
-        {"rfpt_Bc", &ControllerGains::rfpt_Bc, kAny, false},
-        {"rfpt_Ac", &ControllerGains::rfpt_Ac, kAny, false},
-        {"maidcr_alpha", &ControllerGains::maidcr_alpha, 0, false},
-        {"maidcr_epsilon", &ControllerGains::maidcr_epsilon, 0, false},
-        {"aidcr_gamma", &ControllerGains::aidcr_gamma, 0, false},
-        {"sl_KD", &ControllerGains::sl_KD, 0, false},
-        {"sl_gamma", &ControllerGains::sl_gamma, 0, false},
-    };
+             const ControllerInfo* controller, GainOverrides& out) const {
     for (auto&& [k, v] : t) {
-      if (v.is_table()) continue;  // [gains.<controller>], read by the caller
-      const Field* f = nullptr;
-      for (const Field& field : kFields) {
-        if (field.key == k.str()) f = &field;
+      const std::string key = Join(path, k.str());
+      if (v.is_table()) {
+        if (controller == nullptr)
+          continue;  // [gains.<controller>], read apart
+        Fail(&v, key, "a table is not allowed here (gains are numbers)");
       }
-      if (f == nullptr) {
+      const GainSpec* spec = FindGain(k.str());
+      if (spec == nullptr ||
+          (controller != nullptr && !controller->Has(spec->id))) {
         std::string list;
-        for (const Field& field : kFields)
-          list += (list.empty() ? "" : ", ") + std::string(field.key);
-        Fail(&v, Join(path, k.str()), "unknown gain (known: " + list + ")");
+        if (controller == nullptr) {
+          for (const GainSpec& g : AllGains())
+            list += (list.empty() ? "" : ", ") + std::string(g.name);
+          Fail(&v, key, "unknown gain (known: " + list + ")");
+        }
+        for (Gain g : controller->gains)
+          list += (list.empty() ? "" : ", ") + std::string(SpecOf(g).name);
+        Fail(&v, key,
+             std::string(controller->name) +
+                 " has no such gain (its gains: " + list + ")");
       }
-      const double value = Number(v, Join(path, k.str()));
-      if (value < f->min || (f->strictly && value == f->min)) {
-        Fail(&v, Join(path, k.str()),
-             std::string("must be ") +
-                 (f->strictly ? "positive" : "non-negative"));
-      }
-      g.*(f->member) = value;
+      const double value = Number(v, key);
+      const std::string problem = GainProblem(*spec, value);
+      if (!problem.empty()) Fail(&v, key, problem);
+      out[std::string(k.str())] = value;
     }
   }
 
@@ -288,10 +293,17 @@ Scenario LoadScenarioFile(const std::filesystem::path& file,
   const std::string model = r.String(root, "model", "");
   if (model.empty())
     r.Fail(&root, "model", "missing (the MJCF plant, relative to this file)");
-  s.model = std::filesystem::path(model).is_absolute()
-                ? std::filesystem::path(model)
-                : file.parent_path() / model;
-  s.model = s.model.lexically_normal();
+  std::filesystem::path model_path = std::filesystem::path(model).is_absolute()
+                                         ? std::filesystem::path(model)
+                                         : file.parent_path() / model;
+  model_path = model_path.lexically_normal();
+  try {
+    s.plant = LoadPlantShared(model_path);
+  } catch (const ModelError& e) {
+    r.Fail(root.get("model"), "model", e.what());
+  }
+  const PlantModel& plant = *s.plant;
+  const int n_axes = plant.dof();
 
   s.duration = r.RequiredNumber(root, "", "duration");
   if (s.duration <= 0)
@@ -304,23 +316,47 @@ Scenario LoadScenarioFile(const std::filesystem::path& file,
     s.trace_every = static_cast<int>(n->value<int64_t>().value());
   }
 
+  std::vector<std::string_view> axis_keys;
+  std::vector<std::string> force_keys;
+  for (const AxisInfo& a : plant.axes()) axis_keys.push_back(a.name);
+  for (int i = 0; i < n_axes; ++i)
+    force_keys.push_back("f" + std::to_string(i + 1));
+  auto only_keys = [&](const toml::table& t, const std::string& path,
+                       const std::vector<std::string_view>& allowed) {
+    for (auto&& [k, v] : t) {
+      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
+        std::string list;
+        for (std::string_view a : allowed)
+          list += (list.empty() ? "" : ", ") + std::string(a);
+        r.Fail(&v, Join(path, k.str()),
+               "unknown key for plant " + plant.type_name() +
+                   " (allowed here: " + list + ")");
+      }
+    }
+  };
+
   const toml::table* nominal = r.Table(root, "", "nominal");
   if (nominal == nullptr)
-    r.Fail(&root, "nominal", "missing (the nominal trajectory q1, q2)");
-  r.OnlyKeys(*nominal, "nominal", {"q1", "q2"});
-  for (int i = 0; i < kDof; ++i) {
-    const std::string key = kAxisKeys[i];
+    r.Fail(&root, "nominal", "missing (the nominal trajectory of every axis)");
+  only_keys(*nominal, "nominal", axis_keys);
+  s.nominal.axis.resize(n_axes);
+  for (int i = 0; i < n_axes; ++i) {
+    const std::string key(axis_keys[i]);
     if (!nominal->contains(key)) r.Fail(nominal, "nominal." + key, "missing");
     s.nominal.axis[i] = r.Sines(*nominal, "nominal", key);
   }
 
+  s.disturbance.force.resize(n_axes);
   if (const toml::table* dist = r.Table(root, "", "disturbance")) {
-    r.OnlyKeys(*dist, "disturbance", {"start", "end", "f1", "f2"});
+    std::vector<std::string_view> allowed = {"start", "end"};
+    for (const std::string& f : force_keys) allowed.push_back(f);
+    only_keys(*dist, "disturbance", allowed);
     s.disturbance.enabled = true;
     s.disturbance.start = r.RequiredNumber(*dist, "disturbance", "start");
     s.disturbance.end = r.RequiredNumber(*dist, "disturbance", "end");
-    s.disturbance.force[0] = r.Sines(*dist, "disturbance", "f1");
-    s.disturbance.force[1] = r.Sines(*dist, "disturbance", "f2");
+    for (int i = 0; i < n_axes; ++i) {
+      s.disturbance.force[i] = r.Sines(*dist, "disturbance", force_keys[i]);
+    }
     if (s.disturbance.start < 0 || s.disturbance.end <= s.disturbance.start ||
         s.disturbance.end > s.duration) {
       r.Fail(dist, "disturbance",
@@ -330,40 +366,65 @@ Scenario LoadScenarioFile(const std::filesystem::path& file,
     }
   }
 
-  s.theta0 = InitialModelTheta();
+  // [initial_model]: the plant's parameter keys, "group.member" as
+  // group = { member = … }; absent: the plant's own initial model.
+  s.theta0 = plant.theta_initial();
   if (const toml::table* init = r.Table(root, "", "initial_model")) {
-    r.OnlyKeys(*init, "initial_model", {"osc1", "osc2"});
-    for (int i = 0; i < kDof; ++i) {
-      const std::string key = kOscillatorKeys[i];
-      const std::string path = "initial_model." + key;
-      const toml::table* osc = r.Table(*init, "initial_model", key);
-      if (osc == nullptr) r.Fail(init, path, "missing");
-      r.OnlyKeys(*osc, path, {"m", "mu", "mu_c", "k", "beta", "lambda"});
-      const double m = r.RequiredNumber(*osc, path, "m");
-      if (m <= 0)
-        r.Fail(osc->get("m"), path + ".m", "the mass must be positive");
-      s.theta0(ThetaIndex(i, kMassCol)) = m;
-      s.theta0(ThetaIndex(i, kMuCol)) = r.RequiredNumber(*osc, path, "mu");
-      s.theta0(ThetaIndex(i, kMuCCol)) = r.RequiredNumber(*osc, path, "mu_c");
-      s.theta0(ThetaIndex(i, kKCol)) = r.RequiredNumber(*osc, path, "k");
-      s.theta0(ThetaIndex(i, kBetaCol)) = r.RequiredNumber(*osc, path, "beta");
-      s.theta0(ThetaIndex(i, kLambdaCol)) =
-          r.RequiredNumber(*osc, path, "lambda");
+    std::vector<std::string> groups;
+    std::vector<std::string> top;
+    for (const ParameterInfo& p : plant.parameters()) {
+      const size_t dot = p.key.find('.');
+      const std::string head = p.key.substr(0, dot);
+      if (std::find(top.begin(), top.end(), head) == top.end())
+        top.push_back(head);
+    }
+    std::vector<std::string_view> top_view(top.begin(), top.end());
+    only_keys(*init, "initial_model", top_view);
+    const auto params = plant.parameters();
+    for (const std::string& head : top) {
+      const std::string path = "initial_model." + head;
+      const toml::node* node = init->get(head);
+      if (node == nullptr) r.Fail(init, path, "missing");
+      std::vector<std::string_view> members;
+      for (const ParameterInfo& p : params) {
+        if (p.key.rfind(head + ".", 0) == 0)
+          members.push_back(std::string_view(p.key).substr(head.size() + 1));
+      }
+      if (members.empty()) {  // a plain number
+        for (size_t k = 0; k < params.size(); ++k) {
+          if (params[k].key == head)
+            s.theta0(static_cast<long>(k)) = r.Number(*node, path);
+        }
+        continue;
+      }
+      const toml::table* group = r.Table(*init, "initial_model", head);
+      only_keys(*group, path, members);
+      for (size_t k = 0; k < params.size(); ++k) {
+        if (params[k].key.rfind(head + ".", 0) != 0) continue;
+        const std::string member = params[k].key.substr(head.size() + 1);
+        const double v = r.RequiredNumber(*group, path, member);
+        if (params[k].unit == "kg" || params[k].unit == "kg m²") {
+          if (v <= 0)
+            r.Fail(group->get(member), path + "." + member,
+                   "the mass must be positive");
+        }
+        s.theta0(static_cast<long>(k)) = v;
+      }
     }
   }
 
   if (const toml::table* gains = r.Table(root, "", "gains")) {
-    r.Gains(*gains, "gains", s.gains);
+    r.Gains(*gains, "gains", nullptr, s.gains);
     for (auto&& [k, v] : *gains) {
       if (!v.is_table()) continue;
       const std::string name(k.str());
-      if (FindController(name) == nullptr) {
+      const ControllerInfo* controller = FindController(name);
+      if (controller == nullptr) {
         r.Fail(&v, "gains." + name,
                "unknown controller (see `rfptbench list`)");
       }
-      ControllerGains g = s.gains;
-      r.Gains(*v.as_table(), "gains." + name, g);
-      s.controller_gains[name] = g;
+      r.Gains(*v.as_table(), "gains." + name, controller,
+              s.controller_gains[name]);
     }
   }
 

@@ -1,52 +1,85 @@
 #include "sim/trace.h"
 
-#include <array>
 #include <charconv>
 
 namespace rfpt {
+namespace {
 
-std::string_view TraceHeader() {
-  return "t_s,qN1_m,qN2_m,qdN1_mps,qdN2_mps,q1_m,q2_m,qd1_mps,qd2_mps,e1_m,e2_"
-         "m,"
-         "rd1_mps2,rd2_mps2,r1_mps2,r2_mps2,qdd1_mps2,qdd2_mps2,F1_N,F2_N,Fd1_"
-         "N,Fd2_N,"
-         "theta_m1,theta_mu1,theta_muc1,theta_k1,theta_beta1,theta_lambda1,"
-         "theta_m2,theta_mu2,theta_muc2,theta_k2,theta_beta2,theta_lambda2";
+// "m" → "mps", "mps2"; "rad" → "radps", "radps2"; "N m" → "Nm".
+std::string Compact(const std::string& unit) {
+  std::string out;
+  for (char c : unit) {
+    if (c != ' ') out += c;
+  }
+  return out;
 }
 
-TraceWriter::TraceWriter(const std::filesystem::path& path) : file_(path) {
-  file_.Write(TraceHeader());
-  file_.Write("\n");
+}  // namespace
+
+std::vector<std::string> TraceColumns(const PlantModel& plant) {
+  std::vector<std::string> cols = {"t_s"};
+  const auto axes = plant.axes();
+  auto group = [&](const std::string& prefix, auto unit_of) {
+    for (size_t i = 0; i < axes.size(); ++i) {
+      cols.push_back(prefix + std::to_string(i + 1) + "_" + unit_of(axes[i]));
+    }
+  };
+  auto pos = [](const AxisInfo& a) { return Compact(a.unit); };
+  auto vel = [](const AxisInfo& a) { return Compact(a.unit) + "ps"; };
+  auto acc = [](const AxisInfo& a) { return Compact(a.unit) + "ps2"; };
+  auto force = [](const AxisInfo& a) { return Compact(a.force_unit); };
+  group("qN", pos);
+  group("qdN", vel);
+  group("q", pos);
+  group("qd", vel);
+  group("e", pos);
+  group("rd", acc);
+  group("r", acc);
+  group("qdd", acc);
+  group("F", force);
+  group("Fd", force);
+  for (const ParameterInfo& p : plant.parameters()) {
+    cols.push_back("theta_" + p.symbol);
+  }
+  return cols;
+}
+
+TraceWriter::TraceWriter(const std::filesystem::path& path,
+                         const PlantModel& plant)
+    : file_(path) {
+  const std::vector<std::string> cols = TraceColumns(plant);
+  std::string header;
+  for (const std::string& c : cols) header += (header.empty() ? "" : ",") + c;
+  header += "\n";
+  file_.Write(header);
+  buffer_.resize(cols.size() * 32);  // shortest round-trip doubles, with commas
 }
 
 void TraceWriter::Write(const TraceRow& row) {
-  // 33 numbers in shortest round-trip form; a fixed buffer, no allocation.
-  std::array<char, 33 * 32> buf;
-  char* p = buf.data();
-  char* const end = buf.data() + buf.size();
+  char* p = buffer_.data();
+  char* const end = buffer_.data() + buffer_.size();
   auto put = [&](double v) {
-    if (p != buf.data()) *p++ = ',';
+    if (p != buffer_.data()) *p++ = ',';
     p = std::to_chars(p, end, v).ptr;
   };
-  auto put2 = [&](const Vec2& v) {
-    put(v(0));
-    put(v(1));
+  auto put_all = [&](const AxisVector& v) {
+    for (int i = 0; i < v.size(); ++i) put(v(i));
   };
   put(row.t);
-  put2(row.nominal->q);
-  put2(row.nominal->qd);
-  put2(row.q);
-  put2(row.qd);
-  put2(row.record->e);
-  put2(row.record->r_desired);
-  put2(row.record->r);
-  put2(row.qdd_realised);
-  put2(row.record->force);
-  put2(row.disturbance);
-  for (int i = 0; i < kParams; ++i) put((*row.theta_hat)(i));
+  put_all(row.nominal->q);
+  put_all(row.nominal->qd);
+  put_all(*row.q);
+  put_all(*row.qd);
+  put_all(row.record->e);
+  put_all(row.record->r_desired);
+  put_all(row.record->r);
+  put_all(*row.qdd_realised);
+  put_all(row.record->force);
+  put_all(*row.disturbance);
+  for (double v : row.theta_hat) put(v);
   *p++ = '\n';
-  file_.Write(
-      std::string_view(buf.data(), static_cast<size_t>(p - buf.data())));
+  file_.Write(std::string_view(buffer_.data(),
+                               static_cast<size_t>(p - buffer_.data())));
 }
 
 }  // namespace rfpt

@@ -1,12 +1,14 @@
-// The decimated trace of an episode as CSV (header line, SI units in the column
-// names).
+// The decimated trace of an episode as CSV: a header line with SI units in the
+// column names, per plant (q1…qN, its Θ's symbols), then one row per sample.
 #pragma once
 
 #include <filesystem>
-#include <memory>
-#include <string_view>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "control/controller.h"
+#include "plant/plant.h"
 #include "sim/atomic_file.h"
 #include "sim/trajectory.h"
 
@@ -17,25 +19,29 @@ namespace rfpt {
 struct TraceRow {
   double t;
   const NominalState* nominal;
-  Vec2 q, qd, qdd_realised;
+  const AxisVector* q;
+  const AxisVector* qd;
+  const AxisVector* qdd_realised;
   const CycleRecord* record;
-  Vec2 disturbance;
-  const Theta* theta_hat;
+  const AxisVector* disturbance;
+  std::span<const double> theta_hat;
 };
 
-// The header line (without newline): t_s, qN1_m, …, theta_lambda2.
-std::string_view TraceHeader();
+// The trace's column names for `plant`, in row order: t_s, qN1_m, …,
+// theta_lambda2 for the paper's plant.
+std::vector<std::string> TraceColumns(const PlantModel& plant);
 
 class TraceWriter {
  public:
   // Writes to `path` atomically: nothing appears under that name until
   // Commit().
-  explicit TraceWriter(const std::filesystem::path& path);
+  TraceWriter(const std::filesystem::path& path, const PlantModel& plant);
   void Write(const TraceRow& row);
   void Commit() { file_.Commit(); }
 
  private:
   AtomicFile file_;
+  std::vector<char> buffer_;  // one row, sized once
 };
 
 }  // namespace rfpt

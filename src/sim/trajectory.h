@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "plant/types.h"
+#include "plant/axes.h"
 
 namespace rfpt {
 
@@ -48,33 +48,38 @@ struct SineSum {
 };
 
 struct NominalState {
-  Vec2 q, qd, qdd;
+  AxisVector q, qd, qdd;
 };
 
+// One sum of sines per axis (method §3; §8.1 for the chain).
 struct NominalTrajectory {
-  std::array<SineSum, kDof> axis;
+  std::vector<SineSum> axis;
 
   NominalState At(double t) const {
-    NominalState s;
-    for (int i = 0; i < kDof; ++i) axis[i].Eval(t, s.q(i), s.qd(i), s.qdd(i));
+    const int n = static_cast<int>(axis.size());
+    NominalState s{AxisVector(n), AxisVector(n), AxisVector(n)};
+    for (int i = 0; i < n; ++i) axis[i].Eval(t, s.q(i), s.qd(i), s.qdd(i));
     return s;
   }
 };
 
 // Fd(t) = w(t)·(Σ terms) inside [start, end), zero outside; w(t) = sin(π (t −
 // start)/(end − start)) rises from and returns to zero so the disturbance
-// switches on and off smoothly (SPEC §4).
+// switches on and off smoothly (method §4). One sum per axis.
 struct Disturbance {
   bool enabled = false;
   double start = 4.0;  // [s]
   double end = 8.0;    // [s]
-  std::array<SineSum, kDof> force;
+  std::vector<SineSum> force;
 
   bool Active(double t) const { return enabled && t >= start && t < end; }
-  Vec2 At(double t) const {
-    if (!Active(t)) return Vec2::Zero();
+  AxisVector At(double t) const {
+    const int n = static_cast<int>(force.size());
+    if (!Active(t)) return AxisVector::Zero(n);
     const double w = std::sin(std::numbers::pi * (t - start) / (end - start));
-    return Vec2(w * force[0].Value(t), w * force[1].Value(t));
+    AxisVector f(n);
+    for (int i = 0; i < n; ++i) f(i) = w * force[i].Value(t);
+    return f;
   }
 };
 

@@ -68,10 +68,10 @@ std::vector<ClaimCheck> EvaluateClaims(
     ClaimCheck c{
         "P0", "eq. 1", "MuJoCo plant = independent integration of eq. 1",
         "",   "",      false};
-    c.measured = "max |Δq| = " + Sci(p0.max_abs_dq) + " m over " +
-                 Sci(p0_duration) + " s";
-    c.threshold = "≤ " + Sci(kPlantCheckTolerance) + " m";
-    c.pass = p0.finite && p0.max_abs_dq <= kPlantCheckTolerance;
+    c.measured = "max |Δq| = " + Sci(p0.max_error) + " " + p0.unit + " over " +
+                 Sci(p0_duration) + " s" + (p0.finite ? "" : " (non-finite)");
+    c.threshold = "≤ " + Sci(p0.tolerance) + " " + p0.unit;
+    c.pass = p0.pass();
     checks.push_back(c);
   }
   auto add = [&](ClaimCheck c,

@@ -1,11 +1,11 @@
-// SPEC §7: the paper's claims as numbers (C1–C7) and the plant check (P0).
+// method §7: the paper's claims as numbers (C1–C7) and the plant check (P0).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "plant/plant.h"
 #include "sim/batch.h"
-#include "sim/plant_check.h"
 
 namespace rfpt {
 

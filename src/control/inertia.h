@@ -1,0 +1,85 @@
+// The model's inertia from the regressor alone (method §8):
+//   M̂(q; Θ̂) = ∂(Y Θ̂)/∂a,  column j = Y(q, 0, 0, e_j) Θ̂ − Y(q, 0, 0, 0) Θ̂,
+// symmetrised and with its eigenvalues clamped at ≥ 1e-6 (method §5's mass
+// clamp, generalised). Y is affine in a with a coefficient that depends on q
+// only, so q̇ = v = 0 loses nothing.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+namespace rfpt {
+
+inline constexpr double kMinInertiaEigenvalue = 1e-6;  // [kg] or [kg m²]
+
+template <class Model>
+typename Model::Mat InertiaByDifferences(const typename Model::Vec& q,
+                                         const typename Model::Theta& theta) {
+  using Vec = typename Model::Vec;
+  const Vec zero = Vec::Zero();
+  const typename Model::Regressor y0 = Model::Y(q, zero, zero, zero);
+  typename Model::Mat m;
+  for (int j = 0; j < Model::kDof; ++j) {
+    m.col(j).noalias() = (Model::Y(q, zero, zero, Vec::Unit(j)) - y0) * theta;
+  }
+  return m;
+}
+
+// A plant may state ∂(Y Θ)/∂a in closed form (Model::Inertia(q, Θ)), which
+// saves the N + 1 evaluations of Y per use; the plant tests hold it equal to
+// InertiaByDifferences at random states. Otherwise the differences are used.
+template <class Model>
+typename Model::Mat InertiaFromRegressor(const typename Model::Vec& q,
+                                         const typename Model::Theta& theta) {
+  if constexpr (requires { Model::Inertia(q, theta); }) {
+    return Model::Inertia(q, theta);
+  } else {
+    return InertiaByDifferences<Model>(q, theta);
+  }
+}
+
+// A symmetric positive definite M̂, ready to multiply and to solve with. For a
+// diagonal M̂ (the van der Pol plants, where the entries of the difference
+// above are exact zeros and ones) the eigenvalue clamp is exactly the
+// per-mass clamp max(m_i, 1e-6), and both operations are element-wise.
+template <int N>
+class ClampedInertia {
+ public:
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Vec = Eigen::Matrix<double, N, 1>;
+
+  explicit ClampedInertia(const Mat& m) {
+    const Mat sym = 0.5 * (m + m.transpose());
+    diagonal_ = true;
+    for (int i = 0; i < N; ++i) {
+      for (int j = 0; j < N; ++j) {
+        if (i != j && sym(i, j) != 0.0) diagonal_ = false;
+      }
+    }
+    if (diagonal_) {
+      diag_ = sym.diagonal().cwiseMax(kMinInertiaEigenvalue);
+      return;
+    }
+    const Eigen::SelfAdjointEigenSolver<Mat> eig(sym);
+    const Vec values = eig.eigenvalues().cwiseMax(kMinInertiaEigenvalue);
+    m_ = eig.eigenvectors() * values.asDiagonal() *
+         eig.eigenvectors().transpose();
+    llt_.compute(m_);
+  }
+
+  Vec Apply(const Vec& v) const {
+    return diagonal_ ? Vec(diag_.cwiseProduct(v)) : Vec(m_ * v);
+  }
+  Vec Solve(const Vec& v) const {
+    return diagonal_ ? Vec(v.cwiseQuotient(diag_)) : Vec(llt_.solve(v));
+  }
+  Mat matrix() const { return diagonal_ ? Mat(diag_.asDiagonal()) : m_; }
+
+ private:
+  bool diagonal_ = true;
+  Vec diag_ = Vec::Zero();
+  Mat m_ = Mat::Zero();
+  Eigen::LLT<Mat> llt_;
+};
+
+}  // namespace rfpt

@@ -1,0 +1,128 @@
+// The Plant interface: what every layer above the plant equations needs to know
+// about a plant (method §8).
+//
+// A plant is an MJCF file with N joints and one motor per joint, P true
+// parameters stated once in that file, a regressor Y(q, q̇, v, a) linear in Θ
+// (the controllers use only Y, see control/controllers.h), the non-inertial
+// forces the engine does not model itself (the mjcb_passive hook), and an
+// independent check of itself (its P0). One immutable PlantModel is shared by
+// every episode on the plant (one mjData each).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "plant/axes.h"
+#include "plant/mujoco_util.h"
+
+namespace rfpt {
+
+class Controller;
+struct ControllerConfig;
+
+// One entry of Θ.
+struct ParameterInfo {
+  std::string key;     // its scenario key under [initial_model], e.g. "osc1.m"
+  std::string symbol;  // short name for trace columns and tables, e.g. "m1"
+  std::string unit;    // SI unit, e.g. "kg"
+};
+
+// One axis (joint) of the plant.
+struct AxisInfo {
+  std::string name;        // "q1", "q2", …: the key of its nominal trajectory
+  std::string unit;        // "m" (slide) or "rad" (hinge)
+  std::string force_unit;  // "N" or "N m"
+};
+
+// The outcome of a plant's own independent check (its P0, method §7 and §8).
+struct PlantCheckResult {
+  std::string check;     // what was compared, in words
+  std::string unit;      // unit of max_error
+  double max_error = 0;  // the largest deviation found
+  double tolerance = 0;  // the allowed one
+  double at_time = 0;    // simulated time of the maximum [s], if a run
+  long steps = 0;        // steps or samples compared
+  bool finite = true;    // false when the comparison met a non-finite value
+  bool pass() const { return finite && steps > 0 && max_error <= tolerance; }
+};
+
+class PlantModel {
+ public:
+  virtual ~PlantModel() = default;
+  PlantModel(const PlantModel&) = delete;
+  PlantModel& operator=(const PlantModel&) = delete;
+
+  // The registry name of the plant type, e.g. "coupled_vdp".
+  const std::string& type_name() const { return type_name_; }
+  const std::filesystem::path& path() const { return path_; }
+  const mjModel* model() const { return model_.get(); }
+  double timestep() const { return model_->opt.timestep; }
+
+  int dof() const { return static_cast<int>(axes_.size()); }           // N
+  int num_params() const { return static_cast<int>(params_.size()); }  // P
+  std::span<const AxisInfo> axes() const { return axes_; }
+  std::span<const ParameterInfo> parameters() const { return params_; }
+  // Θ_true, read from the model file.
+  const ParamVector& theta_true() const { return theta_true_; }
+  // The plant's default initial model Θ̂_0 (a scenario may override it).
+  const ParamVector& theta_initial() const { return theta_initial_; }
+
+  // Addresses of axis i's joint in qpos / qvel and of its motor in ctrl.
+  int qpos_adr(int i) const { return qpos_adr_[i]; }
+  int dof_adr(int i) const { return dof_adr_[i]; }
+  int actuator(int i) const { return actuator_[i]; }
+  // Index into mocap_pos of axis i's nominal-trajectory ghost, or -1.
+  int ghost_mocap(int i) const { return ghost_mocap_[i]; }
+
+  // A fresh mjData at the model's reference state.
+  MjDataPtr MakeData() const;
+
+  // The body of the mjcb_passive hook: adds the forces of the plant's
+  // equations that MuJoCo does not model itself to d->qfrc_passive.
+  virtual void AddPassiveForce(mjData* d) const = 0;
+  // The plant's own check against an oracle that shares no code with its
+  // regressor or its passive hook (P0).
+  virtual PlantCheckResult SelfCheck(double duration) const = 0;
+  // The named controller for this plant's regressor; throws
+  // std::invalid_argument for an unknown name or an invalid gain.
+  virtual std::unique_ptr<Controller> MakeController(
+      std::string_view name, const ControllerConfig& config) const = 0;
+
+  // State accessors in axis order.
+  AxisVector Positions(const mjData* d) const;
+  AxisVector Velocities(const mjData* d) const;
+  AxisVector Accelerations(const mjData* d) const;
+  void SetState(mjData* d, const AxisVector& q, const AxisVector& qd) const;
+  void SetControl(mjData* d, const AxisVector& force) const;
+  void SetAppliedForce(mjData* d, const AxisVector& force) const;
+
+ protected:
+  // Takes the compiled model; the subclass then calls BindJoints and fills
+  // the parameter tables.
+  PlantModel(std::string type_name, MjModelPtr model,
+             std::filesystem::path path);
+  [[noreturn]] void Fail(const std::string& problem) const;
+  // Checks that the model has exactly `n` joints of `joint_type`, each with
+  // one gear-1 motor, and records the addresses; the ghost of axis i is the
+  // mocap body named `ghost_prefix` + (i + 1), when present.
+  void BindJoints(int n, int joint_type, const std::string& ghost_prefix);
+  // A <custom><numeric> entry holding exactly one finite value.
+  double ReadNumeric(const std::string& name) const;
+
+  std::vector<AxisInfo> axes_;
+  std::vector<ParameterInfo> params_;
+  ParamVector theta_true_;
+  ParamVector theta_initial_;
+
+ private:
+  std::string type_name_;
+  MjModelPtr model_;
+  std::filesystem::path path_;
+  std::vector<int> qpos_adr_, dof_adr_, actuator_, ghost_mocap_;
+};
+
+}  // namespace rfpt

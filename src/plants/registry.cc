@@ -1,0 +1,92 @@
+#include "plants/registry.h"
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <system_error>
+
+#include "plants/vdp/vdp_plant.h"
+
+namespace rfpt {
+namespace {
+
+const std::array<PlantType, 2> kPlants = {{
+    {"coupled_vdp", "two coupled van der Pol oscillators (the paper's plant)",
+     "§1–2", "coupled_vdp.xml", "",
+     [](MjModelPtr m, const std::filesystem::path& p) {
+       return LoadVdpPlant("coupled_vdp", 2, CoupledVdpReference(),
+                           std::move(m), p);
+     }},
+    {"vdp_chain3", "three coupled van der Pol oscillators", "§8.1",
+     "vdp_chain3.xml", "chain3-",
+     [](MjModelPtr m, const std::filesystem::path& p) {
+       return LoadVdpPlant("vdp_chain3", 3, VdpChain3Reference(), std::move(m),
+                           p);
+     }},
+}};
+
+std::string KnownPlants() {
+  std::string known;
+  for (const PlantType& t : kPlants) {
+    known += (known.empty() ? "" : ", ") + std::string(t.name);
+  }
+  return known;
+}
+
+// MuJoCo's messages can span lines; ours are one line.
+std::string OneLine(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+std::span<const PlantType> AllPlants() { return kPlants; }
+
+const PlantType* FindPlant(std::string_view name) {
+  for (const PlantType& t : kPlants) {
+    if (t.name == name) return &t;
+  }
+  return nullptr;
+}
+
+std::shared_ptr<const PlantModel> LoadPlant(const std::filesystem::path& path) {
+  auto fail = [&](const std::string& problem) -> void {
+    throw ModelError(path.string() + ": " + problem);
+  };
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    fail(std::filesystem::exists(path, ec) ? "not a regular file"
+                                           : "no such file");
+  }
+  char error[1024] = "";
+  MjModelPtr model(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  if (!model) {
+    fail("not a valid MJCF model: " +
+         OneLine(error[0] ? error : "unknown error"));
+  }
+  const mjModel* m = model.get();
+  const double h = m->opt.timestep;
+  if (!std::isfinite(h) || h < 1e-7 || h > 1.0) {
+    fail("timestep " + std::to_string(h) +
+         " s is outside [1e-7, 1] s (the control cycle is one step)");
+  }
+  const int id = mj_name2id(m, mjOBJ_TEXT, "rfpt_plant");
+  if (id < 0) {
+    fail(
+        "missing <custom><text name=\"rfpt_plant\" data=\"…\"/> naming the "
+        "plant type (known: " +
+        KnownPlants() + ")");
+  }
+  const std::string name(m->text_data + m->text_adr[id]);
+  const PlantType* type = FindPlant(name);
+  if (type == nullptr) {
+    fail("unknown plant type \"" + name + "\" (known: " + KnownPlants() + ")");
+  }
+  return type->build(std::move(model), path);
+}
+
+}  // namespace rfpt
