@@ -31,5 +31,6 @@ add_executable(rfptbench
   cli/compare_command.cc
   cli/validate_command.cc
   cli/render_command.cc
+  cli/describe_command.cc
 )
 target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_render CLI11::CLI11 rfpt_warnings)

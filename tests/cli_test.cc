@@ -39,9 +39,54 @@ TEST(Cli, ListShowsControllersAndScenarios) {
   EXPECT_THAT(r.out, HasSubstr("disturbed"));
 }
 
+TEST(Cli, ListShowsThePlants) {
+  const tu::CliResult r = tu::RunCli("list");
+  EXPECT_THAT(r.out, AllOf(HasSubstr("coupled_vdp"), HasSubstr("vdp_chain3"),
+                           HasSubstr("chain3-hard")));
+}
+
+TEST(Cli, DescribeExportsTheNamesAsJson) {
+  const tu::CliResult r = tu::RunCli("describe --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // Names the tools read, from the binary's own tables.
+  EXPECT_THAT(
+      r.out,
+      AllOf(HasSubstr("\"name\": \"vdp_chain3\""),
+            HasSubstr("\"theta_lambda3\""), HasSubstr("\"symbol\": \"muc2\""),
+            HasSubstr("\"name\": \"maidcr_alpha\""),
+            HasSubstr("\"tune_min\": 0.1"), HasSubstr("\"rms_e_window\""),
+            HasSubstr("\"plant\": \"vdp_chain3\"")));
+  const tu::CliResult text = tu::RunCli("describe");
+  EXPECT_EQ(text.exit_code, 0);
+  EXPECT_THAT(text.out, AllOf(HasSubstr("osc3.lambda"),
+                              HasSubstr("rfpt-maidcr: lambda, rfpt_Kc")));
+}
+
+TEST(Cli, CompareRunsOnTheChain) {
+  const std::string out = tu::ScratchDir("cli_chain").string();
+  const tu::CliResult r = tu::RunCli(
+      "compare -s chain3-nominal,chain3-disturbed -c rfpt-maidcr,ct "
+      "--duration 0.5 --out " +
+      out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out,
+              AllOf(HasSubstr("chain3-nominal"), HasSubstr("chain3-disturbed"),
+                    HasSubstr("rfpt-maidcr")));
+  const std::string header =
+      tu::ReadFile(out + "/runs/chain3-disturbed/ct/trace.csv");
+  ASSERT_NE(header.find('\n'), std::string::npos);
+  EXPECT_THAT(
+      header.substr(0, header.find('\n')),
+      AllOf(HasSubstr("q3_m"), HasSubstr("Fd3_N"), HasSubstr("theta_lambda3")));
+  const tu::CliResult v =
+      tu::RunCli("validate --plant vdp_chain3 --out " + out);
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_THAT(v.out, HasSubstr("reported, not asserted"));
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub :
-       {"", "list", "run", "compare", "validate", "plant-check"}) {
+  for (const char* sub : {"", "list", "run", "compare", "validate",
+                          "plant-check", "render", "describe"}) {
     const tu::CliResult r = tu::RunCli(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_THAT(r.out, HasSubstr("Usage")) << sub;

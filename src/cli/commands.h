@@ -29,6 +29,7 @@ Command AddCompareCommand(CLI::App& app);
 Command AddValidateCommand(CLI::App& app);
 Command AddPlantCheckCommand(CLI::App& app);
 Command AddRenderCommand(CLI::App& app);
+Command AddDescribeCommand(CLI::App& app);
 
 // A duration option's check: a finite number > 0 (CLI11's own prints DBL_MAX).
 CLI::Validator PositiveSeconds();

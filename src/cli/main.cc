@@ -30,16 +30,17 @@ int main(int argc, char** argv) {
   using namespace rfpt::cli;
   rfpt::InstallMujocoErrorHandlers();
   CLI::App app{
-      "rfptbench: RFPT-based adaptivity and the modified AIDCR on two coupled "
-      "van der Pol\n"
-      "oscillators, simulated by MuJoCo. Data folder (models/, scenarios/): "
+      "rfptbench: RFPT-based adaptivity and the modified AIDCR against "
+      "baselines on\n"
+      "plants simulated by MuJoCo (see `rfptbench list`; docs/method.md). "
+      "Data folder (models/, scenarios/): "
       "$RFPTBENCH_DATA_DIR,\n"
       "else " RFPT_DEFAULT_DATA_DIR "."};
   app.require_subcommand(1);
   const std::vector<Command> commands = {
-      AddListCommand(app),    AddRunCommand(app),
-      AddCompareCommand(app), AddValidateCommand(app),
-      AddRenderCommand(app),  AddPlantCheckCommand(app)};
+      AddListCommand(app),     AddRunCommand(app),    AddCompareCommand(app),
+      AddValidateCommand(app), AddRenderCommand(app), AddPlantCheckCommand(app),
+      AddDescribeCommand(app)};
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

@@ -44,7 +44,7 @@ class ControllerBase : public Controller {
   void Reset() override {
     state_ = initial_;
     next_ = initial_;
-    record_ = CycleRecord(Model::kDof);
+    record_ = CycleRecord(Model::kAxes);
   }
   void Advance() override { state_ = next_; }
   std::span<const double> theta_hat() const override {
@@ -135,19 +135,20 @@ class InverseDynamicsController final : public ControllerBase<Model> {
     // 2. The acceleration command (eq. 6 with RFPT; r_0 = r_d,0).
     Vec r = r_desired;
     if (rule_ == AccelerationRule::kRfpt && prev.has_previous) {
-      r = RfptNext<Model::kDof>(rfpt_, prev.r, qdd_prev, r_desired);
+      r = RfptNext<Model::kAxes>(rfpt_, prev.r, qdd_prev, r_desired);
     }
     // 3. Tuning from cycle n−1's record (Θ̂ unchanged at n = 0).
     if (prev.has_previous && tuner_ != ParameterTuner::kNone) {
       const Regressor y = Model::Y(prev.q, prev.qd, prev.qd, qdd_prev);
-      const ClampedInertia<Model::kDof> m_hat(
+      const ClampedInertia<Model::kAxes> m_hat(
           InertiaFromRegressor<Model>(prev.q, prev.theta_hat));
       if (tuner_ == ParameterTuner::kModifiedAidcr) {  // eqs. 5 and 7
         const Vec b = m_hat.Apply(prev.r - qdd_prev);
         GramSchmidtUpdate(y, b, this->h_ * this->gains_[Gain::kMaidcrAlpha],
                           this->gains_[Gain::kMaidcrEpsilon], next.theta_hat);
       } else {  // original AIDCR: Φ = M̂⁻¹ Y
-        const Vec s = LyapunovSliding<Model::kDof>(prev.e, prev.ed, p12_, p22_);
+        const Vec s =
+            LyapunovSliding<Model::kAxes>(prev.e, prev.ed, p12_, p22_);
         LyapunovUpdate(y, m_hat.Solve(s),
                        this->h_ * this->gains_[Gain::kAidcrGamma],
                        next.theta_hat);
@@ -190,7 +191,7 @@ class PdController final : public ControllerBase<Model> {
     Vec e, ed, r_desired;
     this->KinematicRule(obs, e, ed, r_desired);
     const Vec q(obs.q);
-    const ClampedInertia<Model::kDof> m_hat(
+    const ClampedInertia<Model::kAxes> m_hat(
         InertiaFromRegressor<Model>(q, this->initial_.theta_hat));
     const Vec force =
         m_hat.Apply(this->gains_.K1() * e + this->gains_.K2() * ed);

@@ -19,7 +19,7 @@ typename Model::Mat InertiaByDifferences(const typename Model::Vec& q,
   const Vec zero = Vec::Zero();
   const typename Model::Regressor y0 = Model::Y(q, zero, zero, zero);
   typename Model::Mat m;
-  for (int j = 0; j < Model::kDof; ++j) {
+  for (int j = 0; j < Model::kAxes; ++j) {
     m.col(j).noalias() = (Model::Y(q, zero, zero, Vec::Unit(j)) - y0) * theta;
   }
   return m;

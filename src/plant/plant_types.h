@@ -8,7 +8,7 @@ namespace rfpt {
 
 template <int N, int P>
 struct PlantTypes {
-  static constexpr int kDof = N;
+  static constexpr int kAxes = N;
   static constexpr int kParams = P;
   using Vec = Eigen::Matrix<double, N, 1>;
   using Theta = Eigen::Matrix<double, P, 1>;

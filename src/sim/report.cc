@@ -38,6 +38,12 @@ constexpr MetricField kMetricFields[] = {
 
 }  // namespace
 
+std::vector<std::string> MetricNames() {
+  std::vector<std::string> names;
+  for (const MetricField& f : kMetricFields) names.emplace_back(f.key);
+  return names;
+}
+
 void WriteRunJson(JsonWriter& w, const EpisodeResult& r) {
   w.BeginObject();
   w.Key("controller").Value(r.controller);

@@ -1,0 +1,202 @@
+// rfptbench describe: the one source of truth for names — plants (axes,
+// parameters with units, true Θ, default Θ̂_0), controllers with their gains
+// (unit, default, bounds, tuning interval), the metrics and each plant's trace
+// columns — as text or as JSON for tools/*.py.
+#include <cmath>
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "control/registry.h"
+#include "plants/registry.h"
+#include "sim/json.h"
+#include "sim/report.h"
+#include "sim/scenario_file.h"
+#include "sim/trace.h"
+
+namespace rfpt::cli {
+namespace {
+
+void Bound(JsonWriter& w, const char* key, double v) {
+  w.Key(key);
+  if (std::isfinite(v)) {
+    w.Value(v);
+  } else {
+    w.Null();
+  }
+}
+
+std::string DescribeJson() {
+  JsonWriter w;
+  w.BeginObject();
+  w.Key("plants").BeginArray();
+  for (const PlantType& type : AllPlants()) {
+    const auto plant = LoadPlant(DataDir() / "models" / type.model_file);
+    w.BeginObject();
+    w.Key("name").Value(type.name);
+    w.Key("description").Value(type.description);
+    w.Key("method").Value(type.method);
+    w.Key("model").Value("models/" + std::string(type.model_file));
+    w.Key("scenario_prefix").Value(type.scenario_prefix);
+    w.Key("timestep_s").Value(plant->timestep());
+    w.Key("axes").BeginArray();
+    for (const AxisInfo& a : plant->axes()) {
+      w.BeginObject();
+      w.Key("name").Value(a.name);
+      w.Key("unit").Value(a.unit);
+      w.Key("force_unit").Value(a.force_unit);
+      w.EndObject();
+    }
+    w.EndArray();
+    w.Key("parameters").BeginArray();
+    const auto params = plant->parameters();
+    for (size_t i = 0; i < params.size(); ++i) {
+      const long k = static_cast<long>(i);
+      w.BeginObject();
+      w.Key("key").Value(params[i].key);
+      w.Key("symbol").Value(params[i].symbol);
+      w.Key("unit").Value(params[i].unit);
+      w.Key("true").Value(plant->theta_true()(k));
+      w.Key("initial").Value(plant->theta_initial()(k));
+      w.EndObject();
+    }
+    w.EndArray();
+    w.Key("theta_true").NumberArray(AsSpan(plant->theta_true()));
+    w.Key("theta_initial").NumberArray(AsSpan(plant->theta_initial()));
+    w.Key("initial_theta_err")
+        .Value((plant->theta_initial() - plant->theta_true()).norm());
+    w.Key("trace_columns").BeginArray();
+    for (const std::string& c : TraceColumns(*plant)) w.Value(c);
+    w.EndArray();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.Key("controllers").BeginArray();
+  for (const ControllerInfo& c : AllControllers()) {
+    w.BeginObject();
+    w.Key("name").Value(c.name);
+    w.Key("description").Value(c.description);
+    w.Key("gains").BeginArray();
+    for (Gain g : c.gains) w.Value(SpecOf(g).name);
+    w.EndArray();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.Key("gains").BeginArray();
+  for (const GainSpec& g : AllGains()) {
+    w.BeginObject();
+    w.Key("name").Value(g.name);
+    w.Key("unit").Value(g.unit);
+    w.Key("meaning").Value(g.meaning);
+    w.Key("default").Value(g.default_value);
+    Bound(w, "min", g.min);
+    w.Key("min_exclusive").Value(g.min_exclusive);
+    Bound(w, "max", g.max);
+    w.Key("tunable").Value(g.tunable);
+    if (g.tunable) {
+      w.Key("tune_min").Value(g.tune_min);
+      w.Key("tune_max").Value(g.tune_max);
+      w.Key("log_scale").Value(g.log_scale);
+    }
+    w.EndObject();
+  }
+  w.EndArray();
+  w.Key("metrics").BeginArray();
+  for (const std::string& m : MetricNames()) w.Value(m);
+  w.EndArray();
+  w.Key("scenarios").BeginArray();
+  for (const std::string& name : ShippedScenarioNames()) {
+    const Scenario s = LoadScenarioFile(ResolveScenario(name));
+    w.BeginObject();
+    w.Key("name").Value(name);
+    w.Key("plant").Value(s.plant->type_name());
+    w.Key("description").Value(s.description);
+    w.Key("duration_s").Value(s.duration);
+    w.EndObject();
+  }
+  w.EndArray();
+  w.EndObject();
+  return w.str();
+}
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+std::string DescribeText() {
+  std::string out;
+  for (const PlantType& type : AllPlants()) {
+    const auto plant = LoadPlant(DataDir() / "models" / type.model_file);
+    out += "plant " + std::string(type.name) + ": " +
+           std::string(type.description) + " (method " +
+           std::string(type.method) + ", models/" +
+           std::string(type.model_file) +
+           "), N = " + std::to_string(plant->dof()) +
+           ", P = " + std::to_string(plant->num_params()) + "\n";
+    out += "  parameter           unit       true    initial\n";
+    const auto params = plant->parameters();
+    for (size_t i = 0; i < params.size(); ++i) {
+      const long k = static_cast<long>(i);
+      char line[160];
+      std::snprintf(line, sizeof(line), "  %-18s  %-8s %8s %10s\n",
+                    params[i].key.c_str(), params[i].unit.c_str(),
+                    Num(plant->theta_true()(k)).c_str(),
+                    Num(plant->theta_initial()(k)).c_str());
+      out += line;
+    }
+  }
+  out += "gains (scenario [gains] or [gains.<controller>]):\n";
+  out +=
+      "  name            unit                          default   valid        "
+      "tuned over\n";
+  for (const GainSpec& g : AllGains()) {
+    const std::string valid =
+        std::string(g.min_exclusive ? "> " : "≥ ") + Num(g.min);
+    const std::string tune = g.tunable ? "[" + Num(g.tune_min) + ", " +
+                                             Num(g.tune_max) + "]" +
+                                             (g.log_scale ? " log" : "")
+                                       : "not tuned";
+    char line[240];
+    std::snprintf(line, sizeof(line), "  %-15s %-28s %9s   %-12s %s\n",
+                  std::string(g.name).c_str(), std::string(g.unit).c_str(),
+                  Num(g.default_value).c_str(),
+                  std::isfinite(g.min) ? valid.c_str() : "any", tune.c_str());
+    out += line;
+  }
+  out += "controllers and their gains:\n";
+  for (const ControllerInfo& c : AllControllers()) {
+    std::string gains;
+    for (Gain g : c.gains) {
+      gains += (gains.empty() ? "" : ", ") + std::string(SpecOf(g).name);
+    }
+    out += "  " + std::string(c.name) + ": " + gains + "\n";
+  }
+  std::string metrics;
+  for (const std::string& m : MetricNames()) {
+    metrics += (metrics.empty() ? "" : ", ") + m;
+  }
+  out += "metrics: " + metrics + "\n";
+  return out;
+}
+
+}  // namespace
+
+Command AddDescribeCommand(CLI::App& app) {
+  auto json = std::make_shared<bool>(false);
+  CLI::App* sub = app.add_subcommand(
+      "describe",
+      "Print the plants (parameters, units, true and initial Θ), the "
+      "controllers' gains (defaults, bounds, tuning intervals), the metrics "
+      "and "
+      "the trace columns");
+  sub->add_flag("--json", *json,
+                "As JSON (what tools/*.py read instead of retyping names)");
+  return {sub, [json] {
+            std::fputs((*json ? DescribeJson() : DescribeText()).c_str(),
+                       stdout);
+            return static_cast<int>(kOk);
+          }};
+}
+
+}  // namespace rfpt::cli
