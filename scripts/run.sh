@@ -9,7 +9,7 @@ mkdir -p "$results"
 echo "== rfptbench compare: 7 controllers x 2 scenarios, 20 s each"
 "$bin" compare --out "$results" --jobs 2
 echo
-echo "== rfptbench validate: the paper's claims (SPEC §7)"
+echo "== rfptbench validate: the paper's claims (method §7)"
 status=0
 "$bin" validate --out "$results" --jobs 2 || status=$?
 echo

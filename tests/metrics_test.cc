@@ -1,4 +1,4 @@
-// SPEC §6's streaming metrics on synthetic signals with known values.
+// method §6's streaming metrics on synthetic signals with known values.
 #include "sim/metrics.h"
 
 #include <gtest/gtest.h>

@@ -31,7 +31,7 @@ TRACE_COLUMNS = ("t_s,qN1_m,qN2_m,qdN1_mps,qdN2_mps,q1_m,q2_m,qd1_mps,qd2_mps,e1
                  "rd1_mps2,rd2_mps2,r1_mps2,r2_mps2,qdd1_mps2,qdd2_mps2,F1_N,F2_N,Fd1_N,Fd2_N,"
                  + ",".join(f"theta_{k}{i}" for i in (1, 2) for k in THETA_KEYS)).split(",")
 MAX_POINTS = 4000        # long traces are thinned to about this many points per curve
-DISTURBANCE_WINDOW = (4.0, 8.0)  # s, shaded in the disturbed figures (SPEC §4)
+DISTURBANCE_WINDOW = (4.0, 8.0)  # s, shaded in the disturbed figures (method §4)
 
 # One line style per curve of a panel (Θ figures: estimate solid, true value dotted).
 STYLE = {

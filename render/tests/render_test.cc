@@ -29,7 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing_util::ScratchDir;
 
-// A plausible run: the SPEC §3 nominal trajectory, a small oscillating error,
+// A plausible run: the method §3 nominal trajectory, a small oscillating error,
 // and an optional disturbance window in the middle.
 PanelTrack MakeTrack(const std::string& label, int frames, int fps,
                      double error_scale, bool disturbed) {

@@ -1,4 +1,4 @@
-// The original AIDCR tuner (Lyapunov, Craig–Hsu–Sastry form), SPEC §5.
+// The original AIDCR tuner (Lyapunov, Craig–Hsu–Sastry form), method §5.
 #pragma once
 
 #include <Eigen/Core>

@@ -12,7 +12,7 @@ namespace rfpt {
 // The metric keys of a run's summary (method §6), in output order.
 std::vector<std::string> MetricNames();
 
-// One run as a JSON object: SPEC §6's metric names as keys, Θ̂_end as "theta",
+// One run as a JSON object: method §6's metric names as keys, Θ̂_end as "theta",
 // the timing fields apart under "timing".
 void WriteRunJson(class JsonWriter& w, const EpisodeResult& r);
 std::string RunSummaryJson(const EpisodeResult& r);

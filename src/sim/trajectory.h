@@ -1,5 +1,5 @@
-// Sums of sines: the nominal trajectory (SPEC §3) and the disturbance forces
-// (SPEC §4).
+// Sums of sines: the nominal trajectory (method §3) and the disturbance forces
+// (method §4).
 #pragma once
 
 #include <array>

@@ -23,7 +23,7 @@ std::vector<RunSpec> ValidationRuns(const Scenario& nominal,
                                     const Scenario& disturbed);
 
 // Evaluates C1–C7 on the results of ValidationRuns (in its order) and P0 on
-// `plant_check`. `initial_theta_err` is ‖Θ̂_0 − Θ_true‖ (18.581 for SPEC's
+// `plant_check`. `initial_theta_err` is ‖Θ̂_0 − Θ_true‖ (18.581 for the method's
 // values).
 std::vector<ClaimCheck> EvaluateClaims(
     const std::vector<EpisodeResult>& results,
