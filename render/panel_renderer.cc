@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "render/render_error.h"
+
 namespace rfpt::render {
 namespace {
 
@@ -33,9 +35,7 @@ int TextWidth(const mjrContext* con, const std::string& text, bool big) {
   return width;
 }
 
-bool Active(const AxisVector& fd) {
-  return fd.size() > 0 && (fd.array() != 0).any();
-}
+bool Active(const AxisVector& fd) { return (fd.array() != 0).any(); }
 
 }  // namespace
 
@@ -49,6 +49,19 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
       figure_(std::make_unique<mjvFigure>()) {
   const mjModel* m = model_;
   dof_ = plant.dof();
+  // Every sample carries one entry per axis of the plant; checked once here so
+  // that drawing need not.
+  for (std::size_t k = 0; k < track.frames.size(); ++k) {
+    const PanelSample& s = track.frames[k];
+    for (const AxisVector* v : {&s.q, &s.q_nominal, &s.e, &s.fd}) {
+      if (v->size() != dof_) {
+        throw RenderError(
+            "track '" + track.label + "' frame " + std::to_string(k) + " has " +
+            std::to_string(v->size()) + "-entry vectors; the plant has " +
+            std::to_string(dof_) + " axes");
+      }
+    }
+  }
   for (int i = 0; i < dof_; ++i) {
     for (int j = 0; j < m->njnt; ++j) {
       if (m->jnt_qposadr[j] == plant.qpos_adr(i)) body_[i] = m->jnt_bodyid[j];
@@ -111,9 +124,7 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
 // The camera never moves, so what it must show is measured once, at the
 // model's reference pose, with room above each body for its arrow.
 void PanelRenderer::MeasureTrack() {
-  PanelSample rest;
-  rest.q = rest.q_nominal = rest.e = rest.fd = AxisVector::Zero(dof_);
-  Pose(rest);
+  Pose(PanelSample(dof_));
   mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL,
                   &scene_);
   std::vector<std::array<double, 3>> arrows;
@@ -158,13 +169,11 @@ void PanelRenderer::Pose(const PanelSample& s) {
   const mjModel* m = model_;
   mjData* d = data_.get();
   for (int i = 0; i < dof_; ++i) {
-    // A sample with fewer entries than the plant has axes shows the rest at 0.
-    d->qpos[plant_.qpos_adr(i)] = Drawable(i < s.q.size() ? s.q(i) : 0.0);
+    d->qpos[plant_.qpos_adr(i)] = Drawable(s.q(i));
     const int mocap = plant_.ghost_mocap(i);
     if (mocap < 0 || ghost_body_[i] < 0) continue;
     const mjtNum* home = m->body_pos + 3 * ghost_body_[i];
-    d->mocap_pos[3 * mocap + 0] =
-        Drawable(i < s.q_nominal.size() ? s.q_nominal(i) : 0.0);
+    d->mocap_pos[3 * mocap + 0] = Drawable(s.q_nominal(i));
     d->mocap_pos[3 * mocap + 1] = home[1];
     d->mocap_pos[3 * mocap + 2] = home[2];
   }
@@ -188,7 +197,7 @@ void PanelRenderer::UpdateScene(const PanelSample& s, const mjrRect& viewport) {
 
 void PanelRenderer::AddDisturbanceArrows(const PanelSample& s) {
   const mjData* d = data_.get();
-  for (int i = 0; i < std::min<int>(dof_, static_cast<int>(s.fd.size())); ++i) {
+  for (int i = 0; i < dof_; ++i) {
     const double fd = s.fd(i);
     if (fd == 0 || !std::isfinite(fd) || scene_.ngeom >= scene_.maxgeom)
       continue;
@@ -213,7 +222,7 @@ void PanelRenderer::DrawText(const PanelSample& s, const PanelLayout& layout,
   char values[64];
   std::snprintf(values, sizeof(values), "%.2f s", s.t);
   std::string value_text = values;
-  for (int i = 0; i < std::min<int>(dof_, static_cast<int>(s.e.size())); ++i) {
+  for (int i = 0; i < dof_; ++i) {
     names += "\n|e" + std::to_string(i + 1) + "|";
     std::snprintf(values, sizeof(values), "\n%.2e %s", std::fabs(s.e(i)),
                   axes[i].unit.c_str());
@@ -222,7 +231,7 @@ void PanelRenderer::DrawText(const PanelSample& s, const PanelLayout& layout,
   if (Active(s.fd)) {
     names += "\nFd";
     value_text += "\n";
-    for (int i = 0; i < s.fd.size(); ++i) {
+    for (int i = 0; i < dof_; ++i) {
       std::snprintf(values, sizeof(values), "%s%.1f", i > 0 ? ", " : "",
                     s.fd(i));
       value_text += values;
@@ -273,7 +282,7 @@ void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot,
     int n = 0;
     for (std::size_t k = first; k <= frame; k += stride) {
       // Clamped, so an error beyond the range runs along the plot's edge.
-      const double e_mm = i < frames[k].e.size() ? 1e3 * frames[k].e(i) : 0.0;
+      const double e_mm = 1e3 * frames[k].e(i);
       const float y = std::isfinite(e_mm) ? std::clamp(static_cast<float>(e_mm),
                                                        -range_mm, range_mm)
                                           : 0.0f;

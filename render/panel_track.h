@@ -10,6 +10,14 @@ namespace rfpt::render {
 
 // One video frame of one panel, in SI units.
 struct PanelSample {
+  PanelSample() = default;
+  // All vectors at zero for a plant of `axes` axes.
+  explicit PanelSample(int axes)
+      : q(AxisVector::Zero(axes)),
+        q_nominal(AxisVector::Zero(axes)),
+        e(AxisVector::Zero(axes)),
+        fd(AxisVector::Zero(axes)) {}
+
   double t = 0;  // simulated time [s]
   // One entry per axis of the plant (the same count in every sample).
   AxisVector q;          // realised positions (the plant's bodies)

@@ -29,7 +29,7 @@ std::vector<PanelTrack> ThreeTracks(int frames) {
     track.label = names[i];
     for (int k = 0; k < frames; ++k) {
       // From the disturbance window on, so arrows and labels are drawn too.
-      PanelSample s;
+      PanelSample s(2);
       s.t = 4.0 + k / 30.0;
       s.q_nominal =
           AxisValues(std::sin(s.t) + 0.3 * std::sin(2.3 * s.t),

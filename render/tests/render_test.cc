@@ -36,7 +36,7 @@ PanelTrack MakeTrack(const std::string& label, int frames, int fps,
   PanelTrack track;
   track.label = label;
   for (int k = 0; k < frames; ++k) {
-    PanelSample s;
+    PanelSample s(2);
     s.t = static_cast<double>(k) / fps;
     s.q_nominal =
         AxisValues(std::sin(s.t) + 0.3 * std::sin(2.3 * s.t),
@@ -154,6 +154,20 @@ Centroid Where(const std::vector<bool>& in, const std::vector<bool>& out,
   return c;
 }
 
+TEST_F(RenderTest, SamplesOfTheWrongSizeAreRefusedUpFront) {
+  PanelTrack track;
+  track.label = "short";
+  track.frames.assign(2, PanelSample(1));  // the plant has two axes
+  try {
+    FrameRenderer renderer(*plant_, {track}, 64, 48, Quality::kDraft);
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("track 'short' frame 0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   // Frame 0: both bodies on their ghosts at the origin. Frame 1: oscillator 1
   // is 1 m to the right of its ghost. The errors shown stay zero so the text
@@ -161,7 +175,7 @@ TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   PanelTrack track;
   track.label = "forced";
   track.error_range = 1e-3;
-  track.frames.resize(2);
+  track.frames.assign(2, PanelSample(2));
   track.frames[1].t = 1.0 / 30;
   track.frames[1].q = AxisValues(1.0, 0.0);
   const std::vector<PanelTrack> tracks = {track, track};

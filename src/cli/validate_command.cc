@@ -26,14 +26,7 @@ struct ValidateOptions {
 };
 
 int Validate(const ValidateOptions& opt) {
-  const PlantType* type = FindPlant(opt.plant);
-  if (type == nullptr) {
-    std::string known;
-    for (const PlantType& t : AllPlants())
-      known += (known.empty() ? "" : ", ") + std::string(t.name);
-    throw std::invalid_argument("unknown plant \"" + opt.plant +
-                                "\" (known: " + known + ")");
-  }
+  const PlantType* type = &PlantNamed(opt.plant);
   const std::string prefix(type->scenario_prefix);
   const Scenario nominal = LoadScenarioFile(
       ResolveScenario(opt.nominal.empty() ? prefix + "nominal" : opt.nominal));

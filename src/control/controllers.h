@@ -4,6 +4,7 @@
 // Sizes are fixed at compile time: nothing here allocates per cycle.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -17,43 +18,57 @@
 
 namespace rfpt {
 
-// What every controller keeps from cycle n−1 to cycle n; Reset() restores
-// the state before cycle 0 for all of them alike.
+// What the inverse-dynamics controllers keep from cycle n−1 to cycle n.
 template <class Model>
-struct ControllerState {
+struct InverseDynamicsState {
   using Vec = typename Model::Vec;
   typename Model::Theta theta_hat;        // Θ̂ of the last committed cycle
   bool has_previous = false;              // false before cycle 0
   Vec q = Vec::Zero(), qd = Vec::Zero();  // q_{n−1}, q̇_{n−1}
   Vec e = Vec::Zero(), ed = Vec::Zero();  // e_{n−1}, ė_{n−1}
   Vec r = Vec::Zero();                    // r_{n−1}
-  typename Model::Regressor yr =
-      Model::Regressor::Zero();  // Slotine–Li Yr_{n−1}
-  Vec s = Vec::Zero();           // Slotine–Li s_{n−1}
 };
 
+// What Slotine–Li keeps: Yr_{n−1} and s_{n−1}.
 template <class Model>
+struct SlotineLiState {
+  typename Model::Theta theta_hat;
+  bool has_previous = false;
+  typename Model::Regressor yr = Model::Regressor::Zero();
+  typename Model::Vec s = Model::Vec::Zero();
+};
+
+// pd keeps nothing but Θ̂_0.
+template <class Model>
+struct FixedModelState {
+  typename Model::Theta theta_hat;
+};
+
+// The state machinery every controller shares: two buffers, the committed
+// state of cycle n−1 and the one Compute stages for cycle n; Advance flips
+// them, Reset puts both back to the state before cycle 0.
+template <class Model, class StateT>
 class ControllerBase : public Controller {
  public:
   using Vec = typename Model::Vec;
   using Theta = typename Model::Theta;
   using Regressor = typename Model::Regressor;
-  using State = ControllerState<Model>;
+  using State = StateT;
 
   std::string_view name() const override { return info_.name; }
   void Reset() override {
-    state_ = initial_;
-    next_ = initial_;
+    states_ = {initial_, initial_};
+    committed_ = 0;
     record_ = CycleRecord(Model::kAxes);
   }
-  void Advance() override { state_ = next_; }
+  void Advance() override { committed_ ^= 1; }
   std::span<const double> theta_hat() const override {
-    return {state_.theta_hat.data(), static_cast<size_t>(Model::kParams)};
+    return {state().theta_hat.data(), static_cast<size_t>(Model::kParams)};
   }
   const CycleRecord& last() const override { return record_; }
 
   // The committed state (tests).
-  const State& state() const { return state_; }
+  const State& state() const { return states_[committed_]; }
 
  protected:
   ControllerBase(const ControllerInfo& info, const ControllerConfig& config)
@@ -71,6 +86,13 @@ class ControllerBase : public Controller {
     CheckGains(info, gains_);
     initial_.theta_hat = config.theta0;
     Reset();
+  }
+
+  // The buffer Compute fills for cycle n, starting as a copy of cycle n−1's.
+  State& Stage() const {
+    State& next = states_[committed_ ^ 1];
+    next = states_[committed_];
+    return next;
   }
 
   // Step 1 of method §5: e, ė and r_d = q̈N + K1 e + K2 ė.
@@ -94,8 +116,11 @@ class ControllerBase : public Controller {
   GainValues gains_;
   double h_;
   State initial_;
-  State state_;
-  mutable State next_;  // the state after the cycle last computed
+
+ private:
+  // Compute writes only the staged buffer and the record; both are outputs.
+  mutable std::array<State, 2> states_;
+  int committed_ = 0;
   mutable CycleRecord record_;
 };
 
@@ -105,8 +130,9 @@ enum class ParameterTuner { kNone, kModifiedAidcr, kOriginalAidcr };
 // ct, aidcr, maidcr, rfpt and rfpt-maidcr: an acceleration rule and a
 // parameter tuner around F_n = Y(q_n, q̇_n, r_n) Θ̂_n.
 template <class Model>
-class InverseDynamicsController final : public ControllerBase<Model> {
-  using Base = ControllerBase<Model>;
+class InverseDynamicsController final
+    : public ControllerBase<Model, InverseDynamicsState<Model>> {
+  using Base = ControllerBase<Model, InverseDynamicsState<Model>>;
   using typename Base::Regressor;
   using typename Base::Vec;
 
@@ -125,9 +151,8 @@ class InverseDynamicsController final : public ControllerBase<Model> {
   }
 
   const CycleRecord& Compute(const Observation& obs) const override {
-    const auto& prev = this->state_;
-    auto& next = this->next_;
-    next = prev;
+    const auto& prev = this->state();
+    auto& next = this->Stage();
     const Vec q(obs.q), qd(obs.qd), qdd_prev(obs.qdd_prev);
     // 1. e, ė, r_d.
     Vec e, ed, r_desired;
@@ -164,7 +189,7 @@ class InverseDynamicsController final : public ControllerBase<Model> {
     next.ed = ed;
     next.r = r;
     this->Record(e, ed, r_desired, r, force);
-    return this->record_;
+    return this->last();
   }
 
  private:
@@ -178,8 +203,9 @@ class InverseDynamicsController final : public ControllerBase<Model> {
 // pd: F = M̂(q_n; Θ̂_0)(K1 e + K2 ė), no model terms, no adaptation. It has no
 // acceleration command; r is reported as r_d.
 template <class Model>
-class PdController final : public ControllerBase<Model> {
-  using Base = ControllerBase<Model>;
+class PdController final
+    : public ControllerBase<Model, FixedModelState<Model>> {
+  using Base = ControllerBase<Model, FixedModelState<Model>>;
   using typename Base::Vec;
 
  public:
@@ -187,7 +213,6 @@ class PdController final : public ControllerBase<Model> {
       : Base(info, config) {}
 
   const CycleRecord& Compute(const Observation& obs) const override {
-    this->next_ = this->state_;
     Vec e, ed, r_desired;
     this->KinematicRule(obs, e, ed, r_desired);
     const Vec q(obs.q);
@@ -195,9 +220,8 @@ class PdController final : public ControllerBase<Model> {
         InertiaFromRegressor<Model>(q, this->initial_.theta_hat));
     const Vec force =
         m_hat.Apply(this->gains_.K1() * e + this->gains_.K2() * ed);
-    this->next_.has_previous = true;
     this->Record(e, ed, r_desired, r_desired, force);
-    return this->record_;
+    return this->last();
   }
 };
 
@@ -207,8 +231,9 @@ class PdController final : public ControllerBase<Model> {
 //   F_n = Yr_n Θ̂_n − K_D s_n
 // It has no acceleration command; r is reported as r_d.
 template <class Model>
-class SlotineLiController final : public ControllerBase<Model> {
-  using Base = ControllerBase<Model>;
+class SlotineLiController final
+    : public ControllerBase<Model, SlotineLiState<Model>> {
+  using Base = ControllerBase<Model, SlotineLiState<Model>>;
   using typename Base::Regressor;
   using typename Base::Vec;
 
@@ -218,9 +243,8 @@ class SlotineLiController final : public ControllerBase<Model> {
       : Base(info, config) {}
 
   const CycleRecord& Compute(const Observation& obs) const override {
-    const auto& prev = this->state_;
-    auto& next = this->next_;
-    next = prev;
+    const auto& prev = this->state();
+    auto& next = this->Stage();
     const GainValues& g = this->gains_;
     Vec e, ed, r_desired;
     this->KinematicRule(obs, e, ed, r_desired);
@@ -239,7 +263,7 @@ class SlotineLiController final : public ControllerBase<Model> {
     next.yr = yr;
     next.s = s;
     this->Record(e, ed, r_desired, r_desired, force);
-    return this->record_;
+    return this->last();
   }
 };
 

@@ -29,6 +29,7 @@ struct ParameterInfo {
   std::string key;     // its scenario key under [initial_model], e.g. "osc1.m"
   std::string symbol;  // short name for trace columns and tables, e.g. "m1"
   std::string unit;    // SI unit, e.g. "kg"
+  bool positive = false;  // must be > 0 in any model (a mass or an inertia)
 };
 
 // One axis (joint) of the plant.

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -42,6 +43,11 @@ std::string OneLine(std::string s) {
   return s;
 }
 
+[[noreturn]] void FailModel(const std::filesystem::path& path,
+                            const std::string& problem) {
+  throw ModelError(path.string() + ": " + problem);
+}
+
 }  // namespace
 
 std::span<const PlantType> AllPlants() { return kPlants; }
@@ -53,10 +59,14 @@ const PlantType* FindPlant(std::string_view name) {
   return nullptr;
 }
 
+const PlantType& PlantNamed(std::string_view name) {
+  if (const PlantType* type = FindPlant(name)) return *type;
+  throw std::invalid_argument("unknown plant \"" + std::string(name) +
+                              "\" (known: " + KnownPlants() + ")");
+}
+
 std::shared_ptr<const PlantModel> LoadPlant(const std::filesystem::path& path) {
-  auto fail = [&](const std::string& problem) -> void {
-    throw ModelError(path.string() + ": " + problem);
-  };
+  auto fail = [&path](const std::string& problem) { FailModel(path, problem); };
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     fail(std::filesystem::exists(path, ec) ? "not a regular file"

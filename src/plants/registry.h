@@ -25,6 +25,9 @@ struct PlantType {
 
 std::span<const PlantType> AllPlants();
 const PlantType* FindPlant(std::string_view name);
+// The entry for `name`; throws std::invalid_argument naming the unknown plant
+// and the known ones.
+const PlantType& PlantNamed(std::string_view name);
 
 // Loads and checks an MJCF file: compiles it, reads which plant it is from
 // its <custom><text name="rfpt_plant" data="…"/>, and builds that plant.

@@ -64,17 +64,25 @@ class SchemaReader {
     throw ScenarioError(where + ": " + problem);
   }
 
+  // Fails on a key of `t` not in `allowed`; `what` qualifies the message
+  // ("unknown key for plant vdp_chain3").
+  template <class Keys>
   void OnlyKeys(const toml::table& t, const std::string& path,
-                std::initializer_list<std::string_view> allowed) const {
+                const Keys& allowed,
+                const std::string& what = "unknown key") const {
     for (auto&& [k, v] : t) {
-      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
+      if (std::find(std::begin(allowed), std::end(allowed), k.str()) ==
+          std::end(allowed)) {
         std::string list;
         for (std::string_view a : allowed)
           list += (list.empty() ? "" : ", ") + std::string(a);
-        Fail(&v, Join(path, k.str()),
-             "unknown key (allowed here: " + list + ")");
+        Fail(&v, Join(path, k.str()), what + " (allowed here: " + list + ")");
       }
     }
+  }
+  void OnlyKeys(const toml::table& t, const std::string& path,
+                std::initializer_list<std::string_view> allowed) const {
+    OnlyKeys<std::initializer_list<std::string_view>>(t, path, allowed);
   }
 
   double Number(const toml::node& n, const std::string& key) const {
@@ -316,41 +324,30 @@ Scenario LoadScenarioFile(const std::filesystem::path& file,
     s.trace_every = static_cast<int>(n->value<int64_t>().value());
   }
 
-  std::vector<std::string_view> axis_keys;
-  std::vector<std::string> force_keys;
-  for (const AxisInfo& a : plant.axes()) axis_keys.push_back(a.name);
-  for (int i = 0; i < n_axes; ++i)
+  const std::string unknown_for_plant =
+      "unknown key for plant " + plant.type_name();
+  std::vector<std::string> axis_keys, force_keys;
+  for (int i = 0; i < n_axes; ++i) {
+    axis_keys.push_back(plant.axes()[i].name);
     force_keys.push_back("f" + std::to_string(i + 1));
-  auto only_keys = [&](const toml::table& t, const std::string& path,
-                       const std::vector<std::string_view>& allowed) {
-    for (auto&& [k, v] : t) {
-      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
-        std::string list;
-        for (std::string_view a : allowed)
-          list += (list.empty() ? "" : ", ") + std::string(a);
-        r.Fail(&v, Join(path, k.str()),
-               "unknown key for plant " + plant.type_name() +
-                   " (allowed here: " + list + ")");
-      }
-    }
-  };
+  }
 
   const toml::table* nominal = r.Table(root, "", "nominal");
   if (nominal == nullptr)
     r.Fail(&root, "nominal", "missing (the nominal trajectory of every axis)");
-  only_keys(*nominal, "nominal", axis_keys);
+  r.OnlyKeys(*nominal, "nominal", axis_keys, unknown_for_plant);
   s.nominal.axis.resize(n_axes);
   for (int i = 0; i < n_axes; ++i) {
-    const std::string key(axis_keys[i]);
+    const std::string& key = axis_keys[i];
     if (!nominal->contains(key)) r.Fail(nominal, "nominal." + key, "missing");
     s.nominal.axis[i] = r.Sines(*nominal, "nominal", key);
   }
 
   s.disturbance.force.resize(n_axes);
   if (const toml::table* dist = r.Table(root, "", "disturbance")) {
-    std::vector<std::string_view> allowed = {"start", "end"};
-    for (const std::string& f : force_keys) allowed.push_back(f);
-    only_keys(*dist, "disturbance", allowed);
+    std::vector<std::string> allowed = {"start", "end"};
+    allowed.insert(allowed.end(), force_keys.begin(), force_keys.end());
+    r.OnlyKeys(*dist, "disturbance", allowed, unknown_for_plant);
     s.disturbance.enabled = true;
     s.disturbance.start = r.RequiredNumber(*dist, "disturbance", "start");
     s.disturbance.end = r.RequiredNumber(*dist, "disturbance", "end");
@@ -366,50 +363,49 @@ Scenario LoadScenarioFile(const std::filesystem::path& file,
     }
   }
 
-  // [initial_model]: the plant's parameter keys, "group.member" as
-  // group = { member = … }; absent: the plant's own initial model.
+  // [initial_model] in the plant's parameter keys: "osc1.m" is read as
+  // osc1 = { m = … }, a key without a dot as a plain number. Absent: the
+  // plant's own initial model.
   s.theta0 = plant.theta_initial();
   if (const toml::table* init = r.Table(root, "", "initial_model")) {
-    std::vector<std::string> groups;
-    std::vector<std::string> top;
+    // The allowed keys: the heads, and the members under each head.
+    std::map<std::string, std::vector<std::string>> members;
+    std::vector<std::string> heads;
     for (const ParameterInfo& p : plant.parameters()) {
       const size_t dot = p.key.find('.');
       const std::string head = p.key.substr(0, dot);
-      if (std::find(top.begin(), top.end(), head) == top.end())
-        top.push_back(head);
+      if (members.count(head) == 0) heads.push_back(head);
+      std::vector<std::string>& under_head = members[head];
+      if (dot != std::string::npos) under_head.push_back(p.key.substr(dot + 1));
     }
-    std::vector<std::string_view> top_view(top.begin(), top.end());
-    only_keys(*init, "initial_model", top_view);
-    const auto params = plant.parameters();
-    for (const std::string& head : top) {
-      const std::string path = "initial_model." + head;
-      const toml::node* node = init->get(head);
-      if (node == nullptr) r.Fail(init, path, "missing");
-      std::vector<std::string_view> members;
-      for (const ParameterInfo& p : params) {
-        if (p.key.rfind(head + ".", 0) == 0)
-          members.push_back(std::string_view(p.key).substr(head.size() + 1));
-      }
-      if (members.empty()) {  // a plain number
-        for (size_t k = 0; k < params.size(); ++k) {
-          if (params[k].key == head)
-            s.theta0(static_cast<long>(k)) = r.Number(*node, path);
-        }
-        continue;
-      }
+    r.OnlyKeys(*init, "initial_model", heads, unknown_for_plant);
+    for (const auto& [head, keys] : members) {
+      if (keys.empty()) continue;
       const toml::table* group = r.Table(*init, "initial_model", head);
-      only_keys(*group, path, members);
-      for (size_t k = 0; k < params.size(); ++k) {
-        if (params[k].key.rfind(head + ".", 0) != 0) continue;
-        const std::string member = params[k].key.substr(head.size() + 1);
-        const double v = r.RequiredNumber(*group, path, member);
-        if (params[k].unit == "kg" || params[k].unit == "kg m²") {
-          if (v <= 0)
-            r.Fail(group->get(member), path + "." + member,
-                   "the mass must be positive");
-        }
-        s.theta0(static_cast<long>(k)) = v;
+      if (group == nullptr) r.Fail(init, "initial_model." + head, "missing");
+      r.OnlyKeys(*group, "initial_model." + head, keys, unknown_for_plant);
+    }
+    const auto params = plant.parameters();
+    for (size_t k = 0; k < params.size(); ++k) {
+      const std::string& key = params[k].key;
+      const size_t dot = key.find('.');
+      const std::string path = "initial_model." + key;
+      double v = 0;
+      const toml::node* node = nullptr;
+      if (dot == std::string::npos) {
+        node = init->get(key);
+        if (node == nullptr) r.Fail(init, path, "missing");
+        v = r.Number(*node, path);
+      } else {
+        const toml::table& group = *init->get(key.substr(0, dot))->as_table();
+        v = r.RequiredNumber(group, "initial_model." + key.substr(0, dot),
+                             key.substr(dot + 1));
+        node = group.get(key.substr(dot + 1));
       }
+      if (params[k].positive && v <= 0) {
+        r.Fail(node, path, "the mass must be positive");
+      }
+      s.theta0(static_cast<long>(k)) = v;
     }
   }
 

@@ -55,7 +55,7 @@ class VdpPlant final : public PlantModel {
         theta_true_(i * kVdpParamsPerAxis + c) = block[c];
         theta_initial_(i * kVdpParamsPerAxis + c) = init_block[c];
       }
-      params_.push_back({osc + ".m", "m" + k, "kg"});
+      params_.push_back({osc + ".m", "m" + k, "kg", true});
       params_.push_back({osc + ".mu", "mu" + k, "N s/m³"});
       params_.push_back({osc + ".mu_c", "muc" + k, "N s/m"});
       params_.push_back({osc + ".k", "k" + k, "N/m"});
