@@ -10,6 +10,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+option(RFPT_WITH_RENDER "Build render/ (OSMesa, FFmpeg) and rfptbench render" ON)
 option(RFPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Every dependency from Debian's packages, found the normal way.
@@ -20,8 +21,10 @@ find_package(benchmark CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 CONFIG REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+if(RFPT_WITH_RENDER)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+endif()
 
 # Warnings as errors for our own code only (dependencies come in as system headers).
 # -Wno-restrict: GCC 12 reports false positives for `"literal" + std::string` (GCC bug 105329).
@@ -41,7 +44,9 @@ add_subdirectory(src)
 
 include(CTest)
 add_subdirectory(bench)
-add_subdirectory(render)
+if(RFPT_WITH_RENDER)
+  add_subdirectory(render)
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

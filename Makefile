@@ -4,7 +4,7 @@ ASAN_BUILD ?= build-asan
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build test run asan bench format clean
+.PHONY: all deps build build-compute test run asan bench format clean
 
 all: build
 
@@ -16,6 +16,11 @@ $(BUILD)/CMakeCache.txt:
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS)
+
+# Everything but render/ (no OSMesa, no FFmpeg): what a compute node running shards needs.
+build-compute: deps
+	cmake -S . -B build-compute -DCMAKE_BUILD_TYPE=Release -DRFPT_WITH_RENDER=OFF
+	cmake --build build-compute -j$(JOBS)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
@@ -37,4 +42,4 @@ format:
 	clang-format -i --style=Google $$(git ls-files '*.h' '*.cc')
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) build-compute

@@ -15,14 +15,14 @@
 
 #include "control/controller.h"
 #include "control/registry.h"
+#include "experiment/batch.h"
+#include "io/scenario_file.h"
+#include "plant/hooks.h"
+#include "plant/mujoco_errors.h"
 #include "plant/plant.h"
+#include "plant/plant_hooks.h"
 #include "plants/registry.h"
-#include "sim/batch.h"
 #include "sim/episode.h"
-#include "sim/hooks.h"
-#include "sim/mujoco_errors.h"
-#include "sim/plant_hooks.h"
-#include "sim/scenario_file.h"
 
 namespace rfpt {
 namespace {

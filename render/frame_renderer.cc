@@ -2,8 +2,8 @@
 
 #include <string>
 
+#include "plant/mujoco_errors.h"
 #include "render/render_error.h"
-#include "sim/mujoco_errors.h"
 
 namespace rfpt::render {
 

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "plant/mujoco_errors.h"
 #include "plants/registry.h"
 #include "render/error_range.h"
 #include "render/render_video.h"
-#include "sim/mujoco_errors.h"
 
 namespace rfpt::render {
 namespace {

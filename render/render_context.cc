@@ -8,8 +8,8 @@
 #include <mutex>
 #include <string>
 
+#include "plant/mujoco_errors.h"
 #include "render/render_error.h"
-#include "sim/mujoco_errors.h"
 
 namespace rfpt::render {
 namespace {

@@ -1,26 +1,47 @@
-# rfpt_core: plant, controllers, simulation. Knows MuJoCo and Eigen, nothing of the CLI.
-add_library(rfpt_core STATIC
-  plant/plant.cc
-  control/gains.cc
-  control/registry.cc
-  plants/vdp/eq1_oracle.cc
-  plants/vdp/vdp_plant.cc
-  plants/registry.cc
-  sim/mujoco_errors.cc
-  sim/hooks.cc
-  sim/scenario.cc
-  sim/metrics.cc
-  sim/atomic_file.cc
-  sim/trace.cc
-  sim/episode.cc
-  sim/scenario_file.cc
-  sim/report.cc
-  sim/batch.cc
-  sim/validate.cc
-)
-target_include_directories(rfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rfpt_core PUBLIC mujoco::mujoco Eigen3::Eigen PRIVATE PkgConfig::TOMLPP rfpt_warnings)
-target_compile_definitions(rfpt_core PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}")
+# One library per concern, each linking only what it needs (see README, "Structure"):
+#   rfpt_control     controllers generic in N × P, gains, the controller registry (Eigen only)
+#   rfpt_plant       the Plant interface, the MuJoCo callback bridge, MuJoCo error handling
+#   rfpt_plants      the plants (src/plants/<family>/) and the plant registry
+#   rfpt_sim         scenarios, the Episode loop, metrics
+#   rfpt_io          scenario TOML, trace CSV, summaries (JSON/CSV/Markdown), atomic files
+#   rfpt_experiment  run specs and batches
+#   rfpt_paper       the paper's claims (validate)
+# A compute node needs none of render/ (RFPT_WITH_RENDER=OFF leaves OSMesa and FFmpeg out).
+set(RFPT_SRC ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(rfpt_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${RFPT_SRC})
+  target_link_libraries(${name} PRIVATE rfpt_warnings)
+endfunction()
+
+rfpt_library(rfpt_control control/gains.cc control/registry.cc)
+target_link_libraries(rfpt_control PUBLIC Eigen3::Eigen)
+
+rfpt_library(rfpt_plant plant/plant.cc plant/hooks.cc plant/mujoco_errors.cc)
+target_link_libraries(rfpt_plant PUBLIC rfpt_control mujoco::mujoco Eigen3::Eigen)
+
+rfpt_library(rfpt_plants plants/registry.cc plants/vdp/vdp_plant.cc plants/vdp/eq1_oracle.cc)
+target_link_libraries(rfpt_plants PUBLIC rfpt_plant rfpt_control)
+
+rfpt_library(rfpt_sim sim/scenario.cc sim/metrics.cc sim/episode.cc)
+target_link_libraries(rfpt_sim PUBLIC rfpt_plant rfpt_control)
+
+rfpt_library(rfpt_io io/atomic_file.cc io/trace.cc io/scenario_file.cc io/report.cc
+  io/metadata.cc)
+target_link_libraries(rfpt_io PUBLIC rfpt_sim rfpt_plants PRIVATE PkgConfig::TOMLPP)
+target_compile_definitions(rfpt_io PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}")
+
+rfpt_library(rfpt_experiment experiment/batch.cc)
+target_link_libraries(rfpt_experiment PUBLIC rfpt_io rfpt_sim)
+
+rfpt_library(rfpt_paper paper/validate.cc)
+target_link_libraries(rfpt_paper PUBLIC rfpt_experiment)
+
+# Everything but the CLI and render/, for tests and benchmarks.
+add_library(rfpt_core INTERFACE)
+target_link_libraries(rfpt_core INTERFACE rfpt_paper rfpt_experiment rfpt_io rfpt_sim
+                      rfpt_plants rfpt_plant rfpt_control)
 
 add_executable(rfptbench
   cli/main.cc
@@ -30,7 +51,13 @@ add_executable(rfptbench
   cli/run_command.cc
   cli/compare_command.cc
   cli/validate_command.cc
-  cli/render_command.cc
   cli/describe_command.cc
+  $<IF:$<BOOL:${RFPT_WITH_RENDER}>,cli/render_command.cc,cli/render_unavailable.cc>
 )
-target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_render CLI11::CLI11 rfpt_warnings)
+target_link_libraries(rfptbench PRIVATE rfpt_core CLI11::CLI11 rfpt_warnings)
+if(RFPT_WITH_RENDER)
+  target_link_libraries(rfptbench PRIVATE rfpt_render)
+  target_compile_definitions(rfptbench PRIVATE RFPT_WITH_RENDER=1)
+else()
+  target_compile_definitions(rfptbench PRIVATE RFPT_WITH_RENDER=0)
+endif()

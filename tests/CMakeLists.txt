@@ -19,6 +19,7 @@ rfpt_test(allocation_test allocation_test.cc)
 rfpt_test(bridge_test bridge_test.cc)
 rfpt_test(scenario_test scenario_test.cc)
 rfpt_test(metrics_test metrics_test.cc)
+rfpt_test(divergence_test divergence_test.cc)
 rfpt_test(cli_test cli_test.cc)
 target_compile_definitions(cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
 add_dependencies(cli_test rfptbench)
@@ -29,18 +30,21 @@ add_test(NAME coupled_vdp_regression
                  $<TARGET_FILE:rfptbench> ${CMAKE_CURRENT_BINARY_DIR}/tmp/regression)
 set_tests_properties(coupled_vdp_regression PROPERTIES TIMEOUT 120)
 
-# The figures and the results page, on a real short results folder.
-set(PAGE_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/tmp/page_results)
-add_test(NAME page_results_setup
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/page/make_results.sh $<TARGET_FILE:rfptbench> ${PAGE_RESULTS})
-set_tests_properties(page_results_setup PROPERTIES FIXTURES_SETUP page_results)
-add_test(NAME figures_test
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_figures.py ${PAGE_RESULTS})
-set_tests_properties(figures_test PROPERTIES FIXTURES_REQUIRED page_results FIXTURES_SETUP figures)
-add_test(NAME page_test
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_page.py ${PAGE_RESULTS}
-                 ${CMAKE_BINARY_DIR}/artifacts/results_page.png --expect-videos 2 --video-seconds 2)
-set_tests_properties(page_test PROPERTIES FIXTURES_REQUIRED "page_results;figures" TIMEOUT 120)
+if(RFPT_WITH_RENDER)  # the page shows videos
+  # The figures and the results page, on a real short results folder.
+  set(PAGE_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/tmp/page_results)
+  add_test(NAME page_results_setup
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/page/make_results.sh $<TARGET_FILE:rfptbench> ${PAGE_RESULTS})
+  set_tests_properties(page_results_setup PROPERTIES FIXTURES_SETUP page_results)
+  add_test(NAME figures_test
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_figures.py ${PAGE_RESULTS}
+                   --chain ${PAGE_RESULTS}-chain3)
+  set_tests_properties(figures_test PROPERTIES FIXTURES_REQUIRED page_results FIXTURES_SETUP figures)
+  add_test(NAME page_test
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_page.py ${PAGE_RESULTS}
+                   ${CMAKE_BINARY_DIR}/artifacts/results_page.png --expect-videos 2 --video-seconds 2)
+  set_tests_properties(page_test PROPERTIES FIXTURES_REQUIRED "page_results;figures" TIMEOUT 120)
+endif()
 # The test replaces the global operator new/delete with malloc/free; GCC 12 flags the pair
 # it inlines from the standard library as mismatched although both sides are ours.
 target_compile_options(allocation_test PRIVATE -Wno-mismatched-new-delete)

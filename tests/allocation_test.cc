@@ -7,7 +7,8 @@
 #include <new>
 
 #include "control/registry.h"
-#include "sim/batch.h"
+#include "experiment/batch.h"
+#include "io/trace.h"
 #include "sim/episode.h"
 #include "test_util.h"
 

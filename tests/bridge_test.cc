@@ -4,8 +4,8 @@
 #include <thread>
 
 #include "control/registry.h"
+#include "experiment/batch.h"
 #include "plants/registry.h"
-#include "sim/batch.h"
 #include "sim/episode.h"
 #include "test_util.h"
 

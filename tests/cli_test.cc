@@ -248,8 +248,14 @@ TEST(Cli, DivergedRunExitsThreeAndCompareStillFinishes) {
   EXPECT_THAT(cmp.out, HasSubstr("DIVERGED at t = "));
   EXPECT_THAT(cmp.err, HasSubstr("rfpt on nominal diverged"));
   const std::string json = tu::ReadFile(dir / "cmp/summary.json");
-  EXPECT_EQ(std::count(json.begin(), json.end(), '{'),
-            1 + 2 * 6);  // root + 6 runs with timing
+  size_t runs = 0;  // 3 controllers × 2 scenarios, each with its cycles_run
+  for (size_t at = json.find("\"cycles_run\""); at != std::string::npos;
+       at = json.find("\"cycles_run\"", at + 1)) {
+    ++runs;
+  }
+  EXPECT_EQ(runs, 6u);
+  EXPECT_THAT(json, HasSubstr("\"theta_true\": [10, 1, 3, 100"));
+  EXPECT_THAT(json, HasSubstr("\"start_s\": 4"));
   EXPECT_TRUE(std::filesystem::exists(
       dir / "cmp/runs/disturbed/rfpt-maidcr/trace.csv"));
 }

@@ -9,8 +9,8 @@
 #include <map>
 
 #include "control/registry.h"
+#include "experiment/batch.h"
 #include "plants/vdp/vdp_model.h"
-#include "sim/batch.h"
 #include "sim/episode.h"
 #include "test_util.h"
 

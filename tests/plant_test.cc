@@ -6,9 +6,9 @@
 #include <random>
 
 #include "control/inertia.h"
+#include "plant/plant_hooks.h"
 #include "plants/registry.h"
 #include "plants/vdp/vdp_model.h"
-#include "sim/plant_hooks.h"
 #include "test_util.h"
 
 namespace rfpt {

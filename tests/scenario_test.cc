@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim/scenario_file.h"
+#include "io/scenario_file.h"
 #include "test_util.h"
 
 namespace rfpt {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "sim/mujoco_errors.h"
+#include "plant/mujoco_errors.h"
 #include "test_util.h"
 
 namespace rfpt::testing_util {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario_file.h"
+#include "io/scenario_file.h"
 
 namespace rfpt::testing_util {
 

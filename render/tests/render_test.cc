@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "plant/mujoco_errors.h"
 #include "plants/registry.h"
 #include "render/error_range.h"
 #include "render/frame_pipeline.h"
@@ -20,7 +21,6 @@
 #include "render/render_video.h"
 #include "render/temp_output.h"
 #include "render/tests/video_probe.h"
-#include "sim/mujoco_errors.h"
 #include "tests/test_util.h"
 
 namespace rfpt::render {

@@ -3,7 +3,7 @@
 // configures after render/.)
 #include <gtest/gtest.h>
 
-#include "sim/mujoco_errors.h"
+#include "plant/mujoco_errors.h"
 
 int main(int argc, char** argv) {
   rfpt::InstallMujocoErrorHandlers();

@@ -5,10 +5,10 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
-#include "sim/atomic_file.h"
-#include "sim/batch.h"
-#include "sim/report.h"
-#include "sim/scenario_file.h"
+#include "experiment/batch.h"
+#include "io/atomic_file.h"
+#include "io/report.h"
+#include "io/scenario_file.h"
 
 namespace rfpt::cli {
 namespace {
@@ -58,7 +58,8 @@ int Compare(const CompareOptions& opt) {
   }
   const std::string table = CompareTable(results, false);
   std::fputs(table.c_str(), stdout);
-  WriteFileAtomically(out / "summary.json", CompareSummaryJson(results));
+  WriteFileAtomically(out / "summary.json",
+                      CompareSummaryJson(results, scenarios));
   WriteFileAtomically(out / "summary.csv", CompareSummaryCsv(results));
   WriteFileAtomically(out / "summary.md", CompareTable(results, true));
   std::printf("wrote %s/summary.{json,csv,md} and %zu traces under %s/runs/\n",

@@ -7,11 +7,12 @@
 
 #include "cli/commands.h"
 #include "control/registry.h"
+#include "io/json.h"
+#include "io/metadata.h"
+#include "io/report.h"
+#include "io/scenario_file.h"
+#include "io/trace.h"
 #include "plants/registry.h"
-#include "sim/json.h"
-#include "sim/report.h"
-#include "sim/scenario_file.h"
-#include "sim/trace.h"
 
 namespace rfpt::cli {
 namespace {
@@ -32,41 +33,10 @@ std::string DescribeJson() {
   for (const PlantType& type : AllPlants()) {
     const auto plant = LoadPlant(DataDir() / "models" / type.model_file);
     w.BeginObject();
-    w.Key("name").Value(type.name);
+    WritePlantFields(w, *plant);
     w.Key("description").Value(type.description);
     w.Key("method").Value(type.method);
-    w.Key("model").Value("models/" + std::string(type.model_file));
     w.Key("scenario_prefix").Value(type.scenario_prefix);
-    w.Key("timestep_s").Value(plant->timestep());
-    w.Key("axes").BeginArray();
-    for (const AxisInfo& a : plant->axes()) {
-      w.BeginObject();
-      w.Key("name").Value(a.name);
-      w.Key("unit").Value(a.unit);
-      w.Key("force_unit").Value(a.force_unit);
-      w.EndObject();
-    }
-    w.EndArray();
-    w.Key("parameters").BeginArray();
-    const auto params = plant->parameters();
-    for (size_t i = 0; i < params.size(); ++i) {
-      const long k = static_cast<long>(i);
-      w.BeginObject();
-      w.Key("key").Value(params[i].key);
-      w.Key("symbol").Value(params[i].symbol);
-      w.Key("unit").Value(params[i].unit);
-      w.Key("true").Value(plant->theta_true()(k));
-      w.Key("initial").Value(plant->theta_initial()(k));
-      w.EndObject();
-    }
-    w.EndArray();
-    w.Key("theta_true").NumberArray(AsSpan(plant->theta_true()));
-    w.Key("theta_initial").NumberArray(AsSpan(plant->theta_initial()));
-    w.Key("initial_theta_err")
-        .Value((plant->theta_initial() - plant->theta_true()).norm());
-    w.Key("trace_columns").BeginArray();
-    for (const std::string& c : TraceColumns(*plant)) w.Value(c);
-    w.EndArray();
     w.EndObject();
   }
   w.EndArray();
@@ -105,13 +75,7 @@ std::string DescribeJson() {
   w.EndArray();
   w.Key("scenarios").BeginArray();
   for (const std::string& name : ShippedScenarioNames()) {
-    const Scenario s = LoadScenarioFile(ResolveScenario(name));
-    w.BeginObject();
-    w.Key("name").Value(name);
-    w.Key("plant").Value(s.plant->type_name());
-    w.Key("description").Value(s.description);
-    w.Key("duration_s").Value(s.duration);
-    w.EndObject();
+    WriteScenarioJson(w, LoadScenarioFile(ResolveScenario(name)));
   }
   w.EndArray();
   w.EndObject();

@@ -3,8 +3,8 @@
 
 #include "cli/commands.h"
 #include "control/registry.h"
+#include "io/scenario_file.h"
 #include "plants/registry.h"
-#include "sim/scenario_file.h"
 
 namespace rfpt::cli {
 

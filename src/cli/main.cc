@@ -6,11 +6,13 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/scenario_file.h"
+#include "plant/mujoco_errors.h"
 #include "plant/mujoco_util.h"
+#if RFPT_WITH_RENDER
 #include "render/render_error.h"
-#include "sim/atomic_file.h"
-#include "sim/mujoco_errors.h"
-#include "sim/scenario_file.h"
+#endif
 
 namespace {
 
@@ -20,7 +22,9 @@ bool IsBadInput(const std::exception& e) {
   return dynamic_cast<const rfpt::ModelError*>(&e) != nullptr ||
          dynamic_cast<const rfpt::ScenarioError*>(&e) != nullptr ||
          dynamic_cast<const rfpt::OutputError*>(&e) != nullptr ||
+#if RFPT_WITH_RENDER
          dynamic_cast<const rfpt::render::RenderError*>(&e) != nullptr ||
+#endif
          dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
 }
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <thread>
 
-#include "sim/batch.h"
+#include "experiment/batch.h"
 
 namespace rfpt::cli {
 

@@ -5,11 +5,11 @@
 
 #include "cli/commands.h"
 #include "control/registry.h"
+#include "experiment/batch.h"
+#include "io/atomic_file.h"
+#include "io/scenario_file.h"
 #include "render/render_video.h"
-#include "sim/atomic_file.h"
-#include "sim/batch.h"
 #include "sim/episode.h"
-#include "sim/scenario_file.h"
 
 namespace rfpt::cli {
 namespace {

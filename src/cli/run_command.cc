@@ -4,10 +4,10 @@
 
 #include "cli/commands.h"
 #include "control/registry.h"
-#include "sim/atomic_file.h"
-#include "sim/batch.h"
-#include "sim/report.h"
-#include "sim/scenario_file.h"
+#include "experiment/batch.h"
+#include "io/atomic_file.h"
+#include "io/report.h"
+#include "io/scenario_file.h"
 
 namespace rfpt::cli {
 namespace {

@@ -6,10 +6,10 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "io/atomic_file.h"
+#include "io/scenario_file.h"
+#include "paper/validate.h"
 #include "plants/registry.h"
-#include "sim/atomic_file.h"
-#include "sim/scenario_file.h"
-#include "sim/validate.h"
 
 namespace rfpt::cli {
 namespace {

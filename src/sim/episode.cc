@@ -16,7 +16,7 @@ int BadNumberWarnings(const mjData* d) {
 }  // namespace
 
 Episode::Episode(const Scenario& scenario,
-                 std::unique_ptr<Controller> controller, TraceWriter* trace)
+                 std::unique_ptr<Controller> controller, CycleSink* trace)
     : plant_(scenario.plant),
       scenario_(scenario),
       controller_(std::move(controller)),
@@ -51,14 +51,7 @@ void Episode::OnControl(const mjModel*, mjData* d) {
     obs_.qd = plant_->Velocities(d);
     held_force_ = controller_->Compute(obs_).force;
     ++computations_;
-    // MuJoCo silently zeroes a control beyond mjMAXVAL, so catch it here.
-    if (!held_force_.allFinite() ||
-        held_force_.cwiseAbs().maxCoeff() > mjMAXVAL) {
-      diverged_ = true;
-      diverged_at_ = obs_.t;
-      diverged_reason_ = "non-finite or huge control force";
-      held_force_.setZero();
-    }
+    if (!divergence_.CheckForce(obs_.t, held_force_)) held_force_.setZero();
   } else {
     ++reapplications_;
   }
@@ -86,7 +79,7 @@ bool Episode::Step() {
   mj_step(m, d);
   // Cycle n is done for the controller, whatever the engine made of it.
   controller_->Advance();
-  if (diverged_) return false;
+  if (divergence_.diverged()) return false;
 
   // The acceleration this step realised: MuJoCo's own under Euler, else the
   // step's mean.
@@ -95,13 +88,9 @@ bool Episode::Step() {
   } else {
     qdd_realised_ = (plant_->Velocities(d) - obs_.qd) / h_;
   }
-  if (BadNumberWarnings(d) != bad_before || !qdd_realised_.allFinite() ||
-      !q().allFinite() || !qd().allFinite()) {
-    // MuJoCo resets the state on a bad number; the run is over at this cycle.
-    diverged_ = true;
-    diverged_at_ = t;
-    diverged_reason_ = "non-finite or huge state";
-    return false;
+  if (!divergence_.CheckState(t, q(), qd(), qdd_realised_,
+                              BadNumberWarnings(d) != bad_before)) {
+    return false;  // MuJoCo reset the state on a bad number: the run ends here
   }
 
   const CycleRecord& rec = controller_->last();
@@ -148,9 +137,9 @@ EpisodeResult Episode::Result() const {
   r.duration = scenario_.duration;
   r.cycles = total_cycles_;
   r.cycles_run = cycle_;
-  if (diverged_) {
-    r.diverged_at = diverged_at_;
-    r.diverged_reason = diverged_reason_;
+  if (divergence_.diverged()) {
+    r.diverged_at = divergence_.at();
+    r.diverged_reason = divergence_.reason();
   }
   r.metrics =
       metrics_.Finish(controller_->theta_hat(), AsSpan(plant_->theta_true()));

@@ -16,11 +16,12 @@
 #include <string>
 
 #include "control/controller.h"
+#include "plant/hooks.h"
 #include "plant/plant.h"
-#include "sim/hooks.h"
+#include "sim/cycle_sink.h"
+#include "sim/divergence.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
-#include "sim/trace.h"
 
 namespace rfpt {
 
@@ -49,7 +50,7 @@ class Episode final : public StepHooks {
   // `trace` may be null (no trace). The scenario (and its plant) must outlive
   // the episode.
   Episode(const Scenario& scenario, std::unique_ptr<Controller> controller,
-          TraceWriter* trace = nullptr);
+          CycleSink* trace = nullptr);
   ~Episode() override;
 
   // Runs cycle n; false once the run is over (all cycles done, or diverged).
@@ -61,7 +62,9 @@ class Episode final : public StepHooks {
   // The result so far (metrics of the cycles run).
   EpisodeResult Result() const;
 
-  bool done() const { return diverged_ || cycle_ >= total_cycles_; }
+  bool done() const {
+    return divergence_.diverged() || cycle_ >= total_cycles_;
+  }
   long cycle() const { return cycle_; }
   long total_cycles() const { return total_cycles_; }
   double timestep() const { return h_; }
@@ -93,7 +96,7 @@ class Episode final : public StepHooks {
   std::shared_ptr<const PlantModel> plant_;
   const Scenario& scenario_;
   std::unique_ptr<Controller> controller_;
-  TraceWriter* trace_;
+  CycleSink* trace_;
   MjDataPtr data_;
   std::unique_ptr<HookBinding> binding_;
 
@@ -102,9 +105,7 @@ class Episode final : public StepHooks {
   long cycle_ = 0;
   bool awaiting_control_ =
       false;  // set before mj_step; the first mjcb_control clears it
-  bool diverged_ = false;
-  double diverged_at_ = 0;
-  std::string diverged_reason_;
+  DivergenceMonitor divergence_;
   long computations_ = 0;
   long reapplications_ = 0;
 

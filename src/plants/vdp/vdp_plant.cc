@@ -5,8 +5,8 @@
 #include <utility>
 
 #include "control/controllers.h"
+#include "plant/plant_hooks.h"
 #include "plants/vdp/vdp_model.h"
-#include "sim/plant_hooks.h"
 
 namespace rfpt {
 namespace {

@@ -2,6 +2,7 @@
 // terminal tables.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,12 @@ std::vector<std::string> MetricNames();
 // the timing fields apart under "timing".
 void WriteRunJson(class JsonWriter& w, const EpisodeResult& r);
 std::string RunSummaryJson(const EpisodeResult& r);
-// {"runs": [...]}.
-std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs);
+// {"controllers": [registry order], "plants": [...], "scenarios": [...],
+// "runs": [...]}: the runs with what a reader needs to interpret them (the
+// plants' parameter names, units and true Θ, trace columns; the scenarios'
+// disturbance windows), see io/metadata.h.
+std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs,
+                               std::span<const Scenario> scenarios);
 // One row per run, the same fields flattened (theta_1 … theta_12).
 std::string CompareSummaryCsv(const std::vector<EpisodeResult>& runs);
 

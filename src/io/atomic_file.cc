@@ -1,4 +1,4 @@
-#include "sim/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <unistd.h>
 

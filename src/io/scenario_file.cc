@@ -1,4 +1,4 @@
-#include "sim/scenario_file.h"
+#include "io/scenario_file.h"
 
 #include <toml++/toml.h>
 

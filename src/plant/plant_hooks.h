@@ -2,8 +2,8 @@
 // (P0, benchmarks).
 #pragma once
 
+#include "plant/hooks.h"
 #include "plant/plant.h"
-#include "sim/hooks.h"
 
 namespace rfpt {
 

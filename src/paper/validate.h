@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "experiment/batch.h"
 #include "plant/plant.h"
-#include "sim/batch.h"
 
 namespace rfpt {
 

@@ -1,11 +1,12 @@
-#include "sim/report.h"
+#include "io/report.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
 
-#include "sim/json.h"
-#include "sim/text.h"
+#include "io/json.h"
+#include "io/metadata.h"
+#include "io/text.h"
 
 namespace rfpt {
 namespace {
@@ -75,9 +76,29 @@ std::string RunSummaryJson(const EpisodeResult& r) {
   return w.str();
 }
 
-std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs) {
+std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs,
+                               std::span<const Scenario> scenarios) {
   JsonWriter w;
-  w.BeginObject().Key("runs").BeginArray();
+  w.BeginObject();
+  w.Key("controllers");
+  WriteControllerNames(w);
+  w.Key("plants").BeginArray();
+  std::vector<std::string> models;  // one entry per model file
+  for (const Scenario& s : scenarios) {
+    const std::string model = s.plant->path().string();
+    if (std::find(models.begin(), models.end(), model) != models.end()) {
+      continue;
+    }
+    models.push_back(model);
+    w.BeginObject();
+    WritePlantFields(w, *s.plant);
+    w.EndObject();
+  }
+  w.EndArray();
+  w.Key("scenarios").BeginArray();
+  for (const Scenario& s : scenarios) WriteScenarioJson(w, s);
+  w.EndArray();
+  w.Key("runs").BeginArray();
   for (const EpisodeResult& r : runs) WriteRunJson(w, r);
   w.EndArray().EndObject();
   return w.str();

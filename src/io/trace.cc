@@ -1,4 +1,4 @@
-#include "sim/trace.h"
+#include "io/trace.h"
 
 #include <charconv>
 
@@ -55,7 +55,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& path,
   buffer_.resize(cols.size() * 32);  // shortest round-trip doubles, with commas
 }
 
-void TraceWriter::Write(const TraceRow& row) {
+void TraceWriter::Write(const CycleSample& row) {
   char* p = buffer_.data();
   char* const end = buffer_.data() + buffer_.size();
   auto put = [&](double v) {

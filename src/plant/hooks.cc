@@ -1,4 +1,4 @@
-#include "sim/hooks.h"
+#include "plant/hooks.h"
 
 #include <array>
 #include <mutex>

@@ -1,4 +1,4 @@
-#include "sim/mujoco_errors.h"
+#include "plant/mujoco_errors.h"
 
 #include <mujoco/mujoco.h>
 

@@ -1,4 +1,4 @@
-#include "sim/batch.h"
+#include "experiment/batch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,9 @@
 #include <mutex>
 #include <thread>
 
-#include "sim/atomic_file.h"
-#include "sim/report.h"
+#include "io/atomic_file.h"
+#include "io/report.h"
+#include "io/trace.h"
 
 namespace rfpt {
 

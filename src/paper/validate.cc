@@ -1,11 +1,11 @@
-#include "sim/validate.h"
+#include "paper/validate.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
-#include "sim/json.h"
-#include "sim/text.h"
+#include "io/json.h"
+#include "io/text.h"
 
 namespace rfpt {
 namespace {
