@@ -21,32 +21,35 @@ import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402  (after use("Agg"))
 import numpy as np  # noqa: E402
 
-CONTROLLERS = ["pd", "ct", "aidcr", "maidcr", "rfpt", "rfpt-maidcr", "slotine-li"]
-SCENARIOS = ["nominal", "disturbed"]
-THETA_TRUE = [10, 1, 3, 100, 1, 2, 15, 2, 6, 120, 2, 3]
-THETA_NAMES = [("m", "kg"), ("μ", "N s/m³"), ("μ·c", "N s/m"), ("k", "N/m"), ("β", "N/m³"),
-               ("λ", "N/m⁵")]
-THETA_KEYS = ["m", "mu", "muc", "k", "beta", "lambda"]
-TRACE_COLUMNS = ("t_s,qN1_m,qN2_m,qdN1_mps,qdN2_mps,q1_m,q2_m,qd1_mps,qd2_mps,e1_m,e2_m,"
-                 "rd1_mps2,rd2_mps2,r1_mps2,r2_mps2,qdd1_mps2,qdd2_mps2,F1_N,F2_N,Fd1_N,Fd2_N,"
-                 + ",".join(f"theta_{k}{i}" for i in (1, 2) for k in THETA_KEYS)).split(",")
 MAX_POINTS = 4000        # long traces are thinned to about this many points per curve
-DISTURBANCE_WINDOW = (4.0, 8.0)  # s, shaded in the disturbed figures (method §4)
 
-# One line style per curve of a panel (Θ figures: estimate solid, true value dotted).
+# Line styles: one colour per axis (nominal solid, realised dashed); the Θ figures draw the
+# estimate solid and the true value dotted; the acceleration figure r_d, r and q̈.
+AXIS_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink"]
+AXIS_DASHES = ["-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (1, 1))]
 STYLE = {
-    "nominal": dict(color="black", linestyle="-", linewidth=1.2),
-    "realised": dict(color="tab:red", linestyle="--", linewidth=1.2),
-    "nominal2": dict(color="tab:blue", linestyle="-.", linewidth=1.2),
-    "realised2": dict(color="tab:orange", linestyle=":", linewidth=1.6),
-    "axis1": dict(color="tab:blue", linestyle="-", linewidth=1.1),
-    "axis2": dict(color="tab:orange", linestyle="--", linewidth=1.1),
+    "nominal": dict(linestyle="-", linewidth=1.2),
+    "realised": dict(linestyle=(0, (4, 2)), linewidth=1.6),
     "rd": dict(color="black", linestyle="-", linewidth=1.2),
     "r": dict(color="tab:green", linestyle="--", linewidth=1.0),
     "qdd": dict(color="tab:red", linestyle="-.", linewidth=1.0),
     "estimate": dict(color="tab:blue", linestyle="-", linewidth=1.3),
     "true": dict(color="black", linestyle=":", linewidth=1.3),
 }
+SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
+
+
+def axis_style(i):
+    """Axis i (0-based): its colour and dash, for one curve per axis."""
+    return dict(color=AXIS_COLOURS[i % len(AXIS_COLOURS)],
+                linestyle=AXIS_DASHES[i % len(AXIS_DASHES)], linewidth=1.1)
+
+
+def sub(i):
+    """1 → '₁' (1-based axis numbers in labels)."""
+    return "".join(SUBSCRIPTS[int(d)] for d in str(i))
+
+
 plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
                      "figure.dpi": 100, "savefig.dpi": 110, "legend.fontsize": 8,
                      "svg.hashsalt": "rfptbench"})
@@ -57,29 +60,49 @@ class InputError(Exception):
 
 
 # ------------------------------------------------------------------ reading the results
-def load_summary(results):
-    path = os.path.join(results, "summary.json")
-    try:
-        with open(path) as f:
-            runs = json.load(f)["runs"]
-        if not isinstance(runs, list) or not all("controller" in r and "scenario" in r
-                                                 for r in runs):
-            raise ValueError("every run needs 'controller' and 'scenario'")
-    except FileNotFoundError:
-        raise InputError(f"missing {path} (run `rfptbench compare` first)")
-    except (ValueError, KeyError, TypeError) as e:
-        raise InputError(f"malformed {path}: {e}")
-    return {(r["controller"], r["scenario"]): r for r in runs}
+class Results:
+    """summary.json of `rfptbench compare`: the runs and the metadata that names them (the
+    controllers in registry order, each plant's axes, parameters, true Θ and trace columns,
+    each scenario's plant and disturbance window), so nothing here is retyped."""
+
+    def __init__(self, results):
+        path = os.path.join(results, "summary.json")
+        try:
+            with open(path) as f:
+                doc = json.load(f)
+            runs = doc["runs"]
+            if not isinstance(runs, list) or not all("controller" in r and "scenario" in r
+                                                     for r in runs):
+                raise ValueError("every run needs 'controller' and 'scenario'")
+            if "plants" not in doc or "scenarios" not in doc:
+                raise ValueError("no 'plants'/'scenarios' metadata (written by an older "
+                                 "rfptbench: run `rfptbench compare` again)")
+            self.plants = {p["model"]: p for p in doc["plants"]}
+            self.scenarios = {s["name"]: s for s in doc["scenarios"]}
+            for s in self.scenarios.values():
+                if s["model"] not in self.plants:
+                    raise ValueError(f"scenario {s['name']!r} names an unlisted plant model")
+        except FileNotFoundError:
+            raise InputError(f"missing {path} (run `rfptbench compare` first)")
+        except (ValueError, KeyError, TypeError) as e:
+            raise InputError(f"malformed {path}: {e}")
+        self.runs = {(r["controller"], r["scenario"]): r for r in runs}
+        ran = {c for c, _ in self.runs}
+        order = [c for c in doc.get("controllers", []) if c in ran]
+        self.controllers = order + sorted(ran - set(order))
+
+    def plant(self, scenario):
+        return self.plants[self.scenarios[scenario]["model"]]
 
 
 class Trace:
-    """One trace.csv as named numpy columns: tr["e1_m"], tr.t, tr.pair("e", "m") -> (2, n)."""
+    """One trace.csv as named numpy columns: tr["e1_m"], tr.t, tr.axes("e", "m") -> (N, n)."""
 
-    def __init__(self, path):
+    def __init__(self, path, plant):
         try:
             with open(path) as f:
                 header = f.readline().strip().split(",")
-            missing = [c for c in TRACE_COLUMNS if c not in header]
+            missing = [c for c in plant["trace_columns"] if c not in header]
             if missing:
                 raise ValueError(f"header lacks {', '.join(missing[:4])}")
             data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
@@ -97,8 +120,29 @@ class Trace:
     def __getitem__(self, name):
         return self.col[name]
 
-    def pair(self, stem, unit):
-        return np.array([self.col[f"{stem}1_{unit}"], self.col[f"{stem}2_{unit}"]])
+
+class Context:
+    """What a figure needs besides the trace: the plant's axes and parameters, and the
+    scenario's disturbance window."""
+
+    def __init__(self, plant, scenario):
+        self.plant = plant
+        self.scenario = scenario
+        self.n = len(plant["axes"])
+
+    def unit(self, i, suffix=""):
+        """Trace column unit of axis i: 'm' → 'm', 'mps', 'mps2'; force → 'N'."""
+        return self.plant["axes"][i]["unit"].replace(" ", "") + suffix
+
+    def force_unit(self, i):
+        return self.plant["axes"][i]["force_unit"].replace(" ", "")
+
+    def label_unit(self, i):
+        return self.plant["axes"][i]["unit"]
+
+    def common_unit(self, key="unit"):
+        units = {a[key] for a in self.plant["axes"]}
+        return units.pop() if len(units) == 1 else "SI"
 
 
 def mpl(text):
@@ -112,144 +156,170 @@ def thin(n):
 
 
 # ------------------------------------------------------------------ drawing helpers
-def shade_disturbance(ax, tr, scenario):
-    a, b = DISTURBANCE_WINDOW
-    if scenario == "disturbed" and tr.t[0] < b and tr.t[-1] > a:
+def shade_disturbance(ax, tr, ctx):
+    d = ctx.scenario["disturbance"]
+    a, b = d["start_s"], d["end_s"]
+    if d["enabled"] and tr.t[0] < b and tr.t[-1] > a:
         ax.axvspan(a, min(b, tr.t[-1]), color="0.85", alpha=0.5, lw=0, label="disturbance on")
 
 
-def plot_time(ax, tr, curves, ylabel, scenario=None, sl=slice(None)):
-    """curves: list of (column, label, style key)."""
+def plot_time(ax, tr, curves, ylabel, ctx, sl=slice(None), ncol=None):
+    """curves: list of (column, label, style dict)."""
     s = slice(sl.start, sl.stop, thin(len(tr.t[sl])))
     for col, label, style in curves:
-        ax.plot(tr.t[s], tr[col][s], label=label, **STYLE[style])
-    if scenario:
-        shade_disturbance(ax, tr, scenario)
+        ax.plot(tr.t[s], tr[col][s], label=label, **style)
+    shade_disturbance(ax, tr, ctx)
     ax.set_xlabel("t [s]")
     ax.set_ylabel(ylabel)
-    ax.legend(loc="best", ncol=len(curves))
+    ax.legend(loc="best", ncol=ncol or len(curves))
 
 
-def plot_errors(ax, tr, scenario):
-    plot_time(ax, tr, [("e1_m", "e₁", "axis1"), ("e2_m", "e₂", "axis2")],
-              "tracking error $e = q_N - q$ [m]", scenario)
+def plot_errors(ax, tr, ctx):
+    plot_time(ax, tr, [(f"e{i + 1}_{ctx.unit(i)}", f"e{sub(i + 1)}", axis_style(i))
+                       for i in range(ctx.n)],
+              f"tracking error $e = q_N - q$ [{ctx.common_unit()}]", ctx)
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
 
 
-def plot_trajectories(ax, tr, scenario):
-    plot_time(ax, tr, [("qN1_m", "q₁ nominal", "nominal"), ("q1_m", "q₁ realised", "realised"),
-                       ("qN2_m", "q₂ nominal", "nominal2"), ("q2_m", "q₂ realised", "realised2")],
-              "position [m]", scenario)
-    ax.legend(loc="best", ncol=2)
+def plot_trajectories(ax, tr, ctx):
+    curves = []
+    for i in range(ctx.n):
+        colour = {"color": AXIS_COLOURS[i % len(AXIS_COLOURS)]}
+        curves += [(f"qN{i + 1}_{ctx.unit(i)}", f"q{sub(i + 1)} nominal",
+                    {**STYLE["nominal"], **colour}),
+                   (f"q{i + 1}_{ctx.unit(i)}", f"q{sub(i + 1)} realised",
+                    {**STYLE["realised"], **colour, "alpha": 0.8})]
+    # ncol = N puts each axis's nominal and realised curves in one legend column
+    plot_time(ax, tr, curves, f"position [{ctx.common_unit()}]", ctx, ncol=ctx.n)
 
 
-def plot_phase(axes, tr):
+def plot_phase(axes, tr, ctx):
     s = slice(None, None, thin(len(tr.t)))
-    for i, ax in zip((1, 2), axes):
-        ax.plot(tr[f"qN{i}_m"][s], tr[f"qdN{i}_mps"][s], label="nominal", **STYLE["nominal"])
-        ax.plot(tr[f"q{i}_m"][s], tr[f"qd{i}_mps"][s], label="realised", **STYLE["realised"])
-        ax.set_xlabel(f"$q_{i}$ [m]")
-        ax.set_ylabel(f"$\\dot q_{i}$ [m/s]")
-        ax.set_title(f"phase portrait, oscillator {i}")
+    for i, ax in enumerate(axes):
+        u, v = ctx.unit(i), ctx.unit(i, "ps")
+        ax.plot(tr[f"qN{i + 1}_{u}"][s], tr[f"qdN{i + 1}_{v}"][s], label="nominal",
+                color="black", **STYLE["nominal"])
+        ax.plot(tr[f"q{i + 1}_{u}"][s], tr[f"qd{i + 1}_{v}"][s], label="realised",
+                color="tab:red", **STYLE["realised"])
+        unit = ctx.label_unit(i)
+        ax.set_xlabel(f"$q_{i + 1}$ [{unit}]")
+        ax.set_ylabel(f"$\\dot q_{i + 1}$ [{unit}/s]")
+        ax.set_title(f"phase portrait, {ctx.plant['axes'][i]['name']}")
         ax.legend(loc="best")
 
 
-def plot_forces(ax, tr, stem, what, scenario):
-    sub = "₁₂"
-    plot_time(ax, tr, [(f"{stem}1_N", f"{what}{sub[0]}", "axis1"),
-                       (f"{stem}2_N", f"{what}{sub[1]}", "axis2")], f"force {what} [N]", scenario)
+def plot_forces(ax, tr, stem, what, ctx):
+    plot_time(ax, tr, [(f"{stem}{i + 1}_{ctx.force_unit(i)}", f"{what}{sub(i + 1)}",
+                        axis_style(i)) for i in range(ctx.n)],
+              f"force {what} [{ctx.common_unit('force_unit')}]", ctx)
+
+
+def phase_row(fig, gs, ctx):
+    """The bottom row of a 2-row grid: one phase portrait per axis."""
+    return [fig.add_subplot(gs[1, i]) for i in range(ctx.n)]
 
 
 # ------------------------------------------------------------------ the figures
-def fig_tracking(tr, scenario):
+def fig_tracking(tr, ctx):
     """Fig. 1: nominal vs realised trajectory and tracking errors."""
     fig, (a, b) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    plot_trajectories(a, tr, scenario)
-    plot_errors(b, tr, scenario)
+    plot_trajectories(a, tr, ctx)
+    plot_errors(b, tr, ctx)
     a.set_xlabel("")  # shared with the panel below
     return fig
 
 
-def fig_theta(tr, scenario):
-    """Figs. 2, 5, 8, 11: Θ̂ of oscillator 1 (top row) and 2 (bottom row), true values dotted."""
-    fig, axes = plt.subplots(2, 6, figsize=(15, 5.5), sharex=True)
+def fig_theta(tr, ctx):
+    """Figs. 2, 5, 8, 11: Θ̂, one row per axis when Θ splits evenly over the axes (the
+    oscillators), true values dotted."""
+    params = ctx.plant["parameters"]
+    rows = ctx.n if len(params) % ctx.n == 0 else 1
+    cols = len(params) // rows if rows > 1 else min(6, len(params))
+    rows = rows if rows > 1 else math.ceil(len(params) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(2.5 * cols, 2.75 * rows), sharex=True,
+                             squeeze=False)
     s = slice(None, None, thin(len(tr.t)))
-    for i in range(2):
-        for j, ((sym, unit), key) in enumerate(zip(THETA_NAMES, THETA_KEYS)):
-            ax = axes[i, j]
-            ax.plot(tr.t[s], tr[f"theta_{key}{i + 1}"][s], label="estimate", **STYLE["estimate"])
-            ax.axhline(THETA_TRUE[6 * i + j], label="true", **STYLE["true"])
-            shade_disturbance(ax, tr, scenario)
-            ax.set_title(f"{sym}{'₁₂'[i]} [{unit}]")
-            ax.ticklabel_format(axis="y", useOffset=False)
-            if i == 1:
-                ax.set_xlabel("t [s]")
-    axes[0, 0].set_ylabel("oscillator 1")
-    axes[1, 0].set_ylabel("oscillator 2")
+    for k, p in enumerate(params):
+        ax = axes[k // cols, k % cols]
+        ax.plot(tr.t[s], tr[f"theta_{p['symbol']}"][s], label="estimate", **STYLE["estimate"])
+        ax.axhline(p["true"], label="true", **STYLE["true"])
+        shade_disturbance(ax, tr, ctx)
+        ax.set_title(f"{p['symbol']} [{p['unit']}]")
+        ax.ticklabel_format(axis="y", useOffset=False)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    for k in range(len(params), rows * cols):
+        axes[k // cols, k % cols].set_visible(False)
+    if rows == ctx.n:
+        for i in range(rows):
+            axes[i, 0].set_ylabel(ctx.plant["axes"][i]["name"])
     axes[0, 0].legend(loc="best")
     return fig
 
 
-def fig_deformation(tr, scenario):
-    """Fig. 3: r_d, deformed r and realised q̈, early (first 0.5 s) and late (last 0.5 s)."""
+def fig_deformation(tr, ctx):
+    """Fig. 3: r_d, deformed r and realised q̈ per axis, early (first 0.5 s) and late (last
+    0.5 s)."""
     t0, t1 = tr.t[0], tr.t[-1]
     width = min(0.5, t1 - t0)
     early = slice(0, int(np.searchsorted(tr.t, t0 + width, side="right")))
     late = slice(int(np.searchsorted(tr.t, t1 - width, side="left")), None)
-    fig, axes = plt.subplots(2, 2, figsize=(11, 6.5))
-    for i in (1, 2):
+    fig, axes = plt.subplots(ctx.n, 2, figsize=(11, 3.25 * ctx.n), squeeze=False)
+    for i in range(ctx.n):
+        a = ctx.unit(i, "ps2")
         for k, (sl, name) in enumerate(((early, "early"), (late, "late"))):
-            ax = axes[i - 1, k]
-            plot_time(ax, tr, [(f"rd{i}_mps2", "desired $r_d$", "rd"),
-                               (f"r{i}_mps2", "deformed $r$", "r"),
-                               (f"qdd{i}_mps2", "realised $\\ddot q$", "qdd")],
-                      f"acceleration, axis {i} [m/s²]", scenario, sl)
-            ax.set_title(f"axis {i}, {name}: {tr.t[sl][0]:.2f}–{tr.t[sl][-1]:.2f} s")
+            ax = axes[i, k]
+            plot_time(ax, tr, [(f"rd{i + 1}_{a}", "desired $r_d$", STYLE["rd"]),
+                               (f"r{i + 1}_{a}", "deformed $r$", STYLE["r"]),
+                               (f"qdd{i + 1}_{a}", "realised $\\ddot q$", STYLE["qdd"])],
+                      f"acceleration, axis {i + 1} [{ctx.label_unit(i)}/s²]", ctx, sl)
+            ax.set_title(f"axis {i + 1}, {name}: {tr.t[sl][0]:.2f}–{tr.t[sl][-1]:.2f} s")
     return fig
 
 
-def fig_errors_phase(tr, scenario):
+def fig_errors_phase(tr, ctx):
     """Fig. 4: tracking errors (top) and phase portraits (bottom)."""
-    fig = plt.figure(figsize=(10, 7))
-    gs = fig.add_gridspec(2, 2)
-    plot_errors(fig.add_subplot(gs[0, :]), tr, scenario)
-    plot_phase([fig.add_subplot(gs[1, 0]), fig.add_subplot(gs[1, 1])], tr)
+    fig = plt.figure(figsize=(max(10, 4.5 * ctx.n), 7))
+    gs = fig.add_gridspec(2, ctx.n)
+    plot_errors(fig.add_subplot(gs[0, :]), tr, ctx)
+    plot_phase(phase_row(fig, gs, ctx), tr, ctx)
     return fig
 
 
-def fig_traj_phase(tr, scenario):
+def fig_traj_phase(tr, ctx):
     """Figs. 7, 10: trajectories (top) and phase portraits (bottom)."""
-    fig = plt.figure(figsize=(10, 7))
-    gs = fig.add_gridspec(2, 2)
-    plot_trajectories(fig.add_subplot(gs[0, :]), tr, scenario)
-    plot_phase([fig.add_subplot(gs[1, 0]), fig.add_subplot(gs[1, 1])], tr)
+    fig = plt.figure(figsize=(max(10, 4.5 * ctx.n), 7))
+    gs = fig.add_gridspec(2, ctx.n)
+    plot_trajectories(fig.add_subplot(gs[0, :]), tr, ctx)
+    plot_phase(phase_row(fig, gs, ctx), tr, ctx)
     return fig
 
 
 def fig_forces_errors(stem, what):
-    """Figs. 6, 9: a pair of forces (top) with the tracking errors (bottom)."""
-    def draw(tr, scenario):
+    """Figs. 6, 9: the forces (top) with the tracking errors (bottom)."""
+    def draw(tr, ctx):
         fig, (a, b) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-        plot_forces(a, tr, stem, what, scenario)
-        plot_errors(b, tr, scenario)
+        plot_forces(a, tr, stem, what, ctx)
+        plot_errors(b, tr, ctx)
         a.set_xlabel("")  # shared with the panel below
         return fig
     return draw
 
 
-def fig_overview(summary):
-    """Beyond the paper: RMS‖e‖ and ‖Θ̂ − Θ‖ of every controller in both scenarios (log)."""
-    names = [c for c in CONTROLLERS if any((c, s) in summary for s in SCENARIOS)]
-    names += sorted({c for c, _ in summary} - set(names))
-    bars = (("nominal", "", "tab:blue"), ("disturbed", "//", "tab:orange"))
-    width = 0.38
+def fig_overview(res, scenarios):
+    """Beyond the paper: RMS‖e‖ and ‖Θ̂ − Θ‖ of every controller in each scenario (log)."""
+    names = [c for c in res.controllers if any((c, s) in res.runs for s in scenarios)]
+    hatches = ["", "//", "..", "xx", "\\\\", "++"]
+    bars = [(s, hatches[k % len(hatches)], AXIS_COLOURS[k % len(AXIS_COLOURS)])
+            for k, s in enumerate(scenarios)]
+    width = 0.8 / len(bars)
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
     x = np.arange(len(names))
-    for ax, key, label in ((axes[0], "rms_e", "RMS ‖e‖ over the run [m]"),
+    for ax, key, label in ((axes[0], "rms_e", "RMS ‖e‖ over the run [SI]"),
                            (axes[1], "theta_err", mpl("‖Θ̂ − Θ‖ of the final estimate (SI units)"))):
         for k, (s, hatch, color) in enumerate(bars):
-            for xi, c in zip(x + (k - 0.5) * width, names):
-                run = summary.get((c, s))
+            for xi, c in zip(x + (k - (len(bars) - 1) / 2) * width, names):
+                run = res.runs.get((c, s))
                 v = run.get(key) if run else None
                 if isinstance(v, (int, float)) and math.isfinite(v) and v > 0:
                     ax.bar(xi, v, width, color=color, hatch=hatch, edgecolor="black", lw=0.6)
@@ -273,12 +343,14 @@ def fig_overview(summary):
     return fig
 
 
-# (file stem, paper figure, controller, scenario, draw function, quantity)
+# (file stem, paper figure, controller, scenario role, draw function, quantity). The role
+# "nominal" is a plant's first undisturbed scenario in the summary, "disturbed" its first
+# disturbed one.
 FIGURES = [
     ("fig01", "Fig. 1", "rfpt-maidcr", "nominal", fig_tracking,
-     "nominal vs realised trajectories q₁, q₂ and tracking errors"),
+     "nominal vs realised trajectories and tracking errors"),
     ("fig02", "Fig. 2", "rfpt-maidcr", "nominal", fig_theta,
-     "estimated parameters Θ̂ of oscillators 1 and 2 (true values dotted)"),
+     "estimated parameters Θ̂ (true values dotted)"),
     ("fig03", "Fig. 3", "rfpt-maidcr", "nominal", fig_deformation,
      "desired r_d, RFPT-deformed r and realised q̈, early and late"),
     ("fig04", "Fig. 4", "maidcr", "nominal", fig_errors_phase,
@@ -298,6 +370,27 @@ FIGURES = [
     ("fig11", "Fig. 11", "rfpt-maidcr", "disturbed", fig_theta,
      "estimated parameters Θ̂ (true values dotted)"),
 ]
+
+
+def figure_plan(res):
+    """[(stem, paper, controller, scenario, draw, quantity)] for every plant in the summary
+    whose role scenario was run; stems get a "<plant>-" prefix when several plants are in
+    one results folder."""
+    by_plant = {}
+    for name, sc in res.scenarios.items():
+        by_plant.setdefault(sc["model"], []).append(sc)
+    plan = []
+    for model, scs in by_plant.items():
+        roles = {}
+        for sc in scs:
+            roles.setdefault("disturbed" if sc["disturbance"]["enabled"] else "nominal",
+                             sc["name"])
+        prefix = f"{res.plants[model]['name']}-" if len(by_plant) > 1 else ""
+        for stem, paper, c, role, draw, quantity in FIGURES:
+            s = roles.get(role)
+            if s is not None and (c, s) in res.runs:
+                plan.append((prefix + stem, paper, c, s, draw, quantity))
+    return plan
 
 
 def save(fig, out_dir, stem, title):
@@ -327,19 +420,26 @@ def write_json(path, doc):
 def main():
     ap = argparse.ArgumentParser(
         description="Draw the counterparts of the paper's Figs. 1-11 and an overview figure "
-                    "from the results folder of `rfptbench compare`. Writes "
-                    "RESULTS_DIR/figures/{fig01..fig11,overview}.{png,svg} and captions.json.")
+                    "from the results folder of `rfptbench compare`, for each plant in it "
+                    "(names, units and true Θ come from summary.json). Writes "
+                    "RESULTS_DIR/figures/{fig01..fig11,overview}.{png,svg} and captions.json; "
+                    "with several plants the stems start with the plant's name.")
     ap.add_argument("results_dir", metavar="RESULTS_DIR",
                     help="folder with summary.json and runs/<scenario>/<controller>/trace.csv")
     args = ap.parse_args()
     results = args.results_dir
     prog = os.path.basename(sys.argv[0])
     try:
-        summary = load_summary(results)
+        res = Results(results)
+        plan = figure_plan(res)
+        if not plan:
+            raise InputError(f"{results}/summary.json has no run of rfpt-maidcr or maidcr "
+                             "to draw the paper's figures from")
         traces = {}   # load every needed trace first: fail before writing anything
-        for _, _, c, s, _, _ in FIGURES:
+        for _, _, c, s, _, _ in plan:
             if (c, s) not in traces:
-                traces[(c, s)] = Trace(os.path.join(results, "runs", s, c, "trace.csv"))
+                traces[(c, s)] = Trace(os.path.join(results, "runs", s, c, "trace.csv"),
+                                       res.plant(s))
     except InputError as e:
         print(f"{prog}: error: {e}", file=sys.stderr)
         return 2
@@ -347,19 +447,21 @@ def main():
     out_dir = os.path.join(results, "figures")
     os.makedirs(out_dir, exist_ok=True)
     captions = []
-    for stem, paper, c, s, draw, quantity in FIGURES:
-        title = f"{paper} counterpart — {c}, {s} scenario: {quantity}"
-        diverged = (summary.get((c, s)) or {}).get("diverged_at")
+    for stem, paper, c, s, draw, quantity in plan:
+        plant = res.plant(s)
+        title = f"{paper} counterpart — {c}, {s} scenario ({plant['name']}): {quantity}"
+        diverged = res.runs[(c, s)].get("diverged_at")
         if diverged is not None:
             title += f" (diverged at t = {diverged} s)"
-        save(draw(traces[(c, s)], s), out_dir, stem, title)
+        save(draw(traces[(c, s)], Context(plant, res.scenarios[s])), out_dir, stem, title)
         captions.append({"file": stem, "paper": paper, "controller": c, "scenario": s,
-                         "quantity": quantity, "caption": title})
-    title = ("Overview — all controllers, nominal and disturbed scenarios: "
-             "RMS tracking error and final parameter error (log scale)")
-    save(fig_overview(summary), out_dir, "overview", title)
+                         "plant": plant["name"], "quantity": quantity, "caption": title})
+    scenarios = list(res.scenarios)
+    title = ("Overview — all controllers, scenarios " + ", ".join(scenarios) +
+             ": RMS tracking error and final parameter error (log scale)")
+    save(fig_overview(res, scenarios), out_dir, "overview", title)
     captions.append({"file": "overview", "paper": "beyond the paper", "controller": "all",
-                     "scenario": "nominal, disturbed", "quantity": "RMS ‖e‖ and ‖Θ̂ − Θ‖",
+                     "scenario": ", ".join(scenarios), "quantity": "RMS ‖e‖ and ‖Θ̂ − Θ‖",
                      "caption": title})
     write_json(os.path.join(out_dir, "captions.json"), {"figures": captions})
     print(f"{prog}: wrote {len(captions)} figures (PNG and SVG) to {out_dir}")

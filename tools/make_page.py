@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Write RESULTS_DIR/index.html: one self-contained page with everything a run produced.
 
-Reads summary.json (required), validate.json, bench.md, figures/captions.json (from
-tools/figures.py) and videos/{nominal,disturbed}.mp4; anything optional that is absent is
+Reads summary.json (required; its metadata names the controllers, plants and scenarios),
+validate.json, bench.md, figures/captions.json (from tools/figures.py) and
+videos/<scenario>.mp4; anything optional that is absent is
 named on the page instead of leaving a broken element.  All links are relative, so the
 folder can be zipped and mailed.  Inline CSS only: no scripts, fonts or CDNs.
 """
@@ -16,11 +17,10 @@ import re
 import sys
 from urllib.parse import quote
 
-CONTROLLERS = ["pd", "ct", "aidcr", "maidcr", "rfpt", "rfpt-maidcr", "slotine-li"]
-SCENARIOS = ["nominal", "disturbed"]
-# (summary key, column heading, unit, format)
-COLUMNS = [("rms_e", "RMS ‖e‖", "m", ".3g"), ("max_e", "max |e|", "m", ".3g"),
-           ("rms_e_window", "RMS ‖e‖ 4–8 s", "m", ".3g"),
+# (summary key, column heading, unit, format); "{window}" is the scenarios' rms_e_window span,
+# "{unit}" the plants' position unit, both read from summary.json.
+COLUMNS = [("rms_e", "RMS ‖e‖", "{unit}", ".3g"), ("max_e", "max |e|", "{unit}", ".3g"),
+           ("rms_e_window", "RMS ‖e‖ {window}", "{unit}", ".3g"),
            ("theta_err", "‖Θ̂ − Θ‖", "SI", ".3g"), ("ns_per_step", "ns/step", "ns", ".0f")]
 
 CSS = """
@@ -76,15 +76,48 @@ def number(v, fmt):
 
 
 # ------------------------------------------------------------------ sections
+def ordered(names, first):
+    """`names` in the order of `first`, then any others sorted."""
+    return [n for n in first if n in names] + sorted(set(names) - set(first))
+
+
+def metadata(summary, path):
+    """The controllers' registry order, the scenarios (by name) and the plants (by model)
+    that compare wrote next to the runs."""
+    try:
+        plants = {p["model"]: p for p in summary["plants"]}
+        scenarios = {sc["name"]: sc for sc in summary["scenarios"]}
+        controllers = list(summary["controllers"])
+        for sc in scenarios.values():
+            plants[sc["model"]]
+    except (KeyError, TypeError) as e:
+        raise InputError(f"malformed {path}: no usable controllers/plants/scenarios metadata "
+                         f"({e}); run `rfptbench compare` again")
+    return controllers, scenarios, plants
+
+
+def columns(scenarios, plants):
+    spans = {(sc["windows"]["window_start_s"], sc["windows"]["window_end_s"])
+             for sc in scenarios.values()}
+    if len(spans) == 1:
+        a, b = next(iter(spans))
+        window = f"{a:g}–{b:g} s"
+    else:
+        window = "window"  # differs between scenarios: see each scenario's file
+    units = {a["unit"] for p in plants.values() for a in p["axes"]}
+    unit = units.pop() if len(units) == 1 else "SI"
+    return [(k, h.format(window=window), u.format(unit=unit), f) for k, h, u, f in COLUMNS]
+
+
 def comparison_table(summary, path):
     try:
         runs = {(r["controller"], r["scenario"]): r for r in summary["runs"]}
     except (KeyError, TypeError) as e:
         raise InputError(f"malformed {path}: every run needs controller and scenario ({e})")
-    ctrls = [c for c in CONTROLLERS if any(k[0] == c for k in runs)]
-    ctrls += sorted({c for c, _ in runs} - set(ctrls))
-    scens = [s for s in SCENARIOS if any(k[1] == s for k in runs)]
-    scens += sorted({s for _, s in runs} - set(scens))
+    controllers, scenarios, plants = metadata(summary, path)
+    ctrls = ordered({c for c, _ in runs}, controllers)
+    scens = ordered({s for _, s in runs}, list(scenarios))
+    COLUMNS = columns(scenarios, plants)  # noqa: N806  (the table's columns for this folder)
 
     def value(run, key):
         return (run.get("timing") or {}).get(key) if key == "ns_per_step" else run.get(key)
@@ -251,9 +284,9 @@ def figures_section(results):
     return "\n".join(out)
 
 
-def videos_section(results):
+def videos_section(results, scenarios):
     out = []
-    for s in SCENARIOS:
+    for s in scenarios:
         rel = url("videos", f"{s}.mp4")
         out.append(f"<h3>{esc(s)} scenario</h3>")
         if os.path.exists(os.path.join(results, "videos", f"{s}.mp4")):
@@ -278,25 +311,27 @@ def build_page(results):
     if not isinstance(summary, dict) or not isinstance(summary.get("runs"), list):
         raise InputError(f"malformed {spath}: expected {{\"runs\": [...]}}")
     table, runs = comparison_table(summary, spath)
+    _, scenarios, plants = metadata(summary, spath)
     validate = validate_section(load_json(results, "validate.json", required=False),
                                 os.path.join(results, "validate.json"))
     durations = sorted({r.get("duration_s") for r in runs.values()
                         if number(r.get("duration_s"), "g")})
-    cycles = sorted({r.get("cycles") for r in runs.values() if number(r.get("cycles"), "d")})
+    steps = sorted({p["timestep_s"] for p in plants.values()})
     about = (f"{len(runs)} runs of {', '.join(format(d, 'g') for d in durations) or '?'} s"
-             + (f" ({', '.join(f'{c:,}'.replace(',', ' ') for c in cycles)} control cycles of "
-                "h = 10⁻⁴ s)" if cycles else ""))
+             f" (control cycles of h = {', '.join(format(h, 'g') for h in steps)} s)")
+    plant_text = "; ".join(
+        f"{p['name']}: N = {len(p['axes'])} axes, P = {len(p['parameters'])} parameters, "
+        f"initial ‖Θ̂ − Θ‖ = {p['initial_theta_err']:.4g}" for p in plants.values())
     stamp = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
     sections = [
         ("comparison", "Comparison of the controllers",
-         f"<p>{esc(about)}. Errors in metres; ‖Θ̂ − Θ‖ is the Euclidean norm of the final "
-         "estimate's error over the twelve parameters in their SI units (18.58 for the initial "
-         "model). Bold: the best value of a column; red: the run diverged (its metrics are "
+         f"<p>{esc(about)}. ‖Θ̂ − Θ‖ is the Euclidean norm of the final estimate's error over "
+         f"the plant's parameters in their SI units ({esc(plant_text)}). Bold: the best value of a column; red: the run diverged (its metrics are "
          "those up to divergence, or — if none).</p>" + table),
         ("validate", "The paper's claims (rfptbench validate)", validate),
         ("runtime", "Run time", bench_section(results)),
         ("figures", "Figures", figures_section(results)),
-        ("videos", "Videos", videos_section(results)),
+        ("videos", "Videos", videos_section(results, list(scenarios))),
     ]
     nav = " ".join(f"<a href='#{k}'>{esc(t.split(' (')[0])}</a>" for k, t, _ in sections)
     body = "\n".join(f"<section id='{k}'><h2>{esc(t)}</h2>\n{c}\n</section>" for k, t, c in sections)
@@ -308,7 +343,8 @@ def build_page(results):
 <style>{CSS}</style></head>
 <body>
 <h1>rfptbench results</h1>
-<p>RFPT / AIDCR controllers on two coupled van der Pol oscillators (MuJoCo). Page written
+<p>RFPT / AIDCR controllers on {esc(", ".join(p["name"] for p in plants.values()))}
+(MuJoCo; plants described in docs/method.md). Page written
 {esc(stamp)} by <code>tools/make_page.py</code>. {raw_links(results)}</p>
 <nav>{nav}</nav>
 {body}

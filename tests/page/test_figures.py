@@ -3,11 +3,14 @@
 
   /usr/bin/python3 tests/page/test_figures.py RESULTS_DIR
 
+  /usr/bin/python3 tests/page/test_figures.py RESULTS_DIR --chain CHAIN_DIR
+
 Checks: figures.py exits 0; RESULTS_DIR/figures/ holds fig01..fig11 and overview as PNG and
 SVG plus captions.json listing each with a caption naming controller and scenario; every PNG
 has the PNG signature and a valid IHDR (width, height > 0, CRC), reads back with matplotlib
 and is not blank (pixel variance, and some pixels far from the background); every SVG parses
-as XML with an <svg> root and draws paths.  Also checks that figures.py fails cleanly (exit
+as XML with an <svg> root and draws paths; the Θ figures have one panel per parameter of the
+folder's plant (12 on coupled_vdp, 18 on vdp_chain3, read by figures.py from summary.json).  Also checks that figures.py fails cleanly (exit
 2, one line naming the file) when a needed trace is missing.  Exits 1 on any failure.
 """
 import argparse
@@ -95,20 +98,23 @@ def check_missing_trace_error(results):
               " (expected exit 2 and one line naming the file)")
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("results_dir", metavar="RESULTS_DIR", help="written by rfptbench compare")
-    results = ap.parse_args().results_dir
+def count_axes(svg_path):
+    """Panels drawn in a matplotlib SVG (each axes is a <g id="axes_N">)."""
+    root = ET.parse(svg_path).getroot()
+    return sum(1 for el in root.iter() if el.get("id", "").startswith("axes_"))
 
+
+def check_folder(results, plant, params):
+    """figures.py on one results folder of `plant` with `params` parameters: every figure as
+    PNG and SVG, captions naming controller, scenario and plant, one Θ panel per parameter."""
     start = time.monotonic()
     r = subprocess.run([sys.executable, FIGURES_PY, results], capture_output=True, text=True,
                        timeout=300)
     seconds = time.monotonic() - start
-    if r.returncode != 0:
-        print(f"test_figures: FAIL: figures.py exited {r.returncode}: {r.stderr.strip()}",
-              file=sys.stderr)
-        return 1
-    print(f"test_figures: figures.py took {seconds:.1f} s")
+    if not check(r.returncode == 0, f"figures.py {results} exited {r.returncode}: "
+                 f"{r.stderr.strip()}"):
+        return
+    print(f"test_figures: figures.py on {plant} took {seconds:.1f} s")
     out = os.path.join(results, "figures")
     for stem in STEMS:
         for ext, checker in (("png", check_png), ("svg", check_svg)):
@@ -121,17 +127,36 @@ def main():
         for stem in STEMS:
             fig = figs.get(stem)
             if check(fig is not None, f"captions.json lacks {stem}") and stem != "overview":
-                check(fig["controller"] in fig["caption"] and fig["scenario"] in fig["caption"],
-                      f"captions.json {stem}: caption does not name controller and scenario")
+                check(fig["controller"] in fig["caption"] and fig["scenario"] in fig["caption"]
+                      and plant in fig["caption"],
+                      f"captions.json {stem}: caption does not name controller, scenario "
+                      f"and {plant}")
     except (OSError, ValueError, KeyError, TypeError) as e:
         check(False, f"{out}/captions.json unreadable: {e}")
-    check_missing_trace_error(results)
+    for stem in ("fig02", "fig05", "fig08", "fig11"):
+        path = os.path.join(out, f"{stem}.svg")
+        if os.path.isfile(path):
+            n = count_axes(path)
+            check(n == params, f"{path}: {n} parameter panels, expected {params} ({plant})")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("results_dir", metavar="RESULTS_DIR",
+                    help="written by rfptbench compare on the default scenarios")
+    ap.add_argument("--chain", metavar="CHAIN_DIR",
+                    help="also check a compare folder of chain3-nominal,chain3-disturbed")
+    args = ap.parse_args()
+    check_folder(args.results_dir, "coupled_vdp", 12)
+    check_missing_trace_error(args.results_dir)
+    if args.chain:
+        check_folder(args.chain, "vdp_chain3", 18)
 
     for e in errors:
         print(f"test_figures: FAIL: {e}", file=sys.stderr)
     if errors:
         return 1
-    print(f"test_figures: OK, {len(STEMS)} figures × PNG + SVG in {out}")
+    print(f"test_figures: OK, {len(STEMS)} figures × PNG + SVG per folder")
     return 0
 
 
