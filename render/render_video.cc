@@ -11,6 +11,7 @@
 #include "render/frame_pipeline.h"
 #include "render/temp_output.h"
 #include "render/video_writer.h"
+#include "sim/stop.h"
 
 namespace rfpt::render {
 namespace {
@@ -29,7 +30,8 @@ void ValidateTracks(const std::vector<PanelTrack>& tracks,
   if (tracks.empty()) throw RenderError("no tracks to render");
   const std::size_t frames = tracks.front().frames.size();
   if (frames == 0)
-    throw RenderError("track '" + tracks.front().label + "' has no frames");
+    throw RenderError("track '" + tracks.front().label +
+                      "' has no frames (duration × fps / speed < 1)");
   for (const PanelTrack& t : tracks) {
     if (t.frames.size() != frames) {
       throw RenderError("tracks differ in length: '" + tracks.front().label +
@@ -118,8 +120,10 @@ VideoStats RenderVideo(const PlantModel& plant,
   pipeline.height = options.height;
   pipeline.quality = options.quality;
   RenderFramesInOrder(
-      plant, tracks, pipeline,
-      [&](std::size_t, const unsigned char* rgb) { writer.WriteFrame(rgb); });
+      plant, tracks, pipeline, [&](std::size_t, const unsigned char* rgb) {
+        ThrowIfStopRequested();  // the temporary file goes with `temp`
+        writer.WriteFrame(rgb);
+      });
   writer.Finish();
   temp.Commit();
 

@@ -1,6 +1,7 @@
 #include "render/temp_output.h"
 
 #include <fcntl.h>
+#include <limits.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -33,10 +34,17 @@ TempOutput::TempOutput(const std::filesystem::path& out) : out_(out) {
   // file, and open() (unlike mkstemp) applies the umask, so the final file gets
   // normal permissions.
   static std::atomic<unsigned> counter{0};
+  const std::string filename = out.filename().string();
+  if (filename.size() > NAME_MAX) {
+    CannotWrite(out,
+                "file name longer than " + std::to_string(NAME_MAX) + " bytes");
+  }
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const std::string name = "." + out.filename().string() + "." +
-                             std::to_string(getpid()) + "." +
-                             std::to_string(counter++) + ".part";
+    const std::string suffix = "." + std::to_string(getpid()) + "." +
+                               std::to_string(counter++) + ".part";
+    // Shortened when needed, so a long (valid) name still gets a temp file.
+    const std::string name =
+        "." + filename.substr(0, NAME_MAX - 1 - suffix.size()) + suffix;
     const std::filesystem::path candidate = dir / name;
     const int fd =
         open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);

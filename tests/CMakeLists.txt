@@ -23,6 +23,9 @@ rfpt_test(divergence_test divergence_test.cc)
 rfpt_test(cli_test cli_test.cc)
 target_compile_definitions(cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
 add_dependencies(cli_test rfptbench)
+rfpt_test(reliability_test reliability_test.cc)
+target_compile_definitions(reliability_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
+add_dependencies(reliability_test rfptbench)
 
 # The paper's numbers on the coupled_vdp plant, unchanged since the plant-generic redesign.
 add_test(NAME coupled_vdp_regression

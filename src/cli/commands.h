@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario.h"
+
 namespace rfpt::cli {
 
 enum ExitCode : int {
@@ -33,6 +35,14 @@ Command AddDescribeCommand(CLI::App& app);
 
 // A duration option's check: a finite number > 0 (CLI11's own prints DBL_MAX).
 CLI::Validator PositiveSeconds();
+
+// --duration T on a loaded scenario: only its first T seconds (refused when T
+// is longer than the scenario, whose windows and disturbance were written for
+// its own length; `--set duration=T` lengthens it). T = 0 keeps the
+// scenario's. Then checks 1 ≤ N ≤ max_cycles.
+void ApplyDuration(Scenario& scenario, double duration, long max_cycles);
+// Adds --max-cycles (default kDefaultMaxCycles) to `sub`.
+void AddMaxCyclesOption(CLI::App* sub, long& max_cycles);
 
 // "all" or "a,b,c" → controller names, each checked against the registry.
 std::vector<std::string> ParseControllerList(const std::string& list);

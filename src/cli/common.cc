@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "cli/commands.h"
@@ -17,6 +19,32 @@ CLI::Validator PositiveSeconds() {
         return {};
       },
       "SECONDS>0");
+}
+
+void ApplyDuration(Scenario& scenario, double duration, long max_cycles) {
+  if (duration > 0) {
+    if (duration > scenario.duration * (1 + 1e-12)) {
+      char msg[400];
+      std::snprintf(msg, sizeof(msg),
+                    "--duration %g s is longer than scenario %s (%g s): it "
+                    "runs only the first T seconds; use --set duration=%g to "
+                    "lengthen the scenario itself",
+                    duration, scenario.name.c_str(), scenario.duration,
+                    duration);
+      throw std::invalid_argument(msg);
+    }
+    scenario.duration = duration;
+  }
+  CheckRunLength(scenario, max_cycles);
+}
+
+void AddMaxCyclesOption(CLI::App* sub, long& max_cycles) {
+  max_cycles = kDefaultMaxCycles;
+  sub->add_option("--max-cycles", max_cycles,
+                  "Refuse a run of more control cycles than this (the trace "
+                  "takes about 40 bytes a cycle on coupled_vdp)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 std::vector<std::string> SplitList(const std::string& list,
@@ -44,6 +72,10 @@ std::vector<std::string> ParseControllerList(const std::string& list) {
   }
   for (std::string& name : SplitList(list, "controller")) {
     ControllerNamed(name);  // throws for an unknown name
+    if (std::find(names.begin(), names.end(), name) != names.end()) {
+      throw std::invalid_argument("controller \"" + name +
+                                  "\" is listed twice in \"" + list + "\"");
+    }
     names.push_back(std::move(name));
   }
   return names;

@@ -9,6 +9,7 @@
 #include "io/atomic_file.h"
 #include "io/report.h"
 #include "io/scenario_file.h"
+#include "sim/stop.h"
 
 namespace rfpt::cli {
 namespace {
@@ -21,6 +22,7 @@ struct CompareOptions {
       static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string out = "results";
   std::vector<std::string> sets;
+  long max_cycles = kDefaultMaxCycles;
 };
 
 int Compare(const CompareOptions& opt) {
@@ -33,8 +35,7 @@ int Compare(const CompareOptions& opt) {
   std::set<std::string> names;
   for (const std::string& s : SplitList(opt.scenarios, "scenario")) {
     scenarios.push_back(LoadScenarioFile(ResolveScenario(s), overrides));
-    if (opt.duration > 0)
-      scenarios.back().duration = opt.duration;  // the first T seconds
+    ApplyDuration(scenarios.back(), opt.duration, opt.max_cycles);
     if (!names.insert(scenarios.back().name).second) {
       throw ScenarioError("two scenarios are named \"" + scenarios.back().name +
                           "\"");
@@ -42,6 +43,14 @@ int Compare(const CompareOptions& opt) {
   }
   const std::filesystem::path out(opt.out);
   EnsureWritableDirectory(out);
+  const DirectoryLock lock(out);
+  // The summaries describe the runs of one compare: an older one goes before
+  // any run folder is replaced, so an interrupted compare leaves none that
+  // describes other runs than the folders hold.
+  for (const char* name : {"summary.json", "summary.csv", "summary.md"}) {
+    std::error_code ec;
+    std::filesystem::remove(out / name, ec);
+  }
 
   std::vector<RunSpec> specs;
   BatchProgress progress;
@@ -51,17 +60,25 @@ int Compare(const CompareOptions& opt) {
     }
   }
   std::vector<EpisodeResult> results;
-  {
+  try {
     Progress bar("compare", progress);
     results = RunBatch(specs, opt.jobs, &progress,
                        [&](const EpisodeResult& r) { bar.RunDone(r); });
+  } catch (const Interrupted& e) {
+    const int done = progress.runs_done.load();
+    throw Interrupted(e.signal(),
+                      "kept the " + std::to_string(done) + " of " +
+                          std::to_string(specs.size()) +
+                          " runs that finished (each folder complete) under " +
+                          (out / "runs").string() + "/, no summary");
   }
-  const std::string table = CompareTable(results, false);
-  std::fputs(table.c_str(), stdout);
+  // The files first, the table after: a closed stdout loses only the table.
   WriteFileAtomically(out / "summary.json",
                       CompareSummaryJson(results, scenarios));
   WriteFileAtomically(out / "summary.csv", CompareSummaryCsv(results));
   WriteFileAtomically(out / "summary.md", CompareTable(results, true));
+  const std::string table = CompareTable(results, false);
+  std::fputs(table.c_str(), stdout);
   std::printf("wrote %s/summary.{json,csv,md} and %zu traces under %s/runs/\n",
               out.c_str(), results.size(), out.c_str());
   int diverged = 0;
@@ -97,6 +114,7 @@ Command AddCompareCommand(CLI::App& app) {
   sub->add_option("--out", opt->out, "Output folder")->capture_default_str();
   sub->add_option("--set", opt->sets,
                   "Override a key in every scenario (repeatable)");
+  AddMaxCyclesOption(sub, opt->max_cycles);
   return {sub, [opt] { return Compare(*opt); }};
 }
 

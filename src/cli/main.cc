@@ -1,5 +1,6 @@
 // rfptbench: the command-line front of the suite.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include "io/scenario_file.h"
 #include "plant/mujoco_errors.h"
 #include "plant/mujoco_util.h"
+#include "sim/stop.h"
 #if RFPT_WITH_RENDER
 #include "render/render_error.h"
 #endif
@@ -33,6 +35,10 @@ bool IsBadInput(const std::exception& e) {
 int main(int argc, char** argv) {
   using namespace rfpt::cli;
   rfpt::InstallMujocoErrorHandlers();
+  rfpt::InstallStopHandlers();
+  // A closed pipe (`rfptbench compare | head`) must not kill the process
+  // before its files are written; writes to stdout then just fail.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{
       "rfptbench: RFPT-based adaptivity and the modified AIDCR against "
       "baselines on\n"
@@ -74,6 +80,10 @@ int main(int argc, char** argv) {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();
     }
+  } catch (const rfpt::Interrupted& e) {
+    std::fprintf(stderr, "rfptbench: %s; temporary files removed%s%s\n",
+                 e.what(), e.kept().empty() ? "" : "; ", e.kept().c_str());
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rfptbench: %s: %s\n",
                  IsBadInput(e) ? "error" : "internal error", e.what());

@@ -1,5 +1,6 @@
 // rfptbench render: several controllers on one scenario in lock-step, one panel
 // each, to MP4.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -10,6 +11,7 @@
 #include "io/scenario_file.h"
 #include "render/render_video.h"
 #include "sim/episode.h"
+#include "sim/stop.h"
 
 namespace rfpt::cli {
 namespace {
@@ -25,6 +27,14 @@ struct RenderOptions {
   std::vector<std::string> sets;
 };
 
+constexpr long kMaxFrames = 216000;
+
+bool IsMp4Name(const std::filesystem::path& out) {
+  std::string ext = out.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(c));
+  return ext == ".mp4";
+}
+
 int Render(RenderOptions opt) {
   const std::vector<std::string> controllers =
       ParseControllerList(opt.controllers);
@@ -38,7 +48,29 @@ int Render(RenderOptions opt) {
   for (const std::string& s : opt.sets) overrides.push_back(ParseOverride(s));
   Scenario scenario =
       LoadScenarioFile(ResolveScenario(opt.scenario), overrides);
-  if (opt.duration > 0) scenario.duration = opt.duration;
+  ApplyDuration(scenario, opt.duration, kDefaultMaxCycles);
+  // Every frame's samples are kept until encoding: bound their number.
+  const double frames_wanted =
+      std::floor(scenario.duration * opt.video.fps / opt.speed + 1e-9);
+  if (!(frames_wanted <= kMaxFrames)) {
+    char msg[300];
+    std::snprintf(msg, sizeof(msg),
+                  "%.3g frames (%g s × %d fps / speed %g) are more than the "
+                  "limit of %ld (2 h of video at 30 fps): raise --speed or "
+                  "shorten --duration",
+                  frames_wanted, scenario.duration, opt.video.fps, opt.speed,
+                  kMaxFrames);
+    throw std::invalid_argument(msg);
+  }
+  if (frames_wanted < 1) {
+    throw std::invalid_argument(
+        "no frame to render: duration × fps / speed is below 1");
+  }
+  if (!IsMp4Name(opt.out)) {
+    throw std::invalid_argument("-o " + opt.out +
+                                ": the video is MP4 (H.264); give the file "
+                                "name the extension .mp4");
+  }
   // Fail on bad sizes or an unwritable file before simulating anything.
   render::ValidateOptions(opt.video);
   const std::filesystem::path folder =
@@ -60,8 +92,7 @@ int Render(RenderOptions opt) {
   // Frame k shows simulated time k·speed/fps, i.e. the state at the start of
   // that cycle.
   const long total = episodes.front()->total_cycles();
-  const long frames = std::lround(
-      std::floor(scenario.duration * opt.video.fps / opt.speed + 1e-9));
+  const long frames = static_cast<long>(frames_wanted);
   for (auto& t : tracks) t.frames.reserve(static_cast<size_t>(frames));
   long frame = 0;
   for (long n = 0; n < total && frame < frames; ++n) {
@@ -69,6 +100,7 @@ int Render(RenderOptions opt) {
     const long cycle_of_frame =
         std::lround(static_cast<double>(frame) * opt.speed / opt.video.fps / h);
     if (n == cycle_of_frame) {
+      ThrowIfStopRequested();
       const NominalState nominal = scenario.nominal.At(t);
       for (size_t i = 0; i < episodes.size(); ++i) {
         render::PanelSample s;

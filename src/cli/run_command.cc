@@ -18,6 +18,7 @@ struct RunOptions {
   double duration = 0;  // 0: the scenario's own
   std::string out;
   std::vector<std::string> sets;
+  long max_cycles = kDefaultMaxCycles;
 };
 
 }  // namespace
@@ -42,6 +43,7 @@ Command AddRunCommand(CLI::App& app) {
   sub->add_option(
       "--set", opt->sets,
       "Override a scenario key, e.g. --set gains.lambda=12 (repeatable)");
+  AddMaxCyclesOption(sub, opt->max_cycles);
   return {
       sub, [opt] {
         std::vector<ScenarioOverride> overrides;
@@ -50,8 +52,7 @@ Command AddRunCommand(CLI::App& app) {
         ControllerNamed(opt->controller);  // fails early on an unknown name
         Scenario scenario =
             LoadScenarioFile(ResolveScenario(opt->scenario), overrides);
-        if (opt->duration > 0)
-          scenario.duration = opt->duration;  // the first T seconds
+        ApplyDuration(scenario, opt->duration, opt->max_cycles);
         const std::filesystem::path out =
             opt->out.empty() ? std::filesystem::path("results/runs") /
                                    scenario.name / opt->controller
@@ -59,6 +60,7 @@ Command AddRunCommand(CLI::App& app) {
         // Fail on a bad gain before any folder is made.
         scenario.GainsFor(opt->controller);
         EnsureWritableDirectory(out);
+        const DirectoryLock lock(out);
         const EpisodeResult r = RunOne({opt->controller, &scenario, out});
         std::fputs(RunSummaryText(r).c_str(), stdout);
         std::printf("  wrote          %s, %s\n", (out / "summary.json").c_str(),

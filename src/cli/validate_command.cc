@@ -43,6 +43,7 @@ int Validate(const ValidateOptions& opt) {
   const bool assert_claims = type->name == "coupled_vdp";
   const std::filesystem::path out(opt.out);
   EnsureWritableDirectory(out);
+  const DirectoryLock lock(out);
 
   const std::vector<RunSpec> specs = ValidationRuns(nominal, disturbed);
   BatchProgress progress;

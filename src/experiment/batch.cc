@@ -33,8 +33,14 @@ EpisodeResult RunOne(const RunSpec& spec, std::atomic<long>* cycles_done) {
     Episode episode(s, std::move(controller), &trace);
     result = episode.Run(cycles_done);
   }
+  // A run folder gets both files or neither new one: both are written in full
+  // under temporary names before either is renamed (renames need no space).
+  trace.Close();
+  AtomicFile summary(spec.out_dir / "summary.json");
+  summary.Write(RunSummaryJson(result));
+  summary.Close();
   trace.Commit();
-  WriteFileAtomically(spec.out_dir / "summary.json", RunSummaryJson(result));
+  summary.Commit();
   return result;
 }
 

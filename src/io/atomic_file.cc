@@ -1,5 +1,7 @@
 #include "io/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -29,8 +31,8 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
 }
 
 AtomicFile::~AtomicFile() {
-  if (file_ != nullptr) {
-    std::fclose(file_);
+  if (file_ != nullptr) std::fclose(file_);
+  if (!committed_) {
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
   }
@@ -41,23 +43,31 @@ void AtomicFile::Write(std::string_view text) {
     failed_ = true;
 }
 
-void AtomicFile::Commit() {
+void AtomicFile::Close() {
+  if (file_ == nullptr) return;
   const bool flushed = std::fflush(file_) == 0 && !failed_;
   const std::string reason = flushed ? "" : Reason();
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  std::error_code ec;
   if (!flushed || !closed) {
-    std::filesystem::remove(temp_, ec);
+    failed_ = true;
     throw OutputError("cannot write " + path_.string() + ": " +
                       (reason.empty() ? "write failed" : reason));
   }
+}
+
+void AtomicFile::Commit() {
+  Close();
+  if (failed_) {
+    throw OutputError("cannot write " + path_.string() + ": write failed");
+  }
+  std::error_code ec;
   std::filesystem::rename(temp_, path_, ec);
   if (ec) {
-    std::filesystem::remove(temp_, ec);
     throw OutputError("cannot rename into " + path_.string() + ": " +
                       ec.message());
   }
+  committed_ = true;
 }
 
 void WriteFileAtomically(const std::filesystem::path& path,
@@ -78,6 +88,26 @@ void EnsureWritableDirectory(const std::filesystem::path& dir) {
   if (::access(dir.c_str(), W_OK | X_OK) != 0) {
     throw OutputError("cannot write to " + dir.string() + ": " + Reason());
   }
+}
+
+DirectoryLock::DirectoryLock(const std::filesystem::path& dir) {
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0)
+    throw OutputError("cannot write to " + dir.string() + ": " + Reason());
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const bool busy = errno == EWOULDBLOCK;
+    const std::string reason = Reason();
+    ::close(fd_);
+    fd_ = -1;
+    throw OutputError(busy ? dir.string() +
+                                 " is being written by another rfptbench "
+                                 "(wait for it or choose another --out)"
+                           : "cannot lock " + dir.string() + ": " + reason);
+  }
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
 }
 
 }  // namespace rfpt

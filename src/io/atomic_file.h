@@ -25,8 +25,11 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   void Write(std::string_view text);
-  // Flushes, closes and renames onto the final path; throws OutputError on
-  // failure.
+  // Flushes and closes the temporary file (throws OutputError when a write
+  // failed, e.g. a full disk); the final name does not appear yet.
+  void Close();
+  // Close() if still open, then renames onto the final path; throws
+  // OutputError on failure.
   void Commit();
 
   const std::filesystem::path& path() const { return path_; }
@@ -36,6 +39,7 @@ class AtomicFile {
   std::filesystem::path temp_;
   std::FILE* file_ = nullptr;
   bool failed_ = false;
+  bool committed_ = false;
 };
 
 // Writes `text` to `path` atomically.
@@ -46,5 +50,20 @@ void WriteFileAtomically(const std::filesystem::path& path,
 // throws OutputError "cannot write to DIR: reason" otherwise. Called before any
 // work so bad --out fails fast.
 void EnsureWritableDirectory(const std::filesystem::path& dir);
+
+// An exclusive lock (flock) on an output folder for the lifetime of the
+// object, so two commands never write into one folder at once: the second
+// throws OutputError "DIR is being written by another rfptbench". Nothing is
+// created in the folder; the lock goes with the process.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::filesystem::path& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 }  // namespace rfpt

@@ -53,7 +53,11 @@ class SchemaReader {
   [[noreturn]] void Fail(const toml::node* node, const std::string& key,
                          const std::string& problem) const {
     std::string where = file_.string();
-    if (overridden_.count(key) != 0) {
+    const auto& source = node != nullptr ? node->source().path : nullptr;
+    if (source != nullptr && source->starts_with("--set ")) {
+      where += ": " + *source;  // the node came from the command line
+      if (!key.empty() && source->substr(6) != key) where += ": " + key;
+    } else if (overridden_.count(key) != 0) {
       where += ": --set " + key;
     } else {
       if (node != nullptr && node->source().begin.line > 0) {
@@ -88,7 +92,10 @@ class SchemaReader {
   double Number(const toml::node& n, const std::string& key) const {
     if (!n.is_number())
       Fail(&n, key, std::string("expected a number, got ") + TypeName(n));
-    const double v = n.value<double>().value();
+    // An integer beyond 2^53 has no exact double; it is taken as the nearest
+    // one (toml++'s value<double>() refuses such a conversion).
+    const double v = n.is_integer() ? static_cast<double>(n.as_integer()->get())
+                                    : n.as_floating_point()->get();
     if (!std::isfinite(v)) Fail(&n, key, "must be finite");
     return v;
   }
@@ -243,12 +250,20 @@ void ApplyOverride(const std::filesystem::path& file, toml::table& root,
     }
     t = n->as_table();
   }
+  // Parsed under the source name "--set KEY", so that an error about the value
+  // (or anything inside it) names the option instead of a line of the file.
   toml::table parsed;
+  const std::string source = "--set " + o.key;
   try {
-    parsed = toml::parse("value = " + o.value);
+    parsed = toml::parse("value = " + o.value, source);
   } catch (const toml::parse_error&) {
-    parsed = toml::table{
-        {"value", o.value}};  // an unquoted word is taken as a string
+    // An unquoted word is taken as a string.
+    parsed = toml::parse("value = \"\"", source);
+    parsed.insert_or_assign("value", o.value);
+  }
+  if (parsed.size() != 1) {
+    throw ScenarioError(file.string() + ": " + source +
+                        ": the value must be one TOML value");
   }
   t->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
 }
@@ -262,6 +277,10 @@ ScenarioOverride ParseOverride(const std::string& assignment) {
                         ": expected key=value, e.g. gains.lambda=12");
   }
   ScenarioOverride o{assignment.substr(0, eq), assignment.substr(eq + 1)};
+  if (assignment.find_first_of("\n\r") != std::string::npos) {
+    throw ScenarioError("--set " + o.key + ": contains a line break");
+  }
+
   for (const std::string& part : SplitKey(o.key)) {
     if (part.empty())
       throw ScenarioError("--set " + assignment + ": empty part in key \"" +
@@ -301,6 +320,8 @@ Scenario LoadScenarioFile(const std::filesystem::path& file,
   const std::string model = r.String(root, "model", "");
   if (model.empty())
     r.Fail(&root, "model", "missing (the MJCF plant, relative to this file)");
+  if (model.find('\0') != std::string::npos)
+    r.Fail(root.get("model"), "model", "contains a NUL character");
   std::filesystem::path model_path = std::filesystem::path(model).is_absolute()
                                          ? std::filesystem::path(model)
                                          : file.parent_path() / model;
@@ -316,6 +337,12 @@ Scenario LoadScenarioFile(const std::filesystem::path& file,
   s.duration = r.RequiredNumber(root, "", "duration");
   if (s.duration <= 0)
     r.Fail(root.get("duration"), "duration", "must be positive");
+  if (!(s.cycle_count() >= 1)) {  // an upper bound is the command's to set
+    char h[32];
+    std::snprintf(h, sizeof(h), "%g", plant.timestep());
+    r.Fail(root.get("duration"), "duration",
+           "shorter than one control cycle (h = " + std::string(h) + " s)");
+  }
   if (const toml::node* n = root.get("trace_every")) {
     if (!n->is_integer() || n->value<int64_t>().value() < 1 ||
         n->value<int64_t>().value() > 1000000) {

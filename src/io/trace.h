@@ -22,6 +22,9 @@ class TraceWriter final : public CycleSink {
   // Commit().
   TraceWriter(const std::filesystem::path& path, const PlantModel& plant);
   void Write(const CycleSample& row) override;
+  // Close() ends writing (errors such as a full disk surface here); Commit()
+  // gives the file its name.
+  void Close() { file_.Close(); }
   void Commit() { file_.Commit(); }
 
  private:

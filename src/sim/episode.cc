@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "sim/stop.h"
+
 namespace rfpt {
 namespace {
 
@@ -23,8 +25,7 @@ Episode::Episode(const Scenario& scenario,
       trace_(trace),
       data_(plant_->MakeData()),
       h_(plant_->model()->opt.timestep),
-      total_cycles_(
-          std::lround(scenario.duration / h_)),  // method §3: count cycles
+      total_cycles_(scenario.cycles()),  // method §3: N = round(T/h) ≥ 1
       obs_(plant_->dof()),
       disturbance_(AxisVector::Zero(plant_->dof())),
       held_force_(AxisVector::Zero(plant_->dof())),
@@ -109,6 +110,7 @@ EpisodeResult Episode::Run(std::atomic<long>* cycles_done) {
   const long first = cycle_;
   long reported = cycle_;
   while (Step()) {
+    if ((cycle_ & (kProgressEvery - 1)) == 0) ThrowIfStopRequested();
     if (cycles_done != nullptr && cycle_ - reported >= kProgressEvery) {
       cycles_done->fetch_add(cycle_ - reported, std::memory_order_relaxed);
       reported = cycle_;

@@ -55,7 +55,8 @@ class Episode final : public StepHooks {
 
   // Runs cycle n; false once the run is over (all cycles done, or diverged).
   bool Step();
-  // Steps to the end and returns the result, with wall-clock timing. When
+  // Steps to the end and returns the result, with wall-clock timing; throws
+  // Interrupted when a stop signal arrived (sim/stop.h). When
   // given, `cycles_done` is advanced every few thousand cycles (for progress
   // bars).
   EpisodeResult Run(std::atomic<long>* cycles_done = nullptr);

@@ -1,6 +1,7 @@
 #include "sim/scenario.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace rfpt {
@@ -12,8 +13,56 @@ GainValues Scenario::GainsFor(std::string_view controller) const {
                       it == controller_gains.end() ? kNone : it->second);
 }
 
+namespace {
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+double Scenario::cycle_count() const {
+  return std::round(duration / plant->timestep());
+}
+
 long Scenario::cycles() const {
-  return std::lround(duration / plant->timestep());
+  const double h = plant->timestep();
+  const double n = cycle_count();
+  if (!std::isfinite(n) || n > kMaxRepresentableCycles) {
+    throw std::invalid_argument(
+        "scenario " + name + ": duration " + Num(duration) +
+        " s is too many cycles of h = " + Num(h) + " s to count");
+  }
+  if (n < 1) {
+    throw std::invalid_argument(
+        "scenario " + name + ": duration " + Num(duration) +
+        " s is shorter than one control cycle (h = " + Num(h) + " s)");
+  }
+  return static_cast<long>(n);
+}
+
+double Scenario::TraceBytesEstimate() const {
+  const double rows = cycle_count() / trace_every;
+  // t, 10 groups of N columns and P parameters, about 12 characters each
+  // (measured: 395 bytes a row on coupled_vdp, 588 on vdp_chain3).
+  const double columns = 1.0 + 10.0 * plant->dof() + plant->num_params();
+  return rows * columns * 12.0;
+}
+
+void CheckRunLength(const Scenario& s, long max_cycles) {
+  const double n = s.cycle_count();
+  if (!std::isfinite(n)) s.cycles();  // throws: beyond counting
+  if (n > static_cast<double>(max_cycles)) {
+    throw std::invalid_argument(
+        "scenario " + s.name + ": " + Num(s.duration) + " s is " + Num(n) +
+        " cycles of h = " + Num(s.plant->timestep()) +
+        " s, more than the limit of " + Num(static_cast<double>(max_cycles)) +
+        " (--max-cycles; its trace " + "would be about " +
+        Num(s.TraceBytesEstimate() / 1e9) + " GB)");
+  }
+  s.cycles();  // N ≥ 1
 }
 
 Scenario BuiltinScenario(bool disturbed,

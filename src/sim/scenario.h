@@ -22,6 +22,12 @@ struct MetricWindows {
   double window_end = 8.0;
 };
 
+// N beyond this is refused outright (the count and t_n = n h stay exact).
+inline constexpr double kMaxRepresentableCycles = 1e15;
+// The default of --max-cycles: 1e9 cycles are about 40 GB of trace and 25 min
+// of wall time at 1.5 µs a cycle on the paper's plant.
+inline constexpr long kDefaultMaxCycles = 1'000'000'000;
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -40,9 +46,18 @@ struct Scenario {
   // The resolved, checked gains of `controller` (throws
   // std::invalid_argument).
   GainValues GainsFor(std::string_view controller) const;
-  // The number of control cycles N = round(T/h) (method §3).
+  // The number of control cycles N = round(T/h) (method §3); throws
+  // std::invalid_argument when N < 1 or beyond kMaxRepresentableCycles.
   long cycles() const;
+  // round(T/h) unchecked (may be 0, huge or not finite).
+  double cycle_count() const;
+  // About how large trace.csv of this scenario gets [bytes].
+  double TraceBytesEstimate() const;
 };
+
+// Throws std::invalid_argument naming the scenario, its cycle count, the limit
+// and the trace size when s.cycles() > max_cycles (or s.cycles() throws).
+void CheckRunLength(const Scenario& s, long max_cycles);
 
 // Method §3–4's defaults on the paper's plant: "nominal" (no disturbance) or
 // "disturbed"; `plant` must be the coupled_vdp plant.

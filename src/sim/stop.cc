@@ -1,0 +1,43 @@
+#include "sim/stop.h"
+
+#include <signal.h>
+#include <string.h>
+
+#include <atomic>
+#include <string>
+#include <utility>
+
+namespace rfpt {
+namespace {
+
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void OnStopSignal(int signal) {
+  g_stop_signal.store(signal, std::memory_order_relaxed);
+  ::signal(signal, SIG_DFL);  // the next one ends the process
+}
+
+}  // namespace
+
+Interrupted::Interrupted(int signal, std::string kept)
+    : std::runtime_error(std::string("interrupted by ") +
+                         (sigabbrev_np(signal) != nullptr
+                              ? std::string("SIG") + sigabbrev_np(signal)
+                              : "signal " + std::to_string(signal))),
+      signal_(signal),
+      kept_(std::move(kept)) {}
+
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &action, nullptr);
+}
+
+int StopSignal() { return g_stop_signal.load(std::memory_order_relaxed); }
+
+void RequestStopForTest(int signal) { g_stop_signal.store(signal); }
+
+}  // namespace rfpt

@@ -1,0 +1,36 @@
+// Stopping on SIGINT, SIGTERM and SIGHUP (Ctrl-C, `kill`, Slurm's scancel or
+// a closed terminal) without leaving temporary files: the handler only records
+// the signal; long loops (Episode::Run, the renderer's frame loop) call
+// ThrowIfStopRequested(), and the Interrupted exception unwinds through the
+// destructors that remove every temporary file.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace rfpt {
+
+class Interrupted : public std::runtime_error {
+ public:
+  // `kept`: what the interrupted command leaves behind, for its last line.
+  explicit Interrupted(int signal, std::string kept = "");
+  int signal() const { return signal_; }
+  const std::string& kept() const { return kept_; }
+
+ private:
+  int signal_;
+  std::string kept_;
+};
+
+// Installs the handlers (a second signal of the same kind then ends the
+// process at once, as without them).
+void InstallStopHandlers();
+// The signal received, or 0.
+int StopSignal();
+inline void ThrowIfStopRequested() {
+  if (const int s = StopSignal(); s != 0) throw Interrupted(s);
+}
+// For tests: as if `signal` had arrived (0 clears).
+void RequestStopForTest(int signal);
+
+}  // namespace rfpt
