@@ -11,16 +11,30 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(RFPT_WITH_RENDER "Build render/ (OSMesa, FFmpeg) and rfptbench render" ON)
+option(RFPT_FUZZ "Build only the libFuzzer targets (clang; see tests/fuzz/README.md)" OFF)
 option(RFPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Every dependency from Debian's packages, found the normal way.
 find_package(mujoco 2.2.2 CONFIG REQUIRED)  # needs libqhull-dev installed too
 find_package(Eigen3 3.4 CONFIG REQUIRED)
-find_package(GTest CONFIG REQUIRED)
-find_package(benchmark CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
-find_package(CLI11 CONFIG REQUIRED)
+if(RFPT_FUZZ)
+  # The fuzz build instruments our code and toml++'s parser (header-only here, see
+  # src/io/scenario_file.cc); nothing else is built.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RFPT_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(RFPT_WITH_RENDER OFF)
+  set(BUILD_TESTING OFF)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+else()
+  find_package(GTest CONFIG REQUIRED)
+  find_package(benchmark CONFIG REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
 if(RFPT_WITH_RENDER)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
@@ -30,7 +44,8 @@ endif()
 # -Wno-restrict: GCC 12 reports false positives for `"literal" + std::string` (GCC bug 105329).
 add_library(rfpt_warnings INTERFACE)
 target_compile_options(rfpt_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict -Werror)
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(RFPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -41,6 +56,10 @@ endif()
 set(RFPT_DATA_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH "Folder holding models/ and scenarios/")
 
 add_subdirectory(src)
+if(RFPT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 include(CTest)
 add_subdirectory(bench)

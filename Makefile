@@ -1,10 +1,11 @@
 # The front door: thin targets over CMake. `make run` and `make test` do all the set-up.
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build build-compute test run asan bench format clean
+.PHONY: all deps build build-compute test run asan bench fuzz format clean
 
 all: build
 
@@ -24,6 +25,11 @@ build-compute: deps
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	@bash scripts/fuzz.sh $(FUZZ_BUILD) 20
+
+# The scenario parser under libFuzzer (clang, ASan + UBSan) for 60 s; `make test` runs 20 s.
+fuzz: deps
+	@bash scripts/fuzz.sh $(FUZZ_BUILD) 60
 
 run: build
 	@bash scripts/run.sh $(BUILD) $(RESULTS)
@@ -42,4 +48,4 @@ format:
 	clang-format -i --style=Google $$(git ls-files '*.h' '*.cc')
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) build-compute
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) build-compute

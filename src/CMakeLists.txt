@@ -29,7 +29,13 @@ target_link_libraries(rfpt_sim PUBLIC rfpt_plant rfpt_control)
 
 rfpt_library(rfpt_io io/atomic_file.cc io/trace.cc io/scenario_file.cc io/report.cc
   io/metadata.cc)
-target_link_libraries(rfpt_io PUBLIC rfpt_sim rfpt_plants PRIVATE PkgConfig::TOMLPP)
+if(RFPT_FUZZ)
+  # toml++ compiled into this library, instrumented, instead of Debian's shared one.
+  target_link_libraries(rfpt_io PUBLIC rfpt_sim rfpt_plants)
+  target_compile_definitions(rfpt_io PRIVATE TOML_HEADER_ONLY=1)
+else()
+  target_link_libraries(rfpt_io PUBLIC rfpt_sim rfpt_plants PRIVATE PkgConfig::TOMLPP)
+endif()
 target_compile_definitions(rfpt_io PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}")
 
 rfpt_library(rfpt_experiment experiment/batch.cc)
@@ -42,6 +48,10 @@ target_link_libraries(rfpt_paper PUBLIC rfpt_experiment)
 add_library(rfpt_core INTERFACE)
 target_link_libraries(rfpt_core INTERFACE rfpt_paper rfpt_experiment rfpt_io rfpt_sim
                       rfpt_plants rfpt_plant rfpt_control)
+
+if(RFPT_FUZZ)
+  return()
+endif()
 
 add_executable(rfptbench
   cli/main.cc

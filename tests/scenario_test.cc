@@ -100,6 +100,89 @@ std::string LoadError(const std::filesystem::path& file,
   return "(loaded without error)";
 }
 
+// toml++ 3.3.0's parse_key precondition fails on these (fixed upstream later):
+// an error, never an abort or an assumption (see the top of
+// io/scenario_file.cc), in the file and in --set.
+TEST(ScenarioErrors, InputsThatBreakTheTomlParsersPreconditions) {
+  const std::filesystem::path file = tu::ScratchDir("scenario_pre") / "p.toml";
+  for (const char* text : {"[}", "[[[1]]]", "a = 1\n[}\n"}) {
+    try {
+      ParseScenarioText(text, file);
+      ADD_FAILURE() << text << ": parsed";
+    } catch (const ScenarioError& e) {
+      EXPECT_THAT(e.what(),
+                  AllOf(HasSubstr("p.toml"), HasSubstr("not valid TOML")))
+          << text;
+    }
+  }
+  try {
+    LoadScenarioFile(Shipped("nominal"), {ParseOverride("gains.lambda=[}")});
+    ADD_FAILURE() << "--set gains.lambda=[} loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--set gains.lambda"));
+  }
+}
+
+std::string Utf8(char32_t c) {
+  std::string out;
+  if (c < 0x800) {
+    out += static_cast<char>(0xC0 | (c >> 6));
+  } else {
+    out += static_cast<char>(0xE0 | (c >> 12));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+  }
+  out += static_cast<char>(0x80 | (c & 0x3F));
+  return out;
+}
+
+// toml++ 3.3.0's is_non_ascii_horizontal_whitespace() is undefined behaviour
+// for most of U+00A1..U+FEFE (tests/fuzz/ubsan_ignore.txt). What the shipped
+// build (Debian's GCC-built library) makes of every such code point where the
+// parser asks: after a value, an error; after a line-ending backslash in a
+// multi-line string, the character kept (or trimmed, for toml++'s non-ASCII
+// whitespace), nothing else.
+TEST(ScenarioErrors, NonAsciiWhereTomlWantsWhitespace) {
+  const std::filesystem::path file = Shipped("nominal");
+  const Scenario keep_plant_loaded = LoadScenarioFile(file);
+  const std::string text = tu::ReadFile(file);
+  const size_t at = text.find("description = ");
+  const size_t end = text.find('\n', at);
+  long errors = 0, kept = 0, trimmed = 0;
+  for (char32_t c = 0xA1; c < 0xFEFF; ++c) {
+    if (c >= 0xD800 && c <= 0xDFFF) continue;  // surrogates: not characters
+    const std::string u = Utf8(c);
+    try {
+      ParseScenarioText("x = 1 " + u + "\n", file);
+    } catch (const ScenarioError& e) {
+      ++errors;
+    }
+    std::string variant = text;
+    variant.replace(at, end - at, "description = \"\"\"a\\\n" + u + "b\"\"\"");
+    const std::string d = ParseScenarioText(variant, file).description;
+    if (d == "a" + u + "b") {
+      ++kept;
+    } else if (d == "ab") {
+      ++trimmed;
+    } else {
+      ADD_FAILURE() << "U+" << std::hex << static_cast<long>(c) << ": \"" << d
+                    << "\"";
+    }
+  }
+  const long code_points = 0xFEFF - 0xA1 - 0x800;
+  EXPECT_EQ(errors, code_points);
+  EXPECT_EQ(kept + trimmed, code_points);
+  EXPECT_LT(trimmed, 30);  // U+3000, U+2000..U+200B and a few more
+}
+
+TEST(ScenarioText, ParsesLikeTheFile) {
+  const std::filesystem::path file = Shipped("disturbed");
+  const Scenario a = LoadScenarioFile(file);
+  const Scenario b = ParseScenarioText(tu::ReadFile(file), file);
+  EXPECT_EQ(a.duration, b.duration);
+  EXPECT_EQ(a.disturbance.At(5.0), b.disturbance.At(5.0));
+  EXPECT_EQ(a.plant, b.plant);  // the shared, cached plant
+}
+
 TEST(ScenarioErrors, UnknownTopLevelKey) {
   const auto f =
       Variant("unknown_top", "duration = 20.0", "duration = 20.0\nspeed = 3");

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/scenario.h"
@@ -35,6 +36,12 @@ ScenarioOverride ParseOverride(const std::string& assignment);
 // file. Throws ScenarioError.
 Scenario LoadScenarioFile(const std::filesystem::path& file,
                           const std::vector<ScenarioOverride>& overrides = {});
+
+// The same on the text of a scenario file; `file` names it in messages and
+// anchors its relative model path (the fuzz target's entry point).
+Scenario ParseScenarioText(std::string_view text,
+                           const std::filesystem::path& file,
+                           const std::vector<ScenarioOverride>& overrides = {});
 
 // The folder holding models/ and scenarios/: $RFPTBENCH_DATA_DIR, else the
 // built-in one.
