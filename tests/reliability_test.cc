@@ -137,6 +137,21 @@ TEST(Reliability, NulInAModelPathIsRefused) {
        "model: contains a NUL character"});
 }
 
+TEST(Reliability, MujocoWarningsGoIntoTheOneErrorLine) {
+  const auto dir = tu::ScratchDir("rel_mjcf");
+  // Bug 8: a NaN in the XML printed MuJoCo's warning, then the error.
+  std::string xml = tu::ReadFile(tu::ShippedModel());
+  const size_t at = xml.find("mass=\"10\"");
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, 9, "mass=\"nan\"");
+  const auto file = tu::WriteFile(dir / "nan_mass.xml", xml);
+  ExpectBadInput({"plant-check -m " + file.string(),
+                  "(MuJoCo warned: XML contains a 'NaN'"});
+  const auto empty = tu::WriteFile(dir / "empty.xml", "");
+  ExpectBadInput(
+      {"plant-check -m " + empty.string(), "not a valid MJCF model"});
+}
+
 TEST(Reliability, RenderRefusesWhatItCannotWrite) {
   const auto dir = tu::ScratchDir("rel_render");
   const std::string small = " --width 64 --height 64 --quality draft";

@@ -15,11 +15,24 @@ void ThrowMujocoError(const char* msg) {
   throw MujocoError(std::string("MuJoCo: ") + msg);
 }
 
+thread_local std::string* t_captured_warnings = nullptr;
+
 void PrintMujocoWarning(const char* msg) {
+  if (t_captured_warnings != nullptr) {
+    if (!t_captured_warnings->empty()) *t_captured_warnings += "; ";
+    *t_captured_warnings += msg;
+    return;
+  }
   std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
 }
 
 }  // namespace
+
+MujocoWarningCapture::MujocoWarningCapture() : outer_(t_captured_warnings) {
+  t_captured_warnings = &text_;
+}
+
+MujocoWarningCapture::~MujocoWarningCapture() { t_captured_warnings = outer_; }
 
 void InstallMujocoErrorHandlers() {
   static std::once_flag once;

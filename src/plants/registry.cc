@@ -2,10 +2,12 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
+#include "plant/mujoco_errors.h"
 #include "plants/vdp/vdp_plant.h"
 
 namespace rfpt {
@@ -73,16 +75,30 @@ std::shared_ptr<const PlantModel> LoadPlant(const std::filesystem::path& path) {
                                            : "no such file");
   }
   char error[1024] = "";
-  MjModelPtr model(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
-  if (!model) {
-    fail("not a valid MJCF model: " +
-         OneLine(error[0] ? error : "unknown error"));
+  MjModelPtr model;
+  {
+    MujocoWarningCapture warnings;
+    model.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+    if (!model) {
+      fail("not a valid MJCF model: " +
+           OneLine(error[0] ? error : "unknown error") +
+           (warnings.text().empty()
+                ? ""
+                : " (MuJoCo warned: " + OneLine(warnings.text()) + ")"));
+    }
+    // A model that compiles despite a warning is used; say it once.
+    if (!warnings.text().empty()) {
+      std::fprintf(stderr, "rfptbench: warning: %s: %s\n",
+                   path.string().c_str(), OneLine(warnings.text()).c_str());
+    }
   }
   const mjModel* m = model.get();
   const double h = m->opt.timestep;
   if (!std::isfinite(h) || h < 1e-7 || h > 1.0) {
-    fail("timestep " + std::to_string(h) +
-         " s is outside [1e-7, 1] s (the control cycle is one step)");
+    char text[64];
+    std::snprintf(text, sizeof(text), "timestep %g s", h);
+    fail(std::string(text) +
+         " is outside [1e-7, 1] s (the control cycle is one step)");
   }
   const int id = mj_name2id(m, mjOBJ_TEXT, "rfpt_plant");
   if (id < 0) {
