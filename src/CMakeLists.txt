@@ -24,7 +24,8 @@ target_link_libraries(rfpt_plant PUBLIC rfpt_control mujoco::mujoco Eigen3::Eige
 rfpt_library(rfpt_plants plants/registry.cc plants/vdp/vdp_plant.cc plants/vdp/eq1_oracle.cc)
 target_link_libraries(rfpt_plants PUBLIC rfpt_plant rfpt_control)
 
-rfpt_library(rfpt_sim sim/scenario.cc sim/metrics.cc sim/episode.cc sim/stop.cc)
+rfpt_library(rfpt_sim sim/scenario.cc sim/metrics.cc sim/episode.cc sim/stop.cc
+  sim/signal_models.cc)
 target_link_libraries(rfpt_sim PUBLIC rfpt_plant rfpt_control)
 
 rfpt_library(rfpt_io io/atomic_file.cc io/trace.cc io/scenario_file.cc io/report.cc

@@ -7,6 +7,7 @@
 #include "experiment/batch.h"
 #include "plants/registry.h"
 #include "sim/episode.h"
+#include "sim/signal_models.h"
 #include "test_util.h"
 
 namespace rfpt {
@@ -100,6 +101,64 @@ TEST(Episode, DivergenceIsReportedNotCrashed) {
   EXPECT_LT(*r.diverged_at, 2.0);
   EXPECT_LT(r.cycles_run, 20000);
   EXPECT_FALSE(r.diverged_reason.empty());
+}
+
+// The plug-in points of sim/signal_models.h: what each model returns is what
+// the controller sees, the engine gets or the plant feels; the truth stays in
+// the trace.
+class OffsetSensor final : public SensorModel {
+ public:
+  void Measure(long, const AxisVector& q, const AxisVector& qd,
+               const AxisVector& qdd_prev, Observation& obs) override {
+    obs.q = q.array() + 0.01;
+    obs.qd = qd;
+    obs.qdd_prev = qdd_prev;
+  }
+};
+
+class SaturatingActuator final : public ActuatorModel {
+ public:
+  void Apply(long, const AxisVector& commanded, AxisVector& applied) override {
+    applied = commanded.cwiseMax(-1.0).cwiseMin(1.0);
+  }
+};
+
+class ConstantDisturbance final : public DisturbanceModel {
+ public:
+  void Force(long, double, AxisVector& force) override { force.setConstant(5); }
+};
+
+struct LastSample final : CycleSink {
+  AxisVector q, e;
+  void Write(const CycleSample& s) override {
+    q = *s.q;
+    e = s.record->e;
+  }
+};
+
+TEST(Episode, SignalModelsSitBetweenEngineAndController) {
+  auto plant = LoadPlant(tu::ShippedModel());
+  Scenario s = BuiltinScenario(false, plant);
+  s.duration = 0.01;
+  s.trace_every = 1;
+  LastSample sample;
+  SignalModels models;
+  models.sensor = std::make_unique<OffsetSensor>();
+  models.actuator = std::make_unique<SaturatingActuator>();
+  models.disturbance = std::make_unique<ConstantDisturbance>();
+  Episode ep(s, MakeController(s, "pd"), &sample, std::move(models));
+  for (int n = 0; n < 5; ++n) ASSERT_TRUE(ep.Step());
+  // The controller's error is against the sensor's q; the trace has the truth.
+  const AxisVector qn = ep.last_nominal().q;
+  EXPECT_NEAR(sample.e(0), qn(0) - (sample.q(0) + 0.01), 1e-15);
+  EXPECT_NEAR(sample.e(1), qn(1) - (sample.q(1) + 0.01), 1e-15);
+  // PD's commanded force is far beyond 1 N; the engine got the clamped one.
+  const AxisVector& commanded = ep.controller().last().force;
+  EXPECT_GT(commanded.cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_EQ(ep.last_applied_force(), commanded.cwiseMax(-1.0).cwiseMin(1.0));
+  EXPECT_EQ(ep.data()->ctrl[0], ep.last_applied_force()(0));
+  EXPECT_EQ(ep.last_disturbance(), AxisVector::Constant(2, 5.0));
+  EXPECT_EQ(ep.data()->qfrc_applied[0], 5.0);
 }
 
 }  // namespace

@@ -19,6 +19,11 @@ int BadNumberWarnings(const mjData* d) {
 
 Episode::Episode(const Scenario& scenario,
                  std::unique_ptr<Controller> controller, CycleSink* trace)
+    : Episode(scenario, std::move(controller), trace, SignalModels{}) {}
+
+Episode::Episode(const Scenario& scenario,
+                 std::unique_ptr<Controller> controller, CycleSink* trace,
+                 SignalModels models)
     : plant_(scenario.plant),
       scenario_(scenario),
       controller_(std::move(controller)),
@@ -26,9 +31,18 @@ Episode::Episode(const Scenario& scenario,
       data_(plant_->MakeData()),
       h_(plant_->model()->opt.timestep),
       total_cycles_(scenario.cycles()),  // method §3: N = round(T/h) ≥ 1
+      disturbance_model_(models.disturbance ? std::move(models.disturbance)
+                                            : MakeDisturbanceModel(scenario)),
+      sensor_(models.sensor ? std::move(models.sensor)
+                            : MakeSensorModel(scenario)),
+      actuator_(models.actuator ? std::move(models.actuator)
+                                : MakeActuatorModel(scenario)),
       obs_(plant_->dof()),
+      q_true_(AxisVector::Zero(plant_->dof())),
+      qd_true_(AxisVector::Zero(plant_->dof())),
       disturbance_(AxisVector::Zero(plant_->dof())),
-      held_force_(AxisVector::Zero(plant_->dof())),
+      commanded_force_(AxisVector::Zero(plant_->dof())),
+      applied_force_(AxisVector::Zero(plant_->dof())),
       qdd_realised_(AxisVector::Zero(plant_->dof())),
       metrics_(scenario.windows, h_, total_cycles_) {
   controller_->Reset();
@@ -48,15 +62,29 @@ void Episode::OnControl(const mjModel*, mjData* d) {
     // The first call of this step: the state is the step's start state q_n,
     // q̇_n.
     awaiting_control_ = false;
-    obs_.q = plant_->Positions(d);
-    obs_.qd = plant_->Velocities(d);
-    held_force_ = controller_->Compute(obs_).force;
+    q_true_ = plant_->Positions(d);
+    qd_true_ = plant_->Velocities(d);
+    if (sensor_) {
+      sensor_->Measure(cycle_, q_true_, qd_true_, qdd_realised_, obs_);
+    } else {
+      obs_.q = q_true_;
+      obs_.qd = qd_true_;
+      obs_.qdd_prev = qdd_realised_;
+    }
+    commanded_force_ = controller_->Compute(obs_).force;
     ++computations_;
-    if (!divergence_.CheckForce(obs_.t, held_force_)) held_force_.setZero();
+    bool ok = divergence_.CheckForce(obs_.t, commanded_force_);
+    if (actuator_) {
+      actuator_->Apply(cycle_, commanded_force_, applied_force_);
+      ok = ok && divergence_.CheckForce(obs_.t, applied_force_);
+    } else {
+      applied_force_ = commanded_force_;
+    }
+    if (!ok) applied_force_.setZero();
   } else {
     ++reapplications_;
   }
-  plant_->SetControl(d, held_force_);
+  plant_->SetControl(d, applied_force_);
 }
 
 bool Episode::Step() {
@@ -66,11 +94,14 @@ bool Episode::Step() {
   const double t = static_cast<double>(cycle_) * h_;
 
   nominal_ = scenario_.nominal.At(t);
-  disturbance_ = scenario_.disturbance.At(t);
+  if (disturbance_model_) {
+    disturbance_model_->Force(cycle_, t, disturbance_);
+  } else {
+    disturbance_ = scenario_.disturbance.At(t);
+  }
   plant_->SetAppliedForce(d, disturbance_);
   obs_.cycle = cycle_;
   obs_.t = t;
-  obs_.qdd_prev = qdd_realised_;
   obs_.q_nominal = nominal_.q;
   obs_.qd_nominal = nominal_.qd;
   obs_.qdd_nominal = nominal_.qdd;
@@ -97,7 +128,7 @@ bool Episode::Step() {
   const CycleRecord& rec = controller_->last();
   metrics_.Add(cycle_, rec);
   if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
-    trace_->Write({t, &nominal_, &obs_.q, &obs_.qd, &qdd_realised_, &rec,
+    trace_->Write({t, &nominal_, &q_true_, &qd_true_, &qdd_realised_, &rec,
                    &disturbance_, controller_->theta_hat()});
   }
   ++cycle_;

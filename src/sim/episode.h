@@ -1,13 +1,16 @@
 // One episode: a controller on the MuJoCo plant over a scenario.
 //
-// Cycle n (method §5): the disturbance Fd(t_n) goes to qfrc_applied, then
-// mj_step runs; inside it the first mjcb_control call has the controller
-// Compute cycle n from q_n, q̇_n, q̈_{n−1} and the nominal state, and any further
-// call of the same step (RK4 stages, a renderer's mj_forward) re-applies the
-// held force. After the step the controller Advances (once), the realised q̈_n
-// is kept for cycle n + 1, the metrics take cycle n, and every `trace_every`
-// cycles a trace row is written. The plant's passive forces come from
-// mjcb_passive.
+// Cycle n (method §5): the disturbance model's Fd_n goes to qfrc_applied,
+// then mj_step runs; inside it the first mjcb_control call has the sensor model
+// turn the true q_n, q̇_n, q̈_{n−1} into the observation, the controller
+// Compute cycle n from it and the nominal state, and the actuator model turn
+// the commanded force into the applied one; any further call of the same step
+// (RK4 stages, a renderer's mj_forward) re-applies the held applied force.
+// The parts are sim/signal_models.h's (the paper's defaults unless the
+// scenario asks for others). After the step the controller Advances (once), the
+// realised q̈_n is kept for cycle n + 1, the metrics take cycle n, and every
+// `trace_every` cycles a trace row is written. The plant's passive forces come
+// from mjcb_passive.
 #pragma once
 
 #include <atomic>
@@ -22,6 +25,7 @@
 #include "sim/divergence.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
+#include "sim/signal_models.h"
 
 namespace rfpt {
 
@@ -51,6 +55,10 @@ class Episode final : public StepHooks {
   // the episode.
   Episode(const Scenario& scenario, std::unique_ptr<Controller> controller,
           CycleSink* trace = nullptr);
+  // With other disturbance, sensor or actuator models than the scenario's
+  // (a null member: the scenario's).
+  Episode(const Scenario& scenario, std::unique_ptr<Controller> controller,
+          CycleSink* trace, SignalModels models);
   ~Episode() override;
 
   // Runs cycle n; false once the run is over (all cycles done, or diverged).
@@ -78,6 +86,8 @@ class Episode final : public StepHooks {
   // The cycle-n values of the last completed cycle.
   const NominalState& last_nominal() const { return nominal_; }
   const AxisVector& last_disturbance() const { return disturbance_; }
+  // The force the engine got in the last cycle (the actuator model's output).
+  const AxisVector& last_applied_force() const { return applied_force_; }
   const AxisVector& last_realised_acceleration() const { return qdd_realised_; }
   // How often the controller was asked for a new force, and how often the held
   // one was re-applied (extra mjcb_control calls within a step or from
@@ -110,10 +120,18 @@ class Episode final : public StepHooks {
   long computations_ = 0;
   long reapplications_ = 0;
 
-  Observation obs_;
+  std::unique_ptr<DisturbanceModel> disturbance_model_;  // null: the paper's
+  std::unique_ptr<SensorModel> sensor_;                  // element, taken
+  std::unique_ptr<ActuatorModel> actuator_;              // directly
+
+  Observation obs_;    // what the sensor model made of the truth
+  AxisVector q_true_;  // q_n, q̇_n of the engine: metrics and trace
+  AxisVector qd_true_;
   NominalState nominal_{};
   AxisVector disturbance_;
-  AxisVector held_force_;
+  AxisVector commanded_force_;  // the controller's F_n
+  AxisVector applied_force_;    // what the actuator model made of it, held
+                                // for every mjcb_control call of the step
   AxisVector qdd_realised_;
   MetricsAccumulator metrics_;
   Timing timing_;
