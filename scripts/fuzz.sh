@@ -12,10 +12,10 @@ seconds=${2:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  # NDEBUG on purpose (-O1 -g -DNDEBUG): the release-like setting in which toml++ would turn
-  # its preconditions into assumptions (see src/io/scenario_file.cc).
+  # NDEBUG on purpose: the release-like setting in which toml++ would turn its preconditions
+  # into assumptions (see src/io/scenario_file.cc). -g1: line tables only, to build faster.
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DRFPT_FUZZ=ON -DCMAKE_BUILD_TYPE=Fuzz \
-    -DCMAKE_CXX_FLAGS_FUZZ="-O1 -g -DNDEBUG" -DCMAKE_C_FLAGS_FUZZ="-O1 -g -DNDEBUG" > /dev/null
+    -DCMAKE_CXX_FLAGS_FUZZ="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_FUZZ="-O1 -g1 -DNDEBUG" > /dev/null
 fi
 cmake --build "$build" -j2 --target scenario_fuzz
 mkdir -p "$build/corpus" "$build/artifacts"
