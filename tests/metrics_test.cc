@@ -40,7 +40,7 @@ TEST(Metrics, KnownRmsMaxAndWindows) {
     rec.r_desired = AxisValues(1, 1);
     rec.r = AxisValues(1, 1 + (t < 2 ? 4.0 : (t >= 8 ? 1.0 : 0.0)));
     rec.force = AxisValues(3, 4);
-    acc.Add(n, rec);
+    acc.Add(n, rec.e, rec, AxisValues(3, 4), n < 100);
   }
   const std::vector<double> truth(12, 1.0);
   std::vector<double> end(12, 1.0);
@@ -58,11 +58,41 @@ TEST(Metrics, KnownRmsMaxAndWindows) {
   EXPECT_NEAR(m.rms_def_late, 1.0, 1e-12);
   EXPECT_NEAR(m.rms_F, 5.0, 1e-12);
   EXPECT_NEAR(m.theta_err, 3.0, 1e-12);
+  // Method §9's sums: |a| h over 200 cycles of 1, 200 + 200 of 2, 400 of 3.
+  EXPECT_NEAR(m.iae, (200 * 1 + 400 * 2 + 400 * 3) * h, 1e-12);
+  EXPECT_NEAR(m.ise, 5.4 * n_total * h, 1e-10);
+  // Σ n h² |a| by segments [n1, n2) of constant |a|: |a| h² (n2(n2−1) −
+  // n1(n1−1))/2.
+  auto segment = [h](double a, double n1, double n2) {
+    return a * h * h * (n2 * (n2 - 1) - n1 * (n1 - 1)) / 2;
+  };
+  EXPECT_NEAR(m.itae,
+              segment(1, 0, 200) + segment(2, 200, 400) + segment(3, 400, 800) +
+                  segment(2, 800, 1000),
+              1e-10);
+  EXPECT_NEAR(m.effort, 25.0 * n_total * h, 1e-10);
+  EXPECT_EQ(m.tv_F, 0.0);  // a constant force
+  EXPECT_NEAR(m.sat_fraction, 0.1, 1e-15);
+}
+
+TEST(Metrics, TotalVariationOfTheCommandedForce) {
+  MetricsAccumulator acc(MetricWindows{}, 0.01, 100);
+  for (long n = 0; n < 100; ++n) {
+    CycleRecord rec(2);
+    rec.force = AxisValues(n % 2 == 0 ? 3.0 : -3.0, 4.0);
+    acc.Add(n, rec.e, rec, AxisVector::Zero(2), false);
+  }
+  const std::vector<double> zeros(12, 0.0);
+  const Metrics m = acc.Finish(zeros, zeros);
+  EXPECT_NEAR(m.tv_F, 99 * 6.0, 1e-12);
+  EXPECT_EQ(m.effort, 0.0);  // what the engine got
+  EXPECT_EQ(m.sat_fraction, 0.0);
 }
 
 TEST(Metrics, EmptyWindowIsNotANumber) {
   MetricsAccumulator acc(MetricWindows{}, 1e-4, 20000);
-  acc.Add(0, CycleRecord(2));
+  const CycleRecord rec(2);
+  acc.Add(0, rec.e, rec, rec.force, false);
   const std::vector<double> zeros(12, 0.0);
   const Metrics m = acc.Finish(zeros, zeros);
   EXPECT_TRUE(std::isnan(m.rms_e_window));

@@ -33,7 +33,16 @@ int Compare(const CompareOptions& opt) {
 
   std::vector<Scenario> scenarios;
   std::set<std::string> names;
+  std::vector<std::string> requested;  // a named set stands for its members
   for (const std::string& s : SplitList(opt.scenarios, "scenario")) {
+    const std::vector<std::string> set = ScenarioSet(s);
+    if (set.empty()) {
+      requested.push_back(s);
+    } else {
+      requested.insert(requested.end(), set.begin(), set.end());
+    }
+  }
+  for (const std::string& s : requested) {
     scenarios.push_back(LoadScenarioFile(ResolveScenario(s), overrides));
     ApplyDuration(scenarios.back(), opt.duration, opt.max_cycles);
     if (!names.insert(scenarios.back().name).second) {
@@ -102,8 +111,11 @@ Command AddCompareCommand(CLI::App& app) {
   sub->add_option("-c,--controllers", opt->controllers,
                   "\"all\" or a comma-separated list")
       ->capture_default_str();
-  sub->add_option("-s,--scenarios", opt->scenarios,
-                  "Comma-separated scenario names or .toml paths")
+  sub->add_option(
+         "-s,--scenarios", opt->scenarios,
+         "Comma-separated scenario names or .toml paths; \"robustness\" "
+         "is method §9's set (noise, delay, impulse, coloured, "
+         "saturation, realistic)")
       ->capture_default_str();
   sub->add_option("--duration", opt->duration,
                   "Run only the first T seconds of each scenario")

@@ -35,6 +35,12 @@ constexpr MetricField kMetricFields[] = {
     {"rms_def_late", &Metrics::rms_def_late},
     {"rms_F", &Metrics::rms_F},
     {"theta_err", &Metrics::theta_err},
+    {"iae", &Metrics::iae},
+    {"ise", &Metrics::ise},
+    {"itae", &Metrics::itae},
+    {"effort", &Metrics::effort},
+    {"tv_F", &Metrics::tv_F},
+    {"sat_fraction", &Metrics::sat_fraction},
 };
 
 }  // namespace

@@ -28,6 +28,7 @@ struct TomlPreconditionFailed : std::runtime_error {
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -134,6 +135,60 @@ class SchemaReader {
     const toml::node* n = t.get(key);
     if (n == nullptr) Fail(&t, Join(path, key), "missing");
     return Number(*n, Join(path, key));
+  }
+
+  // A per-axis value: one number for every axis, or an array of `n`.
+  // `at_least`: the smallest allowed value; `above`: strictly greater.
+  AxisVector PerAxis(const toml::table& t, const std::string& path,
+                     std::string_view key, int n, double fallback,
+                     double at_least, bool strictly = false) const {
+    const toml::node* node = t.get(key);
+    const std::string here = Join(path, key);
+    AxisVector v = AxisVector::Constant(n, fallback);
+    if (node == nullptr) return v;
+    if (node->is_array()) {
+      const toml::array& a = *node->as_array();
+      if (static_cast<int>(a.size()) != n) {
+        Fail(node, here,
+             "expected " + std::to_string(n) +
+                 " values (one per axis) or one number, got " +
+                 std::to_string(a.size()));
+      }
+      for (int i = 0; i < n; ++i) {
+        v(i) = Number(*a.get(static_cast<size_t>(i)),
+                      here + "[" + std::to_string(i) + "]");
+      }
+    } else {
+      v.setConstant(Number(*node, here));
+    }
+    for (int i = 0; i < n; ++i) {
+      if (strictly ? !(v(i) > at_least) : !(v(i) >= at_least)) {
+        Fail(node, here,
+             std::string("must be ") + (strictly ? "> " : "≥ ") +
+                 Num(at_least) + ", got " + Num(v(i)));
+      }
+    }
+    return v;
+  }
+
+  // A whole number in [lo, hi] at t[key], or `fallback` when absent.
+  int64_t IntegerOr(const toml::table& t, const std::string& path,
+                    std::string_view key, int64_t fallback, int64_t lo,
+                    int64_t hi) const {
+    const toml::node* node = t.get(key);
+    if (node == nullptr) return fallback;
+    const std::string here = Join(path, key);
+    if (!node->is_integer()) {
+      Fail(node, here,
+           std::string("expected a whole number, got ") + TypeName(*node));
+    }
+    const int64_t v = node->as_integer()->get();
+    if (v < lo || v > hi) {
+      Fail(node, here,
+           "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+               "], got " + std::to_string(v));
+    }
+    return v;
   }
 
   const toml::table* Table(const toml::table& t, const std::string& path,
@@ -295,6 +350,190 @@ void ApplyOverride(const std::filesystem::path& file, toml::table& root,
 
 }  // namespace
 
+namespace {
+
+// The window [start, end) of a term or table: both or neither; inside the run.
+void ReadWindow(const SchemaReader& r, const toml::table& t,
+                const std::string& path, const Scenario& s, bool required,
+                bool& windowed, double& start, double& end) {
+  const bool has_start = t.contains("start"), has_end = t.contains("end");
+  if (has_start != has_end || (required && !has_start)) {
+    r.Fail(&t, path,
+           required ? "needs start and end [s]"
+                    : "give both start and end [s], or neither");
+  }
+  windowed = has_start;
+  if (!windowed) return;
+  start = r.RequiredNumber(t, path, "start");
+  end = r.RequiredNumber(t, path, "end");
+  if (start < 0 || end <= start || end > s.duration) {
+    r.Fail(&t, path,
+           "window [" + Num(start) + ", " + Num(end) +
+               ") s must lie inside the run [0, " + Num(s.duration) +
+               "] s with start < end");
+  }
+}
+
+// [[disturbance]] terms (method §9).
+void ReadDisturbanceTerms(const SchemaReader& r, const toml::array& terms,
+                          const PlantModel& plant, Scenario& s) {
+  using Type = DisturbanceTermSpec::Type;
+  static constexpr std::pair<std::string_view, Type> kTypes[] = {
+      {"enveloped", Type::kEnveloped}, {"step", Type::kStep},
+      {"impulse", Type::kImpulse},     {"sine", Type::kSine},
+      {"white", Type::kWhite},         {"ou", Type::kOu}};
+  const int n = plant.dof();
+  const double h = plant.timestep();
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const std::string path = "disturbance[" + std::to_string(k) + "]";
+    const toml::node& node = *terms.get(k);
+    if (!node.is_table()) r.Fail(&node, path, "expected a table (a term)");
+    const toml::table& t = *node.as_table();
+    DisturbanceTermSpec d;
+    d.name = path;
+    const std::string type = r.String(t, "type", "");
+    const auto* found =
+        std::find_if(std::begin(kTypes), std::end(kTypes),
+                     [&](const auto& p) { return p.first == type; });
+    if (found == std::end(kTypes)) {
+      r.Fail(t.get("type") ? t.get("type") : &t, path + ".type",
+             "expected one of enveloped, step, impulse, sine, white, ou");
+    }
+    d.type = found->second;
+    std::vector<std::string> allowed = {"type", "axes", "start", "end"};
+    auto allow = [&](std::initializer_list<const char*> keys) {
+      allowed.insert(allowed.end(), keys.begin(), keys.end());
+    };
+    switch (d.type) {
+      case Type::kEnveloped:
+        for (int i = 0; i < n; ++i)
+          allowed.push_back("f" + std::to_string(i + 1));
+        break;
+      case Type::kStep:
+        allow({"f"});
+        break;
+      case Type::kImpulse:
+        allow({"J", "t0", "width"});
+        break;
+      case Type::kSine:
+        allow({"a", "omega", "phase"});
+        break;
+      case Type::kWhite:
+        allow({"sigma", "hold"});
+        break;
+      case Type::kOu:
+        allow({"sigma", "tau"});
+        break;
+    }
+    r.OnlyKeys(t, path, allowed, "unknown key for a " + type + " term");
+    // axes = [1, 3]: 1-based axis numbers; absent: every axis.
+    d.on.assign(static_cast<size_t>(n), true);
+    if (const toml::node* a = t.get("axes")) {
+      if (!a->is_array() || a->as_array()->empty()) {
+        r.Fail(a, path + ".axes", "expected an array of axis numbers 1..N");
+      }
+      d.on.assign(static_cast<size_t>(n), false);
+      for (const toml::node& e : *a->as_array()) {
+        if (!e.is_integer() || e.as_integer()->get() < 1 ||
+            e.as_integer()->get() > n) {
+          r.Fail(&e, path + ".axes",
+                 "axis numbers are 1.." + std::to_string(n));
+        }
+        d.on[static_cast<size_t>(e.as_integer()->get() - 1)] = true;
+      }
+    }
+    ReadWindow(r, t, path, s, d.type == Type::kEnveloped, d.windowed, d.start,
+               d.end);
+    const double inf = std::numeric_limits<double>::infinity();
+    d.value = d.omega = d.phase = AxisVector::Zero(n);
+    switch (d.type) {
+      case Type::kEnveloped:
+        d.sines.resize(static_cast<size_t>(n));
+        for (int i = 0; i < n; ++i) {
+          d.sines[i] = r.Sines(t, path, "f" + std::to_string(i + 1));
+        }
+        break;
+      case Type::kStep:
+        d.value = r.PerAxis(t, path, "f", n, 0, -inf);
+        break;
+      case Type::kImpulse:
+        d.value = r.PerAxis(t, path, "J", n, 0, -inf);
+        d.t0 = r.RequiredNumber(t, path, "t0");
+        d.width = r.RequiredNumber(t, path, "width");
+        if (!(d.width >= h)) {
+          r.Fail(t.get("width"), path + ".width",
+                 "must be ≥ the timestep h = " + Num(h) + " s");
+        }
+        if (d.t0 < 0 || d.t0 + d.width > s.duration) {
+          r.Fail(t.get("t0"), path + ".t0",
+                 "the pulse [t0, t0 + width) must lie inside the run");
+        }
+        break;
+      case Type::kSine:
+        d.value = r.PerAxis(t, path, "a", n, 0, -inf);
+        d.omega = r.PerAxis(t, path, "omega", n, 0, -inf);
+        d.phase = r.PerAxis(t, path, "phase", n, 0, -inf);
+        break;
+      case Type::kWhite:
+        d.value = r.PerAxis(t, path, "sigma", n, 0, 0);
+        d.hold = r.NumberOr(t, path, "hold", h);
+        if (!(d.hold >= h * (1 - 1e-12))) {
+          r.Fail(t.get("hold"), path + ".hold",
+                 "must be ≥ the timestep h = " + Num(h) + " s");
+        }
+        break;
+      case Type::kOu:
+        d.value = r.PerAxis(t, path, "sigma", n, 0, 0);
+        d.tau = r.RequiredNumber(t, path, "tau");
+        if (!(d.tau > 0)) r.Fail(t.get("tau"), path + ".tau", "must be > 0");
+        break;
+    }
+    s.disturbance_terms.push_back(std::move(d));
+  }
+}
+
+// [sensor] and [actuator] (method §9).
+void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
+                           const PlantModel& plant, Scenario& s) {
+  const int n = plant.dof();
+  const double inf = std::numeric_limits<double>::infinity();
+  SensorConfig& c = s.sensor;
+  c.noise_q = c.noise_qd = c.quantum_q = AxisVector::Zero(n);
+  if (const toml::table* t = r.Table(root, "", "sensor")) {
+    r.OnlyKeys(
+        *t, "sensor",
+        {"noise_q", "noise_qd", "quantum_q", "delay", "qdd", "qdd_cutoff_hz"});
+    c.present = true;
+    c.noise_q = r.PerAxis(*t, "sensor", "noise_q", n, 0, 0);
+    c.noise_qd = r.PerAxis(*t, "sensor", "noise_qd", n, 0, 0);
+    c.quantum_q = r.PerAxis(*t, "sensor", "quantum_q", n, 0, 0);
+    c.delay =
+        static_cast<int>(r.IntegerOr(*t, "sensor", "delay", 0, 0, 100000));
+    const std::string qdd = r.String(*t, "qdd", "engine");
+    if (qdd != "engine" && qdd != "difference") {
+      r.Fail(t->get("qdd"), "sensor.qdd",
+             "expected \"engine\" or \"difference\", got \"" + qdd + "\"");
+    }
+    c.qdd_difference = qdd == "difference";
+    c.qdd_cutoff_hz = r.NumberOr(*t, "sensor", "qdd_cutoff_hz", 0);
+    if (c.qdd_cutoff_hz < 0) {
+      r.Fail(t->get("qdd_cutoff_hz"), "sensor.qdd_cutoff_hz", "must be ≥ 0");
+    }
+  }
+  ActuatorConfig& a = s.actuator;
+  a.rate_limit = a.saturation = AxisVector::Constant(n, inf);
+  if (const toml::table* t = r.Table(root, "", "actuator")) {
+    r.OnlyKeys(*t, "actuator", {"lag", "rate_limit", "saturation"});
+    a.present = true;
+    a.lag = r.NumberOr(*t, "actuator", "lag", 0);
+    if (a.lag < 0) r.Fail(t->get("lag"), "actuator.lag", "must be ≥ 0");
+    a.rate_limit = r.PerAxis(*t, "actuator", "rate_limit", n, inf, 0, true);
+    a.saturation = r.PerAxis(*t, "actuator", "saturation", n, inf, 0, true);
+  }
+}
+
+}  // namespace
+
 ScenarioOverride ParseOverride(const std::string& assignment) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == assignment.size()) {
@@ -349,8 +588,9 @@ Scenario ParseScenarioText(std::string_view text,
   }
   const SchemaReader r(file, overridden);
   r.OnlyKeys(root, "",
-             {"description", "model", "duration", "trace_every", "nominal",
-              "disturbance", "initial_model", "gains", "metrics"});
+             {"description", "model", "duration", "trace_every", "seed",
+              "nominal", "disturbance", "sensor", "actuator", "initial_model",
+              "gains", "metrics"});
 
   Scenario s;
   s.name = file.stem().string();
@@ -410,7 +650,11 @@ Scenario ParseScenarioText(std::string_view text,
   }
 
   s.disturbance.force.resize(n_axes);
-  if (const toml::table* dist = r.Table(root, "", "disturbance")) {
+  s.seed = static_cast<uint64_t>(
+      r.IntegerOr(root, "", "seed", 0, 0, std::numeric_limits<int64_t>::max()));
+  if (const toml::node* d = root.get("disturbance"); d && d->is_array()) {
+    ReadDisturbanceTerms(r, *d->as_array(), plant, s);
+  } else if (const toml::table* dist = r.Table(root, "", "disturbance")) {
     std::vector<std::string> allowed = {"start", "end"};
     allowed.insert(allowed.end(), force_keys.begin(), force_keys.end());
     r.OnlyKeys(*dist, "disturbance", allowed, unknown_for_plant);
@@ -428,6 +672,8 @@ Scenario ParseScenarioText(std::string_view text,
                  Num(s.duration) + "] s with start < end");
     }
   }
+
+  ReadSensorAndActuator(r, root, plant, s);
 
   // [initial_model] in the plant's parameter keys: "osc1.m" is read as
   // osc1 = { m = … }, a key without a dot as a plain number. Absent: the
@@ -529,6 +775,13 @@ std::filesystem::path DataDir() {
     return env;
   }
   return RFPT_DEFAULT_DATA_DIR;
+}
+
+std::vector<std::string> ScenarioSet(const std::string& name) {
+  if (name == "robustness") {
+    return {"noise", "delay", "impulse", "coloured", "saturation", "realistic"};
+  }
+  return {};
 }
 
 std::vector<std::string> ShippedScenarioNames() {

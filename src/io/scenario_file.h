@@ -52,6 +52,11 @@ std::filesystem::path DataDir();
 // exist, listing the names.
 std::filesystem::path ResolveScenario(const std::string& name_or_path);
 
+// A named set of shipped scenarios for -s, or empty: "robustness" (method §9's
+// variations of `disturbed`: noise, delay, impulse, coloured, saturation,
+// realistic).
+std::vector<std::string> ScenarioSet(const std::string& name);
+
 // The shipped scenarios' names (sorted), from DataDir()/scenarios/*.toml.
 std::vector<std::string> ShippedScenarioNames();
 

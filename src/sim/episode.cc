@@ -40,6 +40,7 @@ Episode::Episode(const Scenario& scenario,
       obs_(plant_->dof()),
       q_true_(AxisVector::Zero(plant_->dof())),
       qd_true_(AxisVector::Zero(plant_->dof())),
+      e_true_(AxisVector::Zero(plant_->dof())),
       disturbance_(AxisVector::Zero(plant_->dof())),
       commanded_force_(AxisVector::Zero(plant_->dof())),
       applied_force_(AxisVector::Zero(plant_->dof())),
@@ -126,7 +127,12 @@ bool Episode::Step() {
   }
 
   const CycleRecord& rec = controller_->last();
-  metrics_.Add(cycle_, rec);
+  e_true_ = nominal_.q - q_true_;
+  const bool saturated =
+      actuator_ != nullptr && (applied_force_.cwiseAbs().array() >=
+                               scenario_.actuator.saturation.array())
+                                  .any();
+  metrics_.Add(cycle_, e_true_, rec, applied_force_, saturated);
   if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
     trace_->Write({t, &nominal_, &q_true_, &qd_true_, &qdd_realised_, &rec,
                    &disturbance_, controller_->theta_hat()});

@@ -127,6 +127,7 @@ class Episode final : public StepHooks {
   Observation obs_;    // what the sensor model made of the truth
   AxisVector q_true_;  // q_n, q̇_n of the engine: metrics and trace
   AxisVector qd_true_;
+  AxisVector e_true_;  // qN(t_n) − q_n: the metrics' error
   NominalState nominal_{};
   AxisVector disturbance_;
   AxisVector commanded_force_;  // the controller's F_n

@@ -28,12 +28,23 @@ MetricsAccumulator::MetricsAccumulator(const MetricWindows& w, double h,
             total},
       window_(CyclesIn(w.window_start, w.window_end, h, total)),
       def_late_range_{std::max(0L, total - std::lround(w.def_late_span / h)),
-                      total} {}
+                      total},
+      h_(h) {}
 
-void MetricsAccumulator::Add(long n, const CycleRecord& rec) {
-  const double e_sq = rec.e.squaredNorm();
+void MetricsAccumulator::Add(long n, const AxisVector& e_true,
+                             const CycleRecord& rec, const AxisVector& applied,
+                             bool saturated) {
+  const double e_sq = e_true.squaredNorm();
+  const double e_l1 = e_true.cwiseAbs().sum();
   e_.Add(e_sq);
-  max_e_ = std::max(max_e_, rec.e.cwiseAbs().maxCoeff());
+  max_e_ = std::max(max_e_, e_true.cwiseAbs().maxCoeff());
+  iae_ += e_l1 * h_;
+  ise_ += e_sq * h_;
+  itae_ += static_cast<double>(n) * h_ * e_l1 * h_;
+  effort_ += applied.squaredNorm() * h_;
+  if (e_.count > 1) tv_ += (rec.force - previous_force_).cwiseAbs().sum();
+  previous_force_ = rec.force;
+  if (saturated) ++saturated_;
   force_.Add(rec.force.squaredNorm());
   const double def_sq = (rec.r - rec.r_desired).squaredNorm();
   if (early_.Contains(n)) {
@@ -56,6 +67,15 @@ Metrics MetricsAccumulator::Finish(std::span<const double> theta_end,
   m.rms_def_early = def_early_.Value();
   m.rms_def_late = def_late_.Value();
   m.rms_F = force_.Value();
+  if (e_.count > 0) {
+    m.iae = iae_;
+    m.ise = ise_;
+    m.itae = itae_;
+    m.effort = effort_;
+    m.tv_F = tv_;
+    m.sat_fraction =
+        static_cast<double>(saturated_) / static_cast<double>(e_.count);
+  }
   m.theta.assign(theta_end.begin(), theta_end.end());
   const Eigen::Map<const Eigen::VectorXd> end(
       theta_end.data(), static_cast<long>(theta_end.size()));

@@ -22,7 +22,14 @@ struct Metrics {
   double rms_def_late = kNaN;   // RMS ‖r − r_d‖, the last 2 s [m/s²]
   double rms_F = kNaN;          // RMS ‖F‖ [N]
   double theta_err = kNaN;      // ‖Θ̂_end − Θ_true‖
-  std::vector<double> theta;    // Θ̂_end
+  // Method §9 (h-weighted sums over the run; e is the true error).
+  double iae = kNaN;     // Σ ‖e‖₁ h [m s]
+  double ise = kNaN;     // Σ ‖e‖² h [m² s]
+  double itae = kNaN;    // Σ t ‖e‖₁ h [m s²]
+  double effort = kNaN;  // Σ ‖F_a‖² h, the applied force [N² s]
+  double tv_F = kNaN;  // Σ ‖F_n − F_{n−1}‖₁, the commanded force [N]
+  double sat_fraction = kNaN;  // share of cycles with an axis saturated
+  std::vector<double> theta;   // Θ̂_end
 };
 
 // A half-open range of cycles [begin, end).
@@ -41,8 +48,11 @@ class MetricsAccumulator {
   MetricsAccumulator(const MetricWindows& windows, double timestep,
                      long total_cycles);
 
-  // Cycle n's values as that cycle's controller saw and produced them.
-  void Add(long n, const CycleRecord& rec);
+  // Cycle n: the true error e_n = qN(t_n) − q_n, what the controller
+  // produced (its commanded force, r and r_d), the applied force and whether
+  // the actuator saturated.
+  void Add(long n, const AxisVector& e_true, const CycleRecord& rec,
+           const AxisVector& applied, bool saturated);
   // The metrics of the cycles added so far, with Θ̂_end = theta_end.
   Metrics Finish(std::span<const double> theta_end,
                  std::span<const double> theta_true) const;
@@ -61,6 +71,10 @@ class MetricsAccumulator {
   CycleRange early_, late_, window_, def_late_range_;
   Rms e_, e_early_, e_late_, e_window_, def_early_, def_late_, force_;
   double max_e_ = 0;
+  double h_;
+  double iae_ = 0, ise_ = 0, itae_ = 0, effort_ = 0, tv_ = 0;
+  long saturated_ = 0;
+  AxisVector previous_force_;
 };
 
 }  // namespace rfpt

@@ -9,6 +9,7 @@
 
 #include "control/registry.h"
 #include "plant/plant.h"
+#include "sim/model_configs.h"
 #include "sim/trajectory.h"
 
 namespace rfpt {
@@ -35,9 +36,17 @@ struct Scenario {
   std::shared_ptr<const PlantModel> plant;  // loaded from the model file
   double duration = 20.0;                   // [s]
   NominalTrajectory nominal;                // one sum per axis
-  Disturbance disturbance;                  // one sum per axis
-  ParamVector theta0;                       // the controllers' Θ̂_0
-  GainOverrides gains;                      // for every controller ...
+  Disturbance disturbance;                  // method §4's, one sum per axis
+  // Method §9 (all off by default): [[disturbance]] terms (then `disturbance`
+  // above is off), the sensor and the actuator models, and the seed and
+  // replicate that key every random stream.
+  std::vector<DisturbanceTermSpec> disturbance_terms;
+  SensorConfig sensor;
+  ActuatorConfig actuator;
+  uint64_t seed = 0;
+  uint64_t replicate = 0;
+  ParamVector theta0;   // the controllers' Θ̂_0
+  GainOverrides gains;  // for every controller ...
   std::map<std::string, GainOverrides, std::less<>>
       controller_gains;  // ... unless overridden per controller
   MetricWindows windows;
