@@ -78,6 +78,20 @@ TEST_P(EveryPlant, EpisodeStepsDoNotAllocate) {
   }
 }
 
+// Method §9's models keep their buffers from construction: the scenario with
+// all of them (noise, delay, differenced q̈, lag, saturation, OU and the
+// paper's disturbance as terms).
+TEST(RobustnessModels, EpisodeStepsDoNotAllocate) {
+  const Scenario s = testing_util::ShippedScenario("realistic");
+  for (const char* controller : {"pd", "rfpt-maidcr", "slotine-li"}) {
+    Episode ep(s, MakeController(s, controller));
+    ep.Step();
+    const long before = g_allocations.load();
+    for (int k = 0; k < 1000; ++k) ep.Step();
+    EXPECT_EQ(g_allocations.load() - before, 0) << controller;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Plants, EveryPlant,
                          ::testing::ValuesIn(testing_util::AllPlantCases()),
                          [](const auto& param_info) {

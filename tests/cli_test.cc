@@ -230,6 +230,43 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   EXPECT_TRUE(FilesUnder(dir / "out").empty());
 }
 
+TEST(Cli, RobustnessSetIsDeterministicAcrossJobs) {
+  const auto dir = tu::ScratchDir("cli_robust");
+  const std::string base =
+      "compare -c rfpt,slotine-li -s robustness --duration 0.3";
+  const tu::CliResult one =
+      tu::RunCli(base + " --jobs 1 --out " + (dir / "j1").string());
+  const tu::CliResult two =
+      tu::RunCli(base + " --jobs 2 --out " + (dir / "j2").string());
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  for (const char* s :
+       {"noise", "delay", "impulse", "coloured", "saturation", "realistic"}) {
+    const auto trace = std::filesystem::path("runs") / s / "rfpt" / "trace.csv";
+    const std::string a = tu::ReadFile(dir / "j1" / trace);
+    EXPECT_FALSE(a.empty()) << s;
+    EXPECT_EQ(a, tu::ReadFile(dir / "j2" / trace)) << s;
+  }
+  EXPECT_THAT(tu::ReadFile(dir / "j1/summary.json"),
+              AllOf(HasSubstr("\"sat_fraction\""), HasSubstr("\"tv_F\""),
+                    HasSubstr("\"seed\": 0")));
+  // Another seed or replicate draws other noise; the same one, the same.
+  const std::string noise = "/runs/noise/rfpt/trace.csv";
+  const std::string run = "run -c rfpt -s noise --duration 0.3 --out ";
+  ASSERT_EQ(tu::RunCli(run + (dir / "s5").string() + " --seed 5").exit_code, 0);
+  ASSERT_EQ(tu::RunCli(run + (dir / "s5b").string() + " --seed 5").exit_code,
+            0);
+  ASSERT_EQ(
+      tu::RunCli(run + (dir / "r1").string() + " --replicate 1").exit_code, 0);
+  const std::string s5 = tu::ReadFile(dir / "s5/trace.csv");
+  EXPECT_EQ(s5, tu::ReadFile(dir / "s5b/trace.csv"));
+  EXPECT_NE(s5, tu::ReadFile(dir / "j1" / ("." + noise)));
+  EXPECT_NE(tu::ReadFile(dir / "r1/trace.csv"),
+            tu::ReadFile(dir / "j1" / ("." + noise)));
+  EXPECT_THAT(tu::ReadFile(dir / "r1/summary.json"),
+              HasSubstr("\"replicate\": 1"));
+}
+
 TEST(Cli, DivergedRunExitsThreeAndCompareStillFinishes) {
   const auto dir = tu::ScratchDir("cli_diverge");
   const std::string blow_up = " --set gains.rfpt.rfpt_Kc=1e12";

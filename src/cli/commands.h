@@ -44,6 +44,15 @@ void ApplyDuration(Scenario& scenario, double duration, long max_cycles);
 // Adds --max-cycles (default kDefaultMaxCycles) to `sub`.
 void AddMaxCyclesOption(CLI::App* sub, long& max_cycles);
 
+// --seed N (instead of the scenario's `seed`) and --replicate R (default 0):
+// the keys of every random stream (method §9).
+struct SeedOptions {
+  long long seed = -1;  // -1: the scenario's
+  long long replicate = 0;
+};
+void AddSeedOptions(CLI::App* sub, SeedOptions& seeds);
+void ApplySeed(Scenario& scenario, const SeedOptions& seeds);
+
 // "all" or "a,b,c" → controller names, each checked against the registry.
 std::vector<std::string> ParseControllerList(const std::string& list);
 // "a,b" → items (empty items rejected).

@@ -47,6 +47,23 @@ void AddMaxCyclesOption(CLI::App* sub, long& max_cycles) {
       ->capture_default_str();
 }
 
+void AddSeedOptions(CLI::App* sub, SeedOptions& seeds) {
+  sub->add_option("--seed", seeds.seed,
+                  "Seed of the random streams (default: the scenario's "
+                  "`seed`, else 0)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--replicate", seeds.replicate,
+                  "Replicate number: another independent draw of every "
+                  "random stream for the same seed")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+void ApplySeed(Scenario& scenario, const SeedOptions& seeds) {
+  if (seeds.seed >= 0) scenario.seed = static_cast<uint64_t>(seeds.seed);
+  scenario.replicate = static_cast<uint64_t>(seeds.replicate);
+}
+
 std::vector<std::string> SplitList(const std::string& list,
                                    const std::string& what) {
   std::vector<std::string> items;

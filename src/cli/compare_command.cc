@@ -23,6 +23,7 @@ struct CompareOptions {
   std::string out = "results";
   std::vector<std::string> sets;
   long max_cycles = kDefaultMaxCycles;
+  SeedOptions seeds;
 };
 
 int Compare(const CompareOptions& opt) {
@@ -45,6 +46,7 @@ int Compare(const CompareOptions& opt) {
   for (const std::string& s : requested) {
     scenarios.push_back(LoadScenarioFile(ResolveScenario(s), overrides));
     ApplyDuration(scenarios.back(), opt.duration, opt.max_cycles);
+    ApplySeed(scenarios.back(), opt.seeds);
     if (!names.insert(scenarios.back().name).second) {
       throw ScenarioError("two scenarios are named \"" + scenarios.back().name +
                           "\"");
@@ -127,6 +129,7 @@ Command AddCompareCommand(CLI::App& app) {
   sub->add_option("--set", opt->sets,
                   "Override a key in every scenario (repeatable)");
   AddMaxCyclesOption(sub, opt->max_cycles);
+  AddSeedOptions(sub, opt->seeds);
   return {sub, [opt] { return Compare(*opt); }};
 }
 

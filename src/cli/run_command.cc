@@ -19,6 +19,7 @@ struct RunOptions {
   std::string out;
   std::vector<std::string> sets;
   long max_cycles = kDefaultMaxCycles;
+  SeedOptions seeds;
 };
 
 }  // namespace
@@ -44,6 +45,7 @@ Command AddRunCommand(CLI::App& app) {
       "--set", opt->sets,
       "Override a scenario key, e.g. --set gains.lambda=12 (repeatable)");
   AddMaxCyclesOption(sub, opt->max_cycles);
+  AddSeedOptions(sub, opt->seeds);
   return {
       sub, [opt] {
         std::vector<ScenarioOverride> overrides;
@@ -53,6 +55,7 @@ Command AddRunCommand(CLI::App& app) {
         Scenario scenario =
             LoadScenarioFile(ResolveScenario(opt->scenario), overrides);
         ApplyDuration(scenario, opt->duration, opt->max_cycles);
+        ApplySeed(scenario, opt->seeds);
         const std::filesystem::path out =
             opt->out.empty() ? std::filesystem::path("results/runs") /
                                    scenario.name / opt->controller

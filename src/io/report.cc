@@ -56,6 +56,8 @@ void WriteRunJson(JsonWriter& w, const EpisodeResult& r) {
   w.Key("controller").Value(r.controller);
   w.Key("scenario").Value(r.scenario);
   w.Key("plant").Value(r.plant);
+  w.Key("seed").Value(static_cast<long>(r.seed));
+  w.Key("replicate").Value(static_cast<long>(r.replicate));
   w.Key("duration_s").Value(r.duration);
   w.Key("cycles").Value(r.cycles);
   w.Key("cycles_run").Value(r.cycles_run);

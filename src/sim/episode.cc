@@ -173,6 +173,8 @@ EpisodeResult Episode::Result() const {
   r.controller = std::string(controller_->name());
   r.scenario = scenario_.name;
   r.plant = plant_->type_name();
+  r.seed = scenario_.seed;
+  r.replicate = scenario_.replicate;
   r.duration = scenario_.duration;
   r.cycles = total_cycles_;
   r.cycles_run = cycle_;

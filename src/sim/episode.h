@@ -38,7 +38,9 @@ struct Timing {
 struct EpisodeResult {
   std::string controller;
   std::string scenario;
-  std::string plant;    // the plant type
+  std::string plant;  // the plant type
+  uint64_t seed = 0;  // of the random streams (method §9)
+  uint64_t replicate = 0;
   double duration = 0;  // requested [s]
   long cycles = 0;      // requested N
   long cycles_run = 0;  // completed before the end or the divergence
