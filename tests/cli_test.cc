@@ -55,7 +55,9 @@ TEST(Cli, DescribeExportsTheNamesAsJson) {
             HasSubstr("\"theta_lambda3\""), HasSubstr("\"symbol\": \"muc2\""),
             HasSubstr("\"name\": \"maidcr_alpha\""),
             HasSubstr("\"tune_min\": 0.1"), HasSubstr("\"rms_e_window\""),
-            HasSubstr("\"plant\": \"vdp_chain3\"")));
+            HasSubstr("\"plant\": \"vdp_chain3\""),
+            HasSubstr("\"section\": \"disturbance.ou\""),
+            HasSubstr("\"key\": \"qdd_cutoff_hz\"")));
   const tu::CliResult text = tu::RunCli("describe");
   EXPECT_EQ(text.exit_code, 0);
   EXPECT_THAT(text.out, AllOf(HasSubstr("osc3.lambda"),

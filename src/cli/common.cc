@@ -42,7 +42,7 @@ void AddMaxCyclesOption(CLI::App* sub, long& max_cycles) {
   max_cycles = kDefaultMaxCycles;
   sub->add_option("--max-cycles", max_cycles,
                   "Refuse a run of more control cycles than this (the trace "
-                  "takes about 40 bytes a cycle on coupled_vdp)")
+                  "takes about 75 bytes a cycle on coupled_vdp)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }

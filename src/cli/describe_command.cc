@@ -73,6 +73,16 @@ std::string DescribeJson() {
   w.Key("metrics").BeginArray();
   for (const std::string& m : MetricNames()) w.Value(m);
   w.EndArray();
+  w.Key("scenario_keys").BeginArray();  // method §9's tables
+  for (const ScenarioKeyInfo& k : RobustnessKeys()) {
+    w.BeginObject();
+    w.Key("section").Value(k.section);
+    w.Key("key").Value(k.key);
+    w.Key("unit").Value(k.unit);
+    w.Key("meaning").Value(k.meaning);
+    w.EndObject();
+  }
+  w.EndArray();
   w.Key("scenarios").BeginArray();
   for (const std::string& name : ShippedScenarioNames()) {
     WriteScenarioJson(w, LoadScenarioFile(ResolveScenario(name)));
@@ -141,6 +151,16 @@ std::string DescribeText() {
     metrics += (metrics.empty() ? "" : ", ") + m;
   }
   out += "metrics: " + metrics + "\n";
+  out += "robustness keys (method §9; all off unless given):\n";
+  for (const ScenarioKeyInfo& k : RobustnessKeys()) {
+    char line[256];
+    std::snprintf(line, sizeof(line), "  [%.*s] %-14.*s %-7.*s %.*s\n",
+                  static_cast<int>(k.section.size()), k.section.data(),
+                  static_cast<int>(k.key.size()), k.key.data(),
+                  static_cast<int>(k.unit.size()), k.unit.data(),
+                  static_cast<int>(k.meaning.size()), k.meaning.data());
+    out += line;
+  }
   return out;
 }
 

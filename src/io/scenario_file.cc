@@ -352,6 +352,58 @@ void ApplyOverride(const std::filesystem::path& file, toml::table& root,
 
 namespace {
 
+constexpr ScenarioKeyInfo kRobustnessKeys[] = {
+    {"disturbance", "type", "",
+     "enveloped, step, impulse, sine, white or ou (method §9)"},
+    {"disturbance", "axes", "",
+     "1-based axis numbers it acts on (default all)"},
+    {"disturbance", "start", "s",
+     "window start (optional; required: enveloped)"},
+    {"disturbance", "end", "s", "window end, start < end ≤ duration"},
+    {"disturbance.enveloped", "f1 … fN", "N",
+     "sums of sines, times sin(π (t − start)/(end − start))"},
+    {"disturbance.step", "f", "N", "constant force (per axis or one value)"},
+    {"disturbance.impulse", "J", "N s", "impulse (per axis or one value)"},
+    {"disturbance.impulse", "t0", "s", "pulse start"},
+    {"disturbance.impulse", "width", "s", "pulse width ≥ h: f = J/width"},
+    {"disturbance.sine", "a", "N", "amplitude of a sin(ω t + φ)"},
+    {"disturbance.sine", "omega", "rad/s", "ω"},
+    {"disturbance.sine", "phase", "rad", "φ (default 0)"},
+    {"disturbance.white", "sigma", "N", "σ of the held Gaussian samples"},
+    {"disturbance.white", "hold", "s",
+     "a new sample every hold ≥ h (default h)"},
+    {"disturbance.ou", "sigma", "N",
+     "stationary σ of the Ornstein–Uhlenbeck force"},
+    {"disturbance.ou", "tau", "s", "correlation time τ > 0"},
+    {"sensor", "noise_q", "m", "σ of white noise on q (per axis or one value)"},
+    {"sensor", "noise_qd", "m/s", "σ of white noise on q̇"},
+    {"sensor", "quantum_q", "m", "q rounded to a multiple (0: off)"},
+    {"sensor", "delay", "cycles",
+     "the controller sees cycle n − k's measurement"},
+    {"sensor", "qdd", "", "\"engine\" (realised q̈) or \"difference\" (of q̇ᵐ)"},
+    {"sensor", "qdd_cutoff_hz", "Hz",
+     "first-order low-pass of the difference (0: none)"},
+    {"actuator", "lag", "s", "first-order lag τ_a (0: off)"},
+    {"actuator", "rate_limit", "N/s",
+     "|F_a,n − F_a,n−1| ≤ R h (per axis or one value)"},
+    {"actuator", "saturation", "N", "|F_a| ≤ F_max (per axis or one value)"},
+};
+
+// The keys of `section` in the table above ("f1 … fN" expanded to N keys).
+std::vector<std::string> KeysOf(std::string_view section, int axes) {
+  std::vector<std::string> keys;
+  for (const ScenarioKeyInfo& k : kRobustnessKeys) {
+    if (k.section != section) continue;
+    if (k.key == "f1 … fN") {
+      for (int i = 0; i < axes; ++i)
+        keys.push_back("f" + std::to_string(i + 1));
+    } else {
+      keys.emplace_back(k.key);
+    }
+  }
+  return keys;
+}
+
 // The window [start, end) of a term or table: both or neither; inside the run.
 void ReadWindow(const SchemaReader& r, const toml::table& t,
                 const std::string& path, const Scenario& s, bool required,
@@ -400,31 +452,9 @@ void ReadDisturbanceTerms(const SchemaReader& r, const toml::array& terms,
              "expected one of enveloped, step, impulse, sine, white, ou");
     }
     d.type = found->second;
-    std::vector<std::string> allowed = {"type", "axes", "start", "end"};
-    auto allow = [&](std::initializer_list<const char*> keys) {
-      allowed.insert(allowed.end(), keys.begin(), keys.end());
-    };
-    switch (d.type) {
-      case Type::kEnveloped:
-        for (int i = 0; i < n; ++i)
-          allowed.push_back("f" + std::to_string(i + 1));
-        break;
-      case Type::kStep:
-        allow({"f"});
-        break;
-      case Type::kImpulse:
-        allow({"J", "t0", "width"});
-        break;
-      case Type::kSine:
-        allow({"a", "omega", "phase"});
-        break;
-      case Type::kWhite:
-        allow({"sigma", "hold"});
-        break;
-      case Type::kOu:
-        allow({"sigma", "tau"});
-        break;
-    }
+    std::vector<std::string> allowed = KeysOf("disturbance", n);
+    const std::vector<std::string> own = KeysOf("disturbance." + type, n);
+    allowed.insert(allowed.end(), own.begin(), own.end());
     r.OnlyKeys(t, path, allowed, "unknown key for a " + type + " term");
     // axes = [1, 3]: 1-based axis numbers; absent: every axis.
     d.on.assign(static_cast<size_t>(n), true);
@@ -500,9 +530,7 @@ void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
   SensorConfig& c = s.sensor;
   c.noise_q = c.noise_qd = c.quantum_q = AxisVector::Zero(n);
   if (const toml::table* t = r.Table(root, "", "sensor")) {
-    r.OnlyKeys(
-        *t, "sensor",
-        {"noise_q", "noise_qd", "quantum_q", "delay", "qdd", "qdd_cutoff_hz"});
+    r.OnlyKeys(*t, "sensor", KeysOf("sensor", n));
     c.present = true;
     c.noise_q = r.PerAxis(*t, "sensor", "noise_q", n, 0, 0);
     c.noise_qd = r.PerAxis(*t, "sensor", "noise_qd", n, 0, 0);
@@ -523,7 +551,7 @@ void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
   ActuatorConfig& a = s.actuator;
   a.rate_limit = a.saturation = AxisVector::Constant(n, inf);
   if (const toml::table* t = r.Table(root, "", "actuator")) {
-    r.OnlyKeys(*t, "actuator", {"lag", "rate_limit", "saturation"});
+    r.OnlyKeys(*t, "actuator", KeysOf("actuator", n));
     a.present = true;
     a.lag = r.NumberOr(*t, "actuator", "lag", 0);
     if (a.lag < 0) r.Fail(t->get("lag"), "actuator.lag", "must be ≥ 0");
@@ -776,6 +804,8 @@ std::filesystem::path DataDir() {
   }
   return RFPT_DEFAULT_DATA_DIR;
 }
+
+std::span<const ScenarioKeyInfo> RobustnessKeys() { return kRobustnessKeys; }
 
 std::vector<std::string> ScenarioSet(const std::string& name) {
   if (name == "robustness") {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -51,6 +52,18 @@ std::filesystem::path DataDir();
 // name of a file in DataDir()/scenarios. Throws ScenarioError when it does not
 // exist, listing the names.
 std::filesystem::path ResolveScenario(const std::string& name_or_path);
+
+// One key of method §9's scenario tables: where it goes ("sensor",
+// "actuator", "disturbance" for every term, "disturbance.<type>" for one
+// type), its unit and meaning. The parser allows exactly these keys there;
+// `rfptbench describe` lists them.
+struct ScenarioKeyInfo {
+  std::string_view section;
+  std::string_view key;
+  std::string_view unit;
+  std::string_view meaning;
+};
+std::span<const ScenarioKeyInfo> RobustnessKeys();
 
 // A named set of shipped scenarios for -s, or empty: "robustness" (method §9's
 // variations of `disturbed`: noise, delay, impulse, coloured, saturation,

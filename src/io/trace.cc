@@ -38,6 +38,12 @@ std::vector<std::string> TraceColumns(const PlantModel& plant) {
   group("qdd", acc);
   group("F", force);
   group("Fd", force);
+  // What the controller saw (method §9's sensor model; the truth without
+  // one) and what the engine got (the actuator model's output).
+  group("qm", pos);
+  group("qdm", vel);
+  group("qddm", acc);
+  group("Fa", force);
   for (const ParameterInfo& p : plant.parameters()) {
     cols.push_back("theta_" + p.symbol);
   }
@@ -70,12 +76,16 @@ void TraceWriter::Write(const CycleSample& row) {
   put_all(row.nominal->qd);
   put_all(*row.q);
   put_all(*row.qd);
-  put_all(row.record->e);
+  put_all(*row.e);
   put_all(row.record->r_desired);
   put_all(row.record->r);
   put_all(*row.qdd_realised);
   put_all(row.record->force);
   put_all(*row.disturbance);
+  put_all(row.observed->q);
+  put_all(row.observed->qd);
+  put_all(row.observed->qdd_prev);
+  put_all(*row.applied);
   for (double v : row.theta_hat) put(v);
   *p++ = '\n';
   file_.Write(std::string_view(buffer_.data(),

@@ -134,8 +134,9 @@ bool Episode::Step() {
                                   .any();
   metrics_.Add(cycle_, e_true_, rec, applied_force_, saturated);
   if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
-    trace_->Write({t, &nominal_, &q_true_, &qd_true_, &qdd_realised_, &rec,
-                   &disturbance_, controller_->theta_hat()});
+    trace_->Write({t, &nominal_, &q_true_, &qd_true_, &e_true_, &qdd_realised_,
+                   &rec, &disturbance_, &obs_, &applied_force_,
+                   controller_->theta_hat()});
   }
   ++cycle_;
   return !done();

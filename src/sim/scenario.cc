@@ -45,10 +45,11 @@ long Scenario::cycles() const {
 
 double Scenario::TraceBytesEstimate() const {
   const double rows = cycle_count() / trace_every;
-  // t, 10 groups of N columns and P parameters, about 12 characters each
-  // (measured: 395 bytes a row on coupled_vdp, 588 on vdp_chain3).
-  const double columns = 1.0 + 10.0 * plant->dof() + plant->num_params();
-  return rows * columns * 12.0;
+  // t, 14 groups of N columns and P parameters, about 18 characters each
+  // (measured on rfpt-maidcr runs: 746 bytes a row on coupled_vdp, 1117 on
+  // vdp_chain3).
+  const double columns = 1.0 + 14.0 * plant->dof() + plant->num_params();
+  return rows * columns * 18.0;
 }
 
 void CheckRunLength(const Scenario& s, long max_cycles) {

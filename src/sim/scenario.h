@@ -25,7 +25,7 @@ struct MetricWindows {
 
 // N beyond this is refused outright (the count and t_n = n h stay exact).
 inline constexpr double kMaxRepresentableCycles = 1e15;
-// The default of --max-cycles: 1e9 cycles are about 40 GB of trace and 25 min
+// The default of --max-cycles: 1e9 cycles are about 75 GB of trace and 25 min
 // of wall time at 1.5 µs a cycle on the paper's plant.
 inline constexpr long kDefaultMaxCycles = 1'000'000'000;
 
