@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "experiment/batch.h"
 #include "io/scenario_file.h"
@@ -303,6 +304,49 @@ TEST(SignalModels, NoiseChangesTheRunAndTheSeedChangesTheNoise) {
   EXPECT_NE(a, plain);
   EXPECT_EQ(a, again);
   EXPECT_NE(a, other);
+}
+
+// The trace keeps the truth in q, e and shows what the controller was given
+// and what the engine got next to it.
+TEST(SignalModels, TraceHasTruthMeasurementAndAppliedForce) {
+  Scenario s = With("disturbed", R"([sensor]
+noise_q = 1e-3
+[actuator]
+saturation = 20.0
+)");
+  s.duration = 0.5;
+  s.trace_every = 1;
+  const auto dir = tu::ScratchDir("models_trace");
+  RunOne({"pd", &s, dir});
+  std::istringstream csv(tu::ReadFile(dir / "trace.csv"));
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) {
+    header.push_back(line);
+  }
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t q = col("q1_m"), qn = col("qN1_m"), e = col("e1_m"),
+               qm = col("qm1_m"), f = col("F1_N"), fa = col("Fa1_N");
+  int rows = 0, saturated = 0, noisy = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    for (std::istringstream r(line); std::getline(r, line, ',');) {
+      v.push_back(std::stod(line));
+    }
+    ++rows;
+    EXPECT_EQ(v[e], v[qn] - v[q]);  // the true error
+    EXPECT_LE(std::abs(v[fa]), 20.0);
+    if (std::abs(v[f]) > 20.0) ++saturated;
+    if (v[qm] != v[q]) ++noisy;
+  }
+  EXPECT_EQ(rows, 5000);
+  EXPECT_GT(saturated, 0);
+  EXPECT_EQ(noisy, rows);
 }
 
 TEST(SignalModels, BadValuesNameFileLineAndKey) {
