@@ -423,7 +423,9 @@ def main():
                     "from the results folder of `rfptbench compare`, for each plant in it "
                     "(names, units and true Θ come from summary.json). Writes "
                     "RESULTS_DIR/figures/{fig01..fig11,overview}.{png,svg} and captions.json; "
-                    "with several plants the stems start with the plant's name.")
+                    "with several plants the stems start with the plant's name; with "
+                    "RESULTS_DIR/robustness/summary.json (compare -s robustness) also "
+                    "robustness.{png,svg}.")
     ap.add_argument("results_dir", metavar="RESULTS_DIR",
                     help="folder with summary.json and runs/<scenario>/<controller>/trace.csv")
     args = ap.parse_args()
@@ -435,6 +437,10 @@ def main():
         if not plan:
             raise InputError(f"{results}/summary.json has no run of rfpt-maidcr or maidcr "
                              "to draw the paper's figures from")
+        # method §9's set, when compare -s robustness wrote RESULTS_DIR/robustness/
+        robust = (Results(os.path.join(results, "robustness"))
+                  if os.path.exists(os.path.join(results, "robustness", "summary.json"))
+                  else None)
         traces = {}   # load every needed trace first: fail before writing anything
         for _, _, c, s, _, _ in plan:
             if (c, s) not in traces:
@@ -463,6 +469,14 @@ def main():
     captions.append({"file": "overview", "paper": "beyond the paper", "controller": "all",
                      "scenario": ", ".join(scenarios), "quantity": "RMS ‖e‖ and ‖Θ̂ − Θ‖",
                      "caption": title})
+    if robust is not None:
+        scen = list(robust.scenarios)
+        title = ("Robustness (method §9) — every controller in each scenario: "
+                 "RMS tracking error and final parameter error (log scale)")
+        save(fig_overview(robust, scen), out_dir, "robustness", title)
+        captions.append({"file": "robustness", "paper": "beyond the paper", "controller": "all",
+                         "scenario": ", ".join(scen), "quantity": "RMS ‖e‖ and ‖Θ̂ − Θ‖",
+                         "caption": title})
     write_json(os.path.join(out_dir, "captions.json"), {"figures": captions})
     print(f"{prog}: wrote {len(captions)} figures (PNG and SVG) to {out_dir}")
     return 0

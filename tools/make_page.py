@@ -284,6 +284,43 @@ def figures_section(results):
     return "\n".join(out)
 
 
+def robustness_section(results):
+    """RMS‖e‖ of every controller in method §9's scenarios, from RESULTS_DIR/robustness/."""
+    path = os.path.join(results, "robustness", "summary.json")
+    doc = load_json(results, os.path.join("robustness", "summary.json"), required=False)
+    if doc is None:
+        return ("<p class=missing>No <code>robustness/summary.json</code> in this folder — run "
+                "<code>rfptbench compare -s robustness --out RESULTS_DIR/robustness</code>.</p>")
+    try:
+        runs = {(r["controller"], r["scenario"]): r for r in doc["runs"]}
+        controllers, scenarios, _ = metadata(doc, path)
+    except (KeyError, TypeError) as e:
+        raise InputError(f"malformed {path}: {e}")
+    ctrls = ordered({c for c, _ in runs}, controllers)
+    scens = ordered({s for _, s in runs}, list(scenarios))
+    out = ["<table class=robust><tr><th>controller</th>"]
+    out += [f"<th>{esc(s)}</th>" for s in scens]
+    out.append("</tr>")
+    for c in ctrls:
+        out.append(f"<tr><th>{esc(c)}</th>")
+        for s in scens:
+            run = runs.get((c, s))
+            if run is None:
+                out.append("<td>not run</td>")
+            elif run.get("diverged_at") is not None:
+                t = number(run["diverged_at"], ".3g") or "?"
+                out.append(f"<td class='num div'>diverged at {esc(t)} s</td>")
+            else:
+                out.append(f"<td class=num>{esc(number(run.get('rms_e'), '.3g') or '—')}</td>")
+        out.append("</tr>")
+    out.append("</table>")
+    about = "; ".join(f"<b>{esc(n)}</b>: {esc(sc.get('description', ''))}"
+                      for n, sc in scenarios.items())
+    return ("<p>RMS ‖e‖ [m] of the true tracking error in the robustness scenarios of "
+            "method §9 (each a variation of <code>disturbed</code>); red: the run diverged. "
+            f"{about}.</p>" + "".join(out))
+
+
 def videos_section(results, scenarios):
     out = []
     for s in scenarios:
@@ -329,6 +366,7 @@ def build_page(results):
          f"the plant's parameters in their SI units ({esc(plant_text)}). Bold: the best value of a column; red: the run diverged (its metrics are "
          "those up to divergence, or — if none).</p>" + table),
         ("validate", "The paper's claims (rfptbench validate)", validate),
+        ("robustness", "Robustness (method §9)", robustness_section(results)),
         ("runtime", "Run time", bench_section(results)),
         ("figures", "Figures", figures_section(results)),
         ("videos", "Videos", videos_section(results, list(scenarios))),

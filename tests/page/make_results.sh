@@ -10,6 +10,10 @@ rm -rf "$out" "$out-chain3"
 "$bin" compare -s chain3-nominal,chain3-disturbed --duration 2 --jobs 2 --out "$out-chain3" \
   > /dev/null
 "$bin" validate --jobs 2 --out "$out" > /dev/null
+rc=0  # exit 3: a run diverged, which the page shows
+"$bin" compare -c pd,rfpt,rfpt-maidcr -s robustness --duration 1 --jobs 2 \
+  --out "$out/robustness" > /dev/null 2>&1 || rc=$?
+if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi
 for s in nominal disturbed; do
   "$bin" render -s "$s" -c pd,aidcr,rfpt-maidcr --duration 2 --width 960 --height 360 \
     --quality draft -o "$out/videos/$s.mp4" > /dev/null

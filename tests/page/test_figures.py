@@ -116,7 +116,9 @@ def check_folder(results, plant, params):
         return
     print(f"test_figures: figures.py on {plant} took {seconds:.1f} s")
     out = os.path.join(results, "figures")
-    for stem in STEMS:
+    stems = STEMS + (["robustness"] if os.path.exists(
+        os.path.join(results, "robustness", "summary.json")) else [])
+    for stem in stems:
         for ext, checker in (("png", check_png), ("svg", check_svg)):
             path = os.path.join(out, f"{stem}.{ext}")
             if check(os.path.isfile(path), f"{path}: missing"):
@@ -124,9 +126,10 @@ def check_folder(results, plant, params):
     try:
         with open(os.path.join(out, "captions.json")) as f:
             figs = {fig["file"]: fig for fig in json.load(f)["figures"]}
-        for stem in STEMS:
+        for stem in stems:
             fig = figs.get(stem)
-            if check(fig is not None, f"captions.json lacks {stem}") and stem != "overview":
+            if check(fig is not None, f"captions.json lacks {stem}") and stem not in (
+                    "overview", "robustness"):
                 check(fig["controller"] in fig["caption"] and fig["scenario"] in fig["caption"]
                       and plant in fig["caption"],
                       f"captions.json {stem}: caption does not name controller, scenario "

@@ -147,6 +147,14 @@ def check_page(driver, base, args, errors):
     rows = driver.execute_script("return document.querySelectorAll('table.compare tr').length")
     if rows != ncontrollers + 2:  # two heading rows
         errors.append(f"comparison table has {rows - 2} controller rows, expected {ncontrollers}")
+    rpath = os.path.join(results, "robustness", "summary.json")
+    if os.path.exists(rpath):
+        with open(rpath) as f:
+            nrobust = len({r["controller"] for r in json.load(f)["runs"]})
+        rows = driver.execute_script("return document.querySelectorAll('table.robust tr').length")
+        if rows != nrobust + 1:
+            errors.append(f"robustness table has {rows - 1} rows, {rpath} has {nrobust} "
+                          "controllers")
     vpath = os.path.join(results, "validate.json")
     if os.path.exists(vpath):
         with open(vpath) as f:
