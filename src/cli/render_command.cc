@@ -99,22 +99,30 @@ int Render(RenderOptions opt) {
     const double t = static_cast<double>(n) * h;
     const long cycle_of_frame =
         std::lround(static_cast<double>(frame) * opt.speed / opt.video.fps / h);
-    if (n == cycle_of_frame) {
+    const bool sampled = n == cycle_of_frame;
+    if (sampled) {
       ThrowIfStopRequested();
       const NominalState nominal = scenario.nominal.At(t);
       for (size_t i = 0; i < episodes.size(); ++i) {
-        render::PanelSample s;
+        render::PanelSample s(plant->dof());
         s.t = t;
         s.q = episodes[i]->q();
         s.q_nominal = nominal.q;
         s.e = nominal.q - s.q;
-        s.fd = scenario.disturbance.At(t);
         tracks[i].frames.push_back(s);
       }
       ++frame;
     }
-    for (auto& e : episodes)
-      e->Step();  // a diverged episode stays where it stopped
+    for (size_t i = 0; i < episodes.size(); ++i) {
+      Episode& e = *episodes[i];
+      const bool runs_cycle_n = e.cycle() == n && !e.done();
+      e.Step();  // a diverged episode stays where it stopped
+      // Fd_n as the episode's disturbance model made it (every term type);
+      // none once an episode has stopped.
+      if (sampled && runs_cycle_n) {
+        tracks[i].frames.back().fd = e.last_disturbance();
+      }
+    }
   }
   for (auto& t : tracks) t.error_range = render::ChooseErrorRange(t.frames);
 
