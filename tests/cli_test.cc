@@ -13,10 +13,6 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 namespace tu = testing_util;
 
-bool OneLine(const std::string& s) {
-  return tu::CountLines(s) == 1 && !s.empty();
-}
-
 // Every file under `dir`, recursively: a failed run must leave no temporary
 // files behind.
 std::vector<std::string> FilesUnder(const std::filesystem::path& dir) {
@@ -227,7 +223,7 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
     const tu::CliResult r = tu::RunCli(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_THAT(r.err, HasSubstr(c.message)) << c.args;
-    EXPECT_TRUE(OneLine(r.err)) << c.args << ": " << r.err;
+    EXPECT_TRUE(tu::OneLine(r.err)) << c.args << ": " << r.err;
   }
   EXPECT_TRUE(FilesUnder(dir / "out").empty());
 }

@@ -47,4 +47,9 @@ inline long CountLines(const std::string& s) {
   return static_cast<long>(std::count(s.begin(), s.end(), '\n'));
 }
 
+// One non-empty line, as every error the CLI prints must be.
+inline bool OneLine(const std::string& s) {
+  return CountLines(s) == 1 && !s.empty();
+}
+
 }  // namespace rfpt::testing_util

@@ -22,10 +22,6 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 namespace tu = testing_util;
 
-bool OneLine(const std::string& s) {
-  return tu::CountLines(s) == 1 && !s.empty();
-}
-
 // Files under `dir` whose name marks them temporary (AtomicFile's ".tmp-",
 // the renderer's ".part").
 std::vector<std::string> TempFilesUnder(const std::filesystem::path& dir) {
@@ -49,7 +45,7 @@ void ExpectBadInput(const Case& c) {
   EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
   EXPECT_THAT(r.err, HasSubstr(c.message)) << c.args;
   EXPECT_THAT(r.err, Not(HasSubstr("internal error"))) << c.args;
-  EXPECT_TRUE(OneLine(r.err)) << c.args << ": " << r.err;
+  EXPECT_TRUE(tu::OneLine(r.err)) << c.args << ": " << r.err;
 }
 
 TEST(Reliability, RunLengthsOutsideOneCycleToTheCapExitTwo) {

@@ -404,17 +404,16 @@ std::vector<std::string> KeysOf(std::string_view section, int axes) {
   return keys;
 }
 
-// The window [start, end) of a term or table: both or neither; inside the run.
+// The window [start, end) of a term or table: both or neither (both when
+// `required`); inside the run.
 void ReadWindow(const SchemaReader& r, const toml::table& t,
                 const std::string& path, const Scenario& s, bool required,
                 bool& windowed, double& start, double& end) {
   const bool has_start = t.contains("start"), has_end = t.contains("end");
-  if (has_start != has_end || (required && !has_start)) {
-    r.Fail(&t, path,
-           required ? "needs start and end [s]"
-                    : "give both start and end [s], or neither");
+  if (!required && has_start != has_end) {
+    r.Fail(&t, path, "give both start and end [s], or neither");
   }
-  windowed = has_start;
+  windowed = required || has_start;
   if (!windowed) return;
   start = r.RequiredNumber(t, path, "start");
   end = r.RequiredNumber(t, path, "end");
@@ -424,6 +423,19 @@ void ReadWindow(const SchemaReader& r, const toml::table& t,
                ") s must lie inside the run [0, " + Num(s.duration) +
                "] s with start < end");
   }
+}
+
+// Method §4's form (the [disturbance] table and an enveloped term): start, end
+// and one sum of sines f1 … fN per axis.
+Disturbance ReadEnveloped(const SchemaReader& r, const toml::table& t,
+                          const std::string& path, const Scenario& s, int n) {
+  Disturbance d;
+  ReadWindow(r, t, path, s, true, d.enabled, d.start, d.end);
+  d.force.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    d.force[i] = r.Sines(t, path, "f" + std::to_string(i + 1));
+  }
+  return d;
 }
 
 // [[disturbance]] terms (method §9).
@@ -472,17 +484,16 @@ void ReadDisturbanceTerms(const SchemaReader& r, const toml::array& terms,
         d.on[static_cast<size_t>(e.as_integer()->get() - 1)] = true;
       }
     }
-    ReadWindow(r, t, path, s, d.type == Type::kEnveloped, d.windowed, d.start,
-               d.end);
+    if (d.type == Type::kEnveloped) {
+      d.enveloped = ReadEnveloped(r, t, path, s, n);
+    } else {
+      ReadWindow(r, t, path, s, false, d.windowed, d.start, d.end);
+    }
     const double inf = std::numeric_limits<double>::infinity();
     d.value = d.omega = d.phase = AxisVector::Zero(n);
     switch (d.type) {
       case Type::kEnveloped:
-        d.sines.resize(static_cast<size_t>(n));
-        for (int i = 0; i < n; ++i) {
-          d.sines[i] = r.Sines(t, path, "f" + std::to_string(i + 1));
-        }
-        break;
+        break;  // read above
       case Type::kStep:
         d.value = r.PerAxis(t, path, "f", n, 0, -inf);
         break;
@@ -645,10 +656,9 @@ Scenario ParseScenarioText(std::string_view text,
   if (s.duration <= 0)
     r.Fail(root.get("duration"), "duration", "must be positive");
   if (!(s.cycle_count() >= 1)) {  // an upper bound is the command's to set
-    char h[32];
-    std::snprintf(h, sizeof(h), "%g", plant.timestep());
-    r.Fail(root.get("duration"), "duration",
-           "shorter than one control cycle (h = " + std::string(h) + " s)");
+    r.Fail(
+        root.get("duration"), "duration",
+        "shorter than one control cycle (h = " + Num(plant.timestep()) + " s)");
   }
   if (const toml::node* n = root.get("trace_every")) {
     if (!n->is_integer() || n->value<int64_t>().value() < 1 ||
@@ -686,19 +696,7 @@ Scenario ParseScenarioText(std::string_view text,
     std::vector<std::string> allowed = {"start", "end"};
     allowed.insert(allowed.end(), force_keys.begin(), force_keys.end());
     r.OnlyKeys(*dist, "disturbance", allowed, unknown_for_plant);
-    s.disturbance.enabled = true;
-    s.disturbance.start = r.RequiredNumber(*dist, "disturbance", "start");
-    s.disturbance.end = r.RequiredNumber(*dist, "disturbance", "end");
-    for (int i = 0; i < n_axes; ++i) {
-      s.disturbance.force[i] = r.Sines(*dist, "disturbance", force_keys[i]);
-    }
-    if (s.disturbance.start < 0 || s.disturbance.end <= s.disturbance.start ||
-        s.disturbance.end > s.duration) {
-      r.Fail(dist, "disturbance",
-             "window [" + Num(s.disturbance.start) + ", " +
-                 Num(s.disturbance.end) + ") s must lie inside the run [0, " +
-                 Num(s.duration) + "] s with start < end");
-    }
+    s.disturbance = ReadEnveloped(r, *dist, "disturbance", s, n_axes);
   }
 
   ReadSensorAndActuator(r, root, plant, s);

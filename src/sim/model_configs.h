@@ -19,9 +19,9 @@ struct DisturbanceTermSpec {
   Type type = Type::kStep;
   std::string name;  // "disturbance[k]": names its random stream
   std::vector<bool> on;
-  bool windowed = false;  // active only for start ≤ t < end
+  bool windowed = false;  // active only for start ≤ t < end (not enveloped)
   double start = 0, end = 0;
-  std::vector<SineSum> sines;  // enveloped: one sum per axis [N]
+  Disturbance enveloped;  // enveloped: method §4's form, its own window
   AxisVector value;  // step f [N], impulse J [N s], sine a [N], white and ou σ
   AxisVector omega, phase;   // sine [rad/s], [rad]
   double t0 = 0, width = 0;  // impulse: f = J/width on [t0, t0 + width)

@@ -50,8 +50,12 @@ class DisturbanceLibrary final : public DisturbanceModel {
         }
       }
     }
-    const bool active = !d.windowed || (t >= d.start && t < d.end);
-    if (active) {
+    if (d.type == Type::kEnveloped) {
+      const AxisVector f = d.enveloped.At(t);  // zero outside its window
+      for (int i = 0; i < axes; ++i) {
+        if (d.on[i]) force(i) += f(i);
+      }
+    } else if (!d.windowed || (t >= d.start && t < d.end)) {
       for (int i = 0; i < axes; ++i) {
         if (d.on[i]) force(i) += Value(term, i, t);
       }
@@ -70,11 +74,6 @@ class DisturbanceLibrary final : public DisturbanceModel {
   static double Value(const Term& term, int i, double t) {
     const DisturbanceTermSpec& d = *term.spec;
     switch (d.type) {
-      case Type::kEnveloped: {
-        const double w =
-            std::sin(std::numbers::pi * (t - d.start) / (d.end - d.start));
-        return w * d.sines[i].Value(t);
-      }
       case Type::kStep:
         return d.value(i);
       case Type::kImpulse:
@@ -84,6 +83,8 @@ class DisturbanceLibrary final : public DisturbanceModel {
       case Type::kWhite:
       case Type::kOu:
         return term.state(i);
+      case Type::kEnveloped:
+        break;  // summed as a whole in Add
     }
     return 0.0;
   }
