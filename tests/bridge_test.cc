@@ -118,8 +118,9 @@ class OffsetSensor final : public SensorModel {
 
 class SaturatingActuator final : public ActuatorModel {
  public:
-  void Apply(long, const AxisVector& commanded, AxisVector& applied) override {
+  bool Apply(long, const AxisVector& commanded, AxisVector& applied) override {
     applied = commanded.cwiseMax(-1.0).cwiseMin(1.0);
+    return (applied.array() != commanded.array()).any();
   }
 };
 

@@ -76,7 +76,7 @@ void Episode::OnControl(const mjModel*, mjData* d) {
     ++computations_;
     bool ok = divergence_.CheckForce(obs_.t, commanded_force_);
     if (actuator_) {
-      actuator_->Apply(cycle_, commanded_force_, applied_force_);
+      saturated_ = actuator_->Apply(cycle_, commanded_force_, applied_force_);
       ok = ok && divergence_.CheckForce(obs_.t, applied_force_);
     } else {
       applied_force_ = commanded_force_;
@@ -119,7 +119,7 @@ bool Episode::Step() {
   if (m->opt.integrator == mjINT_EULER) {
     qdd_realised_ = plant_->Accelerations(d);
   } else {
-    qdd_realised_ = (plant_->Velocities(d) - obs_.qd) / h_;
+    qdd_realised_ = (plant_->Velocities(d) - qd_true_) / h_;
   }
   if (!divergence_.CheckState(t, q(), qd(), qdd_realised_,
                               BadNumberWarnings(d) != bad_before)) {
@@ -128,11 +128,7 @@ bool Episode::Step() {
 
   const CycleRecord& rec = controller_->last();
   e_true_ = nominal_.q - q_true_;
-  const bool saturated =
-      actuator_ != nullptr && (applied_force_.cwiseAbs().array() >=
-                               scenario_.actuator.saturation.array())
-                                  .any();
-  metrics_.Add(cycle_, e_true_, rec, applied_force_, saturated);
+  metrics_.Add(cycle_, e_true_, rec, applied_force_, saturated_);
   if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
     trace_->Write({t, &nominal_, &q_true_, &qd_true_, &e_true_, &qdd_realised_,
                    &rec, &disturbance_, &obs_, &applied_force_,

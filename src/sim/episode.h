@@ -133,6 +133,7 @@ class Episode final : public StepHooks {
   NominalState nominal_{};
   AxisVector disturbance_;
   AxisVector commanded_force_;  // the controller's F_n
+  bool saturated_ = false;      // the actuator model's verdict on it
   AxisVector applied_force_;    // what the actuator model made of it, held
                                 // for every mjcb_control call of the step
   AxisVector qdd_realised_;

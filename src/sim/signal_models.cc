@@ -167,9 +167,10 @@ class LimitedActuator final : public ActuatorModel {
   LimitedActuator(const Scenario& s, double h)
       : c_(s.actuator), h_(h), previous_(AxisVector::Zero(s.plant->dof())) {}
 
-  void Apply(long n, const AxisVector& commanded,
+  bool Apply(long n, const AxisVector& commanded,
              AxisVector& applied) override {
     const int axes = static_cast<int>(commanded.size());
+    bool saturated = false;
     const double a = c_.lag > 0 ? h_ / (c_.lag + h_) : 1.0;
     for (int i = 0; i < axes; ++i) {
       double f = commanded(i);
@@ -179,9 +180,11 @@ class LimitedActuator final : public ActuatorModel {
         f = std::clamp(f, previous_(i) - step, previous_(i) + step);
       }
       f = std::clamp(f, -c_.saturation(i), c_.saturation(i));
+      saturated = saturated || std::abs(f) >= c_.saturation(i);
       applied(i) = f;
     }
     previous_ = applied;
+    return saturated;
   }
 
  private:

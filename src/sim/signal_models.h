@@ -41,8 +41,9 @@ class SensorModel {
 class ActuatorModel {
  public:
   virtual ~ActuatorModel() = default;
-  // The force applied at cycle n for the commanded one.
-  virtual void Apply(long n, const AxisVector& commanded,
+  // The force applied at cycle n for the commanded one; true when an axis
+  // is held at its force limit (method §9's sat_fraction counts those cycles).
+  virtual bool Apply(long n, const AxisVector& commanded,
                      AxisVector& applied) = 0;
 };
 
