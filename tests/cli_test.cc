@@ -238,8 +238,8 @@ TEST(Cli, RobustnessSetIsDeterministicAcrossJobs) {
       tu::RunCli(base + " --jobs 2 --out " + (dir / "j2").string());
   ASSERT_EQ(one.exit_code, 0) << one.err;
   ASSERT_EQ(two.exit_code, 0) << two.err;
-  for (const char* s :
-       {"noise", "delay", "impulse", "coloured", "saturation", "realistic"}) {
+  ASSERT_EQ(ScenarioSet("robustness").size(), 7u);
+  for (const std::string& s : ScenarioSet("robustness")) {
     const auto trace = std::filesystem::path("runs") / s / "rfpt" / "trace.csv";
     const std::string a = tu::ReadFile(dir / "j1" / trace);
     EXPECT_FALSE(a.empty()) << s;

@@ -113,11 +113,13 @@ Command AddCompareCommand(CLI::App& app) {
   sub->add_option("-c,--controllers", opt->controllers,
                   "\"all\" or a comma-separated list")
       ->capture_default_str();
-  sub->add_option(
-         "-s,--scenarios", opt->scenarios,
-         "Comma-separated scenario names or .toml paths; \"robustness\" "
-         "is method §9's set (noise, delay, impulse, coloured, "
-         "saturation, realistic)")
+  std::string robustness_set;
+  for (const std::string& name : ScenarioSet("robustness"))
+    robustness_set += (robustness_set.empty() ? "" : ", ") + name;
+  sub->add_option("-s,--scenarios", opt->scenarios,
+                  "Comma-separated scenario names or .toml paths; "
+                  "\"robustness\" is method §9's set (" +
+                      robustness_set + ")")
       ->capture_default_str();
   sub->add_option("--duration", opt->duration,
                   "Run only the first T seconds of each scenario")

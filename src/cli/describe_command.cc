@@ -119,6 +119,10 @@ std::string DescribeText() {
                     Num(plant->theta_initial()(k)).c_str());
       out += line;
     }
+    std::string physical;
+    for (const std::string& p : plant->PhysicalParameters())
+      physical += (physical.empty() ? "" : ", ") + p;
+    out += "  physical parameters ([plant] scale): " + physical + "\n";
   }
   out += "gains (scenario [gains] or [gains.<controller>]):\n";
   out +=

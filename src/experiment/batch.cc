@@ -15,7 +15,8 @@ namespace rfpt {
 std::unique_ptr<Controller> MakeController(const Scenario& scenario,
                                            std::string_view controller) {
   const ControllerConfig config{scenario.plant->timestep(),
-                                scenario.GainsFor(controller), scenario.theta0};
+                                scenario.GainsFor(controller),
+                                scenario.InitialModel()};
   return scenario.plant->MakeController(controller, config);
 }
 

@@ -5,6 +5,16 @@
 
 namespace rfpt {
 
+namespace {
+
+void WriteScale(JsonWriter& w, const ParameterScale& scale) {
+  w.Key("scale").BeginObject();
+  for (const auto& [name, factor] : scale) w.Key(name).Value(factor);
+  w.EndObject();
+}
+
+}  // namespace
+
 void WritePlantFields(JsonWriter& w, const PlantModel& plant) {
   w.Key("name").Value(plant.type_name());
   w.Key("model").Value(plant.path().string());
@@ -35,6 +45,10 @@ void WritePlantFields(JsonWriter& w, const PlantModel& plant) {
   w.Key("theta_initial").NumberArray(AsSpan(plant.theta_initial()));
   w.Key("initial_theta_err")
       .Value((plant.theta_initial() - plant.theta_true()).norm());
+  w.Key("physical_parameters").BeginArray();
+  for (const std::string& p : plant.PhysicalParameters()) w.Value(p);
+  w.EndArray();
+  WriteScale(w, plant.scale());
   w.Key("trace_columns").BeginArray();
   for (const std::string& c : TraceColumns(plant)) w.Value(c);
   w.EndArray();
@@ -47,6 +61,11 @@ void WriteScenarioJson(JsonWriter& w, const Scenario& s) {
   w.Key("model").Value(s.plant->path().string());
   w.Key("description").Value(s.description);
   w.Key("duration_s").Value(s.duration);
+  // Method §9's mismatch: the truth of this scenario, which a scaled plant
+  // makes differ from the plant entry's.
+  WriteScale(w, s.plant->scale());
+  w.Key("theta_true").NumberArray(AsSpan(s.plant->theta_true()));
+  w.Key("initial_model_error").Value(s.initial_model_error);
   w.Key("disturbance").BeginObject();
   w.Key("enabled").Value(s.disturbance.enabled);
   w.Key("start_s").Value(s.disturbance.start);

@@ -15,11 +15,15 @@ namespace rfpt {
 
 // The keys of one plant object (the caller opens and closes it): "name",
 // "model" (the MJCF it was loaded from), "timestep_s", "axes", "parameters",
-// "theta_true", "theta_initial", "initial_theta_err", "trace_columns".
+// "theta_true", "theta_initial", "initial_theta_err", "physical_parameters"
+// (the names [plant] scale takes), "scale" (its factors; {} for a model file
+// as it is), "trace_columns".
 void WritePlantFields(JsonWriter& w, const PlantModel& plant);
 
 // One scenario object: "name", "plant", "model", "description", "duration_s",
-// "disturbance" {enabled, start_s, end_s}, "windows" (method §6).
+// "scale" and "theta_true" (its plant's, after [plant] scale),
+// "initial_model_error", "disturbance" {enabled, start_s, end_s}, "windows"
+// (method §6).
 void WriteScenarioJson(JsonWriter& w, const Scenario& s);
 
 // An array of controller names in registry order (the order of every table).

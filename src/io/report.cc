@@ -91,16 +91,21 @@ std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs,
   w.Key("controllers");
   WriteControllerNames(w);
   w.Key("plants").BeginArray();
-  std::vector<std::string> models;  // one entry per model file
-  for (const Scenario& s : scenarios) {
-    const std::string model = s.plant->path().string();
-    if (std::find(models.begin(), models.end(), model) != models.end()) {
-      continue;
+  // One entry per model file, of its plant as the file states it when a
+  // scenario uses it so (a scaled plant only when none does).
+  std::vector<std::string> models;
+  for (const bool scaled : {false, true}) {
+    for (const Scenario& s : scenarios) {
+      const std::string model = s.plant->path().string();
+      if (s.plant->scale().empty() == scaled ||
+          std::find(models.begin(), models.end(), model) != models.end()) {
+        continue;
+      }
+      models.push_back(model);
+      w.BeginObject();
+      WritePlantFields(w, *s.plant);
+      w.EndObject();
     }
-    models.push_back(model);
-    w.BeginObject();
-    WritePlantFields(w, *s.plant);
-    w.EndObject();
   }
   w.EndArray();
   w.Key("scenarios").BeginArray();

@@ -387,6 +387,11 @@ constexpr ScenarioKeyInfo kRobustnessKeys[] = {
     {"actuator", "rate_limit", "N/s",
      "|F_a,n − F_a,n−1| ≤ R h (per axis or one value)"},
     {"actuator", "saturation", "N", "|F_a| ≤ F_max (per axis or one value)"},
+    {"plant", "scale", "",
+     "factors > 0 on the true physical parameters: { k = 1.2 } on every axis, "
+     "{ osc1 = { k = 1.2 } } on one (names: rfptbench describe)"},
+    {"plant", "initial_model_error", "",
+     "relative σ of Θ̂_0's error, drawn per replicate (0: off)"},
 };
 
 // The keys of `section` in the table above ("f1 … fN" expanded to N keys).
@@ -571,6 +576,77 @@ void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
   }
 }
 
+// [plant] (method §9's mismatch): `scale` turns s.plant into its scaled copy.
+void ReadPlantMismatch(const SchemaReader& r, const toml::table& root,
+                       Scenario& s) {
+  const toml::table* t = r.Table(root, "", "plant");
+  if (t == nullptr) return;
+  r.OnlyKeys(*t, "plant", KeysOf("plant", 0));
+  s.initial_model_error = r.NumberOr(*t, "plant", "initial_model_error", 0);
+  if (s.initial_model_error < 0) {
+    r.Fail(t->get("initial_model_error"), "plant.initial_model_error",
+           "must be ≥ 0");
+  }
+  const toml::table* scale = r.Table(*t, "plant", "scale");
+  if (scale == nullptr) return;
+  // "osc1.k" is written osc1 = { k = … } (one axis) or k = … (every axis).
+  std::vector<std::string> heads, members;
+  std::map<std::string, std::vector<std::string>> by_head;
+  for (const std::string& name : s.plant->PhysicalParameters()) {
+    const size_t dot = name.find('.');
+    const std::string head = name.substr(0, dot), member = name.substr(dot + 1);
+    if (by_head.count(head) == 0) heads.push_back(head);
+    by_head[head].push_back(member);
+    if (std::find(members.begin(), members.end(), member) == members.end())
+      members.push_back(member);
+  }
+  std::vector<std::string> allowed = members;
+  allowed.insert(allowed.end(), heads.begin(), heads.end());
+  r.OnlyKeys(*scale, "plant.scale", allowed,
+             "unknown parameter of plant " + s.plant->type_name());
+  ParameterScale factors;
+  auto set = [&](const std::string& name, const toml::node& node,
+                 const std::string& path) {
+    const double f = r.Number(node, path);
+    if (!(f > 0)) r.Fail(&node, path, "a scale must be > 0, got " + Num(f));
+    if (!factors.emplace(name, f).second) {
+      r.Fail(&node, path,
+             name + " is scaled twice (once for every axis, once for its own)");
+    }
+  };
+  for (auto&& [key, node] : *scale) {  // the one-axis tables first
+    if (!node.is_table()) continue;
+    const std::string head(key.str());
+    const std::string path = "plant.scale." + head;
+    if (by_head.count(head) == 0) {
+      r.Fail(&node, path, "expected a number (the factor on every axis)");
+    }
+    r.OnlyKeys(*node.as_table(), path, by_head[head],
+               "unknown parameter of plant " + s.plant->type_name());
+    for (auto&& [member, value] : *node.as_table())
+      set(head + "." + std::string(member.str()), value,
+          path + "." + std::string(member.str()));
+  }
+  for (auto&& [key, node] : *scale) {
+    if (node.is_table()) continue;
+    const std::string member(key.str());
+    if (by_head.count(member) != 0) {
+      r.Fail(&node, "plant.scale." + member,
+             "expected a table of factors on this axis' parameters");
+    }
+    for (const std::string& head : heads) {
+      const std::vector<std::string>& own = by_head[head];
+      if (std::find(own.begin(), own.end(), member) != own.end())
+        set(head + "." + member, node, "plant.scale." + member);
+    }
+  }
+  try {
+    s.plant = s.plant->Scaled(factors);
+  } catch (const std::invalid_argument& e) {
+    r.Fail(scale, "plant.scale", e.what());
+  }
+}
+
 }  // namespace
 
 ScenarioOverride ParseOverride(const std::string& assignment) {
@@ -628,8 +704,8 @@ Scenario ParseScenarioText(std::string_view text,
   const SchemaReader r(file, overridden);
   r.OnlyKeys(root, "",
              {"description", "model", "duration", "trace_every", "seed",
-              "nominal", "disturbance", "sensor", "actuator", "initial_model",
-              "gains", "metrics"});
+              "nominal", "disturbance", "sensor", "actuator", "plant",
+              "initial_model", "gains", "metrics"});
 
   Scenario s;
   s.name = file.stem().string();
@@ -649,6 +725,7 @@ Scenario ParseScenarioText(std::string_view text,
   } catch (const ModelError& e) {
     r.Fail(root.get("model"), "model", e.what());
   }
+  ReadPlantMismatch(r, root, s);
   const PlantModel& plant = *s.plant;
   const int n_axes = plant.dof();
 
@@ -807,7 +884,8 @@ std::span<const ScenarioKeyInfo> RobustnessKeys() { return kRobustnessKeys; }
 
 std::vector<std::string> ScenarioSet(const std::string& name) {
   if (name == "robustness") {
-    return {"noise", "delay", "impulse", "coloured", "saturation", "realistic"};
+    return {"noise",      "delay",    "impulse",  "coloured",
+            "saturation", "mismatch", "realistic"};
   }
   return {};
 }

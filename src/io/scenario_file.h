@@ -66,8 +66,8 @@ struct ScenarioKeyInfo {
 std::span<const ScenarioKeyInfo> RobustnessKeys();
 
 // A named set of shipped scenarios for -s, or empty: "robustness" (method §9's
-// variations of `disturbed`: noise, delay, impulse, coloured, saturation,
-// realistic).
+// variations of `disturbed`; the one list of them, which --help and the tests
+// read).
 std::vector<std::string> ScenarioSet(const std::string& name);
 
 // The shipped scenarios' names (sorted), from DataDir()/scenarios/*.toml.

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -23,6 +25,10 @@ namespace rfpt {
 
 class Controller;
 struct ControllerConfig;
+
+// Method §9's plant mismatch: factors on named physical parameters of the
+// true plant ("osc1.k" = 1.2), keyed by PlantModel::PhysicalParameters().
+using ParameterScale = std::map<std::string, double, std::less<>>;
 
 // One entry of Θ.
 struct ParameterInfo {
@@ -93,6 +99,18 @@ class PlantModel {
   virtual std::unique_ptr<Controller> MakeController(
       std::string_view name, const ControllerConfig& config) const = 0;
 
+  // The physical parameters of the model file a scenario's [plant] scale may
+  // multiply, e.g. "osc1.m", "osc1.c" (Θ may hold products of them, as μ·c).
+  virtual std::vector<std::string> PhysicalParameters() const = 0;
+  // A copy of this plant whose true parameters are multiplied by `factors`
+  // (method §9's mismatch); its Θ_true, passive forces and P0 oracle follow,
+  // its initial model does not. Throws std::invalid_argument for a name not
+  // in PhysicalParameters() or a factor that is not finite and > 0.
+  virtual std::shared_ptr<const PlantModel> Scaled(
+      const ParameterScale& factors) const = 0;
+  // The factors this plant carries relative to its model file (empty: none).
+  const ParameterScale& scale() const { return scale_; }
+
   // State accessors in axis order.
   AxisVector Positions(const mjData* d) const;
   AxisVector Velocities(const mjData* d) const;
@@ -118,6 +136,7 @@ class PlantModel {
   std::vector<ParameterInfo> params_;
   ParamVector theta_true_;
   ParamVector theta_initial_;
+  ParameterScale scale_;
 
  private:
   std::string type_name_;

@@ -1,8 +1,11 @@
 #include "sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+
+#include "sim/random.h"
 
 namespace rfpt {
 
@@ -11,6 +14,19 @@ GainValues Scenario::GainsFor(std::string_view controller) const {
   const auto it = controller_gains.find(controller);
   return ResolveGains(ControllerNamed(controller), gains,
                       it == controller_gains.end() ? kNone : it->second);
+}
+
+ParamVector Scenario::InitialModel() const {
+  if (initial_model_error == 0) return theta0;
+  RandomStream noise(seed, replicate, "initial_model_error");
+  ParamVector theta = theta0;
+  const auto params = plant->parameters();
+  for (long k = 0; k < theta.size(); ++k) {
+    theta(k) *= 1.0 + initial_model_error * noise.Gaussian();
+    if (params[static_cast<size_t>(k)].positive)
+      theta(k) = std::max(theta(k), kMinModelMass);
+  }
+  return theta;
 }
 
 namespace {

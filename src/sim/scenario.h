@@ -29,6 +29,9 @@ inline constexpr double kMaxRepresentableCycles = 1e15;
 // of wall time at 1.5 µs a cycle on the paper's plant.
 inline constexpr long kDefaultMaxCycles = 1'000'000'000;
 
+// The smallest mass an initial model drawn with initial_model_error gets.
+inline constexpr double kMinModelMass = 1e-6;
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -45,13 +48,21 @@ struct Scenario {
   ActuatorConfig actuator;
   uint64_t seed = 0;
   uint64_t replicate = 0;
-  ParamVector theta0;   // the controllers' Θ̂_0
+  ParamVector theta0;  // the controllers' Θ̂_0 (nominal)
+  // Method §9: relative σ of the per-replicate error drawn on theta0 (0: the
+  // controllers start from theta0 exactly).
+  double initial_model_error = 0;
   GainOverrides gains;  // for every controller ...
   std::map<std::string, GainOverrides, std::less<>>
       controller_gains;  // ... unless overridden per controller
   MetricWindows windows;
   int trace_every = 10;  // trace decimation [cycles]
 
+  // The Θ̂_0 the controllers start from: theta0, or with initial_model_error
+  // σ > 0, theta0 ∘ (1 + σ ξ), ξ ~ N(0, I) from the stream
+  // (seed, replicate, "initial_model_error"), positive parameters clamped
+  // ≥ 1e-6 (method §9). The same for every controller of a replicate.
+  ParamVector InitialModel() const;
   // The resolved, checked gains of `controller` (throws
   // std::invalid_argument).
   GainValues GainsFor(std::string_view controller) const;

@@ -1,7 +1,9 @@
 #include "plants/vdp/vdp_plant.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "control/controllers.h"
@@ -14,16 +16,26 @@ namespace {
 constexpr std::array<const char*, 5> kNumericSuffixes = {
     "damping_mu", "limit_cycle_c", "stiffness_k", "cubic_stiffness_beta",
     "quintic_stiffness_lambda"};
+// The physical parameters of one oscillator, in method §1's columns: the mass,
+// then the quantities of kNumericSuffixes.
+constexpr std::array<const char*, 6> kPhysicalNames = {"m", "mu",   "c",
+                                                       "k", "beta", "lambda"};
+
+// Method §1's column `c` of an oscillator (0 = m, 1 = μ, … as kPhysicalNames).
+double& Column(Eq1Oscillator& o, int c) {
+  double* const columns[] = {&o.m, &o.mu, &o.c, &o.k, &o.beta, &o.lambda};
+  return *columns[c];
+}
 
 template <int N>
 class VdpPlant final : public PlantModel {
  public:
   using Model = VdpModel<N>;
 
-  VdpPlant(std::string type_name, const VdpReference& reference,
-           MjModelPtr model, const std::filesystem::path& path)
+  VdpPlant(std::string type_name, VdpReference reference, MjModelPtr model,
+           const std::filesystem::path& path)
       : PlantModel(std::move(type_name), std::move(model), path),
-        reference_(reference) {
+        reference_(std::move(reference)) {
     BindJoints(N, mjJNT_SLIDE, "ghost");
     const mjModel* m = this->model();
     for (int i = 0; i < N; ++i) RejectUnmodelledTerms(m, i);
@@ -81,6 +93,18 @@ class VdpPlant final : public PlantModel {
     return MakeControllerFor<Model>(name, config);
   }
 
+  std::vector<std::string> PhysicalParameters() const override {
+    std::vector<std::string> names;
+    for (int i = 0; i < N; ++i) {
+      for (const char* p : kPhysicalNames)
+        names.push_back("osc" + std::to_string(i + 1) + "." + p);
+    }
+    return names;
+  }
+
+  std::shared_ptr<const PlantModel> Scaled(
+      const ParameterScale& factors) const override;
+
  private:
   // Eq. 1 has no joint damping, stiffness, armature, limits, gear other than 1
   // or gravity along a rail; a model with them would be another plant.
@@ -112,9 +136,62 @@ class VdpPlant final : public PlantModel {
            ": gravity acts along the slide axis (eq. 1 has no gravity)");
   }
 
-  const VdpReference& reference_;
+  VdpReference reference_;  // its truth scaled as the model, for P0
   std::array<typename Model::Oscillator, N> oscillators_{};
 };
+
+// The model file's numbers are multiplied in a copy of the compiled model, and
+// the plant is built from that copy as from a file, so Θ_true, the passive hook
+// and the engine's mass all come from one place as before; the P0 oracle's
+// table is scaled alike.
+template <int N>
+std::shared_ptr<const PlantModel> VdpPlant<N>::Scaled(
+    const ParameterScale& factors) const {
+  MjModelPtr copy(mj_copyModel(nullptr, model()));
+  if (copy == nullptr) throw std::runtime_error("mj_copyModel failed");
+  mjModel* m = copy.get();
+  VdpReference reference = reference_;
+  ParameterScale scale = this->scale();
+  bool mass_changed = false;
+  for (const auto& [name, factor] : factors) {
+    const std::vector<std::string> known = PhysicalParameters();
+    const auto found = std::find(known.begin(), known.end(), name);
+    if (found == known.end()) {
+      throw std::invalid_argument("plant " + type_name() +
+                                  " has no physical parameter \"" + name +
+                                  "\"");
+    }
+    if (!std::isfinite(factor) || factor <= 0) {
+      throw std::invalid_argument("the scale of " + name +
+                                  " must be finite and > 0");
+    }
+    const int index = static_cast<int>(found - known.begin());
+    const int axis = index / 6, column = index % 6;
+    if (column == 0) {
+      const int body = m->jnt_bodyid[axis];
+      m->body_mass[body] *= factor;
+      for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] *= factor;
+      mass_changed = true;
+    } else {
+      const std::string numeric =
+          "osc" + std::to_string(axis + 1) + "_" + kNumericSuffixes[column - 1];
+      const int id = mj_name2id(m, mjOBJ_NUMERIC, numeric.c_str());
+      m->numeric_data[m->numeric_adr[id]] *= factor;
+    }
+    Column(reference.truth[axis], column) *= factor;
+    auto [it, inserted] = scale.emplace(name, factor);
+    if (!inserted) it->second *= factor;
+  }
+  if (mass_changed) {
+    // The constants MuJoCo derives from the masses at compile time.
+    MjDataPtr data(mj_makeData(m));
+    mj_setConst(m, data.get());
+  }
+  auto plant = std::make_shared<VdpPlant<N>>(type_name(), std::move(reference),
+                                             std::move(copy), path());
+  plant->scale_ = std::move(scale);
+  return plant;
+}
 
 // P0: MuJoCo against the independent Euler integration of eq. 1 under the
 // same open-loop force, from rest at the reference's q0. The oracle uses the
