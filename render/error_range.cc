@@ -45,4 +45,15 @@ double ChooseErrorRange(const std::vector<PanelSample>& frames, double floor) {
   return wanted > floor ? std::max(floor, RoundUpNice(wanted)) : floor;
 }
 
+void ShareErrorScale(std::vector<PanelTrack>& tracks) {
+  double largest = 0;
+  for (const PanelTrack& t : tracks)
+    largest = std::max(largest, ChooseErrorRange(t.frames));
+  // The tolerance keeps pow()'s rounding from lifting 1e-3 to 1e-2.
+  const double top = largest > 0
+                         ? std::pow(10.0, std::ceil(std::log10(largest) - 1e-9))
+                         : 1e-2;
+  for (PanelTrack& t : tracks) t.error_top = top;
+}
+
 }  // namespace rfpt::render

@@ -15,4 +15,9 @@ namespace rfpt::render {
 double ChooseErrorRange(const std::vector<PanelSample>& frames,
                         double floor = 1e-6);
 
+// Sets every track's error_top to the same power of ten: the smallest one at
+// or above every track's ChooseErrorRange, so panels whose errors differ by
+// orders of magnitude are read on one log scale.
+void ShareErrorScale(std::vector<PanelTrack>& tracks);
+
 }  // namespace rfpt::render

@@ -11,10 +11,13 @@
 namespace rfpt::render {
 namespace {
 
+// Arrow length: 0.025 m/N for small forces, easing to at most 1.2 m (an
+// impulse's 500 N would otherwise cross the scene; the text gives the value).
 constexpr double kArrowMetresPerNewton = 0.025;
-constexpr double kArrowWidth = 0.05;  // [m]
-constexpr double kArrowLift = 0.2;    // [m] above the body's centre
-constexpr double kPlotWindow = 5.0;   // [s] of history in the live error plot
+constexpr double kArrowMaxLength = 1.2;  // [m]
+constexpr double kArrowWidth = 0.05;     // [m]
+constexpr double kArrowLift = 0.2;       // [m] above the body's centre
+constexpr double kPlotWindow = 5.0;  // [s] of history in the live error plot
 constexpr double kMaxDrawnPosition = 1e3;  // [m] keeps diverged runs drawable
 constexpr float kErrorColour[kMaxAxes][3] = {
     {0.35f, 0.62f, 1.0f}, {1.0f, 0.58f, 0.2f}, {0.45f, 0.85f, 0.4f},
@@ -33,6 +36,11 @@ int TextWidth(const mjrContext* con, const std::string& text, bool big) {
     if (i < 127) width += big ? con->charWidthBig[i] : con->charWidth[i];
   }
   return width;
+}
+
+double ArrowLength(double force) {
+  return kArrowMaxLength *
+         std::tanh(kArrowMetresPerNewton * force / kArrowMaxLength);
 }
 
 bool Active(const AxisVector& fd) { return (fd.array() != 0).any(); }
@@ -109,14 +117,18 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
   std::copy(legend_rgba, legend_rgba + 4, f.legendrgba);
   const float grid_rgb[3] = {0.32f, 0.32f, 0.36f};
   std::copy(grid_rgb, grid_rgb + 3, f.gridrgb);
-  std::snprintf(f.title, sizeof(f.title), "tracking error e = qN - q [m%s]",
+  // |e| on a log scale that every panel shares (ShareErrorScale): errors that
+  // differ by orders of magnitude between controllers stay comparable.
+  std::snprintf(f.title, sizeof(f.title),
+                "|e| = |qN - q| [%s], log scale, same in every panel",
                 plant.axes()[0].unit.c_str());
+  f.gridsize[1] = kErrorPlotDecades + 1;  // a line per decade
   std::snprintf(f.xformat, sizeof(f.xformat), "%%.1f");
-  std::snprintf(f.yformat, sizeof(f.yformat), "%%.3g");
-  std::snprintf(f.minwidth, sizeof(f.minwidth), "-0.000");
+  std::snprintf(f.yformat, sizeof(f.yformat), "1e%%.0f");
+  std::snprintf(f.minwidth, sizeof(f.minwidth), "1e-00");
   for (int i = 0; i < dof_; ++i) {
     std::copy(kErrorColour[i], kErrorColour[i] + 3, f.linergb[i]);
-    std::snprintf(f.linename[i], sizeof(f.linename[i]), "e%d", i + 1);
+    std::snprintf(f.linename[i], sizeof(f.linename[i]), "|e%d|", i + 1);
   }
   MeasureTrack();
 }
@@ -207,7 +219,7 @@ void PanelRenderer::AddDisturbanceArrows(const PanelSample& s) {
     mjv_initGeom(g, mjGEOM_ARROW, nullptr, nullptr, nullptr,
                  kDisturbanceColour);
     mjv_makeConnector(g, mjGEOM_ARROW, kArrowWidth, p[0], p[1], z,
-                      p[0] + kArrowMetresPerNewton * fd, p[1], z);
+                      p[0] + ArrowLength(fd), p[1], z);
     g->category = mjCAT_DECOR;
   }
 }
@@ -267,11 +279,12 @@ void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot,
   const double t0 = frames.front().t;
   const double now = frames[frame].t;
   const double lo = std::max(t0, now - kPlotWindow);
-  const float range_mm = static_cast<float>(1e3 * track_.error_range);
+  const double top = std::round(std::log10(track_.error_top));
+  const double bottom = top - kErrorPlotDecades;
   f.range[0][0] = static_cast<float>(lo);
   f.range[0][1] = static_cast<float>(lo + kPlotWindow);
-  f.range[1][0] = -range_mm;
-  f.range[1][1] = range_mm;
+  f.range[1][0] = static_cast<float>(bottom);
+  f.range[1][1] = static_cast<float>(top);
 
   // The frames inside the window, thinned to MuJoCo's per-line point limit.
   std::size_t first = frame;
@@ -281,13 +294,13 @@ void PanelRenderer::DrawPlot(std::size_t frame, const mjrRect& plot,
   for (int i = 0; i < dof_; ++i) {
     int n = 0;
     for (std::size_t k = first; k <= frame; k += stride) {
-      // Clamped, so an error beyond the range runs along the plot's edge.
-      const double e_mm = 1e3 * frames[k].e(i);
-      const float y = std::isfinite(e_mm) ? std::clamp(static_cast<float>(e_mm),
-                                                       -range_mm, range_mm)
-                                          : 0.0f;
+      // log10 |e|, clamped: an error beyond the range (a diverged run's
+      // included) runs along the top edge, zero along the bottom.
+      const double e = std::fabs(frames[k].e(i));
+      const double y =
+          std::isfinite(e) ? std::clamp(std::log10(e), bottom, top) : top;
       f.linedata[i][2 * n] = static_cast<float>(frames[k].t);
-      f.linedata[i][2 * n + 1] = y;
+      f.linedata[i][2 * n + 1] = static_cast<float>(y);
       ++n;
     }
     f.linepnt[i] = n;

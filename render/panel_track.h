@@ -26,11 +26,16 @@ struct PanelSample {
   AxisVector fd;         // disturbance force; nonzero = window active
 };
 
+// Decades of |e| the live error plot shows below PanelTrack::error_top.
+inline constexpr int kErrorPlotDecades = 6;
+
 struct PanelTrack {
   std::string label;  // controller name shown in the panel
   std::vector<PanelSample>
-      frames;                 // one per video frame, same count in every track
-  double error_range = 1e-3;  // fixed y half-range of the live error plot [m]
+      frames;  // one per video frame, same count in every track
+  // The top of the live log |e| plot [m], a power of ten; the plot spans
+  // kErrorPlotDecades below it. ShareErrorScale gives every panel the same.
+  double error_top = 1e-2;
 };
 
 }  // namespace rfpt::render

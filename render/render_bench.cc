@@ -40,9 +40,9 @@ std::vector<PanelTrack> ThreeTracks(int frames) {
         s.fd = AxisValues(30 * std::sin(3 * s.t), -40 * std::cos(2 * s.t));
       track.frames.push_back(s);
     }
-    track.error_range = ChooseErrorRange(track.frames);
     tracks.push_back(track);
   }
+  ShareErrorScale(tracks);
   return tracks;
 }
 

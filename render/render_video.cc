@@ -38,10 +38,10 @@ void ValidateTracks(const std::vector<PanelTrack>& tracks,
                         "' has " + std::to_string(frames) + " frames, '" +
                         t.label + "' has " + std::to_string(t.frames.size()));
     }
-    if (!(std::isfinite(t.error_range) && t.error_range > 0)) {
+    if (!(std::isfinite(t.error_top) && t.error_top > 0)) {
       throw RenderError("track '" + t.label +
-                        "': error_range must be positive and finite, is " +
-                        std::to_string(t.error_range));
+                        "': error_top must be positive and finite, is " +
+                        std::to_string(t.error_top));
     }
   }
   const auto n = static_cast<int>(tracks.size());

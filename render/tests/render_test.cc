@@ -47,7 +47,8 @@ PanelTrack MakeTrack(const std::string& label, int frames, int fps,
       s.fd = AxisValues(30 * std::sin(3 * s.t), -40);
     track.frames.push_back(s);
   }
-  track.error_range = ChooseErrorRange(track.frames);
+  track.error_top = std::pow(
+      10.0, std::ceil(std::log10(ChooseErrorRange(track.frames)) - 1e-9));
   return track;
 }
 
@@ -174,7 +175,7 @@ TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   // and plot do not change.
   PanelTrack track;
   track.label = "forced";
-  track.error_range = 1e-3;
+  track.error_top = 1e-3;
   track.frames.assign(2, PanelSample(2));
   track.frames[1].t = 1.0 / 30;
   track.frames[1].q = AxisValues(1.0, 0.0);
@@ -427,6 +428,27 @@ TEST(ErrorRangeTest, HasAFloorAndIgnoresNonFiniteErrors) {
   for (auto& f : frames) f.e = AxisValues(NAN, 1e-2);
   EXPECT_DOUBLE_EQ(ChooseErrorRange(frames), 2e-2);
   EXPECT_DOUBLE_EQ(ChooseErrorRange({}, 1e-4), 1e-4);
+}
+
+// Panels whose errors differ by ×250 (the paper's pd against rfpt-maidcr)
+// share one log scale whose top covers the larger.
+TEST(ErrorRangeTest, PanelsShareOneLogScale) {
+  std::vector<PanelTrack> tracks(2);
+  for (int i = 0; i < 2; ++i) {
+    tracks[i].frames.resize(100);
+    for (std::size_t k = 0; k < 100; ++k) {
+      const double scale = i == 0 ? 0.5 : 2e-3;
+      tracks[i].frames[k].e =
+          AxisValues(scale * std::sin(0.3 * static_cast<double>(k)), 0.0);
+    }
+  }
+  ShareErrorScale(tracks);
+  EXPECT_EQ(tracks[0].error_top, tracks[1].error_top);
+  EXPECT_DOUBLE_EQ(tracks[0].error_top, 1.0);  // 1.2 × 0.5, up to a decade
+  tracks.pop_back();
+  for (auto& f : tracks[0].frames) f.e *= 2e-3;  // now at most 1e-3 m
+  ShareErrorScale(tracks);
+  EXPECT_DOUBLE_EQ(tracks[0].error_top, 1e-2);  // 2e-3 (rounded) → 1e-2
 }
 
 }  // namespace

@@ -124,7 +124,7 @@ int Render(RenderOptions opt) {
       }
     }
   }
-  for (auto& t : tracks) t.error_range = render::ChooseErrorRange(t.frames);
+  render::ShareErrorScale(tracks);
 
   const render::VideoStats stats =
       render::RenderVideo(*plant, tracks, opt.video, opt.out);
