@@ -277,6 +277,11 @@ quantum_q = 0.0
 delay = 0
 [actuator]
 lag = 0.0
+rate_limit = inf
+saturation = [inf, inf]
+[plant]
+scale = { k = 1.0, m = 1.0 }
+initial_model_error = 0.0
 )");
   ASSERT_NE(MakeSensorModel(zero), nullptr);  // the models are on
   ASSERT_NE(MakeActuatorModel(zero), nullptr);
@@ -359,6 +364,11 @@ TEST(SignalModels, BadValuesNameFileLineAndKey) {
        "sensor.noise_qd: expected 2 values"},
       {"[sensor]\nqdd = \"guess\"\n", "sensor.qdd: expected \"engine\""},
       {"[actuator]\nsaturation = 0.0\n", "actuator.saturation: must be > 0"},
+      {"[actuator]\nsaturation = -inf\n",
+       "actuator.saturation: must be finite or inf"},
+      {"[actuator]\nrate_limit = nan\n",
+       "actuator.rate_limit: must be finite or inf"},
+      {"[sensor]\nnoise_q = inf\n", "sensor.noise_q: must be finite"},
       {"[[disturbance]]\ntype = \"step\"\nf = 1.0\nstart = 5.0\nend = 50.0\n",
        "disturbance[0]: window [5, 50) s must lie inside the run"},
       {"[[disturbance]]\ntype = \"gust\"\n",

@@ -112,14 +112,21 @@ class SchemaReader {
     OnlyKeys<std::initializer_list<std::string_view>>(t, path, allowed);
   }
 
-  double Number(const toml::node& n, const std::string& key) const {
+  // `infinity_allowed`: +inf is a value (a limit that is off); NaN never is.
+  double Number(const toml::node& n, const std::string& key,
+                bool infinity_allowed = false) const {
     if (!n.is_number())
       Fail(&n, key, std::string("expected a number, got ") + TypeName(n));
     // An integer beyond 2^53 has no exact double; it is taken as the nearest
     // one (toml++'s value<double>() refuses such a conversion).
     const double v = n.is_integer() ? static_cast<double>(n.as_integer()->get())
                                     : n.as_floating_point()->get();
-    if (!std::isfinite(v)) Fail(&n, key, "must be finite");
+    const bool allowed_infinity =
+        infinity_allowed && v == std::numeric_limits<double>::infinity();
+    if (!std::isfinite(v) && !allowed_infinity) {
+      Fail(&n, key,
+           infinity_allowed ? "must be finite or inf" : "must be finite");
+    }
     return v;
   }
 
@@ -138,10 +145,12 @@ class SchemaReader {
   }
 
   // A per-axis value: one number for every axis, or an array of `n`.
-  // `at_least`: the smallest allowed value; `above`: strictly greater.
+  // `at_least`: the smallest allowed value; `strictly`: strictly greater;
+  // `infinity_allowed`: inf is a value (a limit that is off).
   AxisVector PerAxis(const toml::table& t, const std::string& path,
                      std::string_view key, int n, double fallback,
-                     double at_least, bool strictly = false) const {
+                     double at_least, bool strictly = false,
+                     bool infinity_allowed = false) const {
     const toml::node* node = t.get(key);
     const std::string here = Join(path, key);
     AxisVector v = AxisVector::Constant(n, fallback);
@@ -156,10 +165,10 @@ class SchemaReader {
       }
       for (int i = 0; i < n; ++i) {
         v(i) = Number(*a.get(static_cast<size_t>(i)),
-                      here + "[" + std::to_string(i) + "]");
+                      here + "[" + std::to_string(i) + "]", infinity_allowed);
       }
     } else {
-      v.setConstant(Number(*node, here));
+      v.setConstant(Number(*node, here, infinity_allowed));
     }
     for (int i = 0; i < n; ++i) {
       if (strictly ? !(v(i) > at_least) : !(v(i) >= at_least)) {
@@ -385,8 +394,9 @@ constexpr ScenarioKeyInfo kRobustnessKeys[] = {
      "first-order low-pass of the difference (0: none)"},
     {"actuator", "lag", "s", "first-order lag τ_a (0: off)"},
     {"actuator", "rate_limit", "N/s",
-     "|F_a,n − F_a,n−1| ≤ R h (per axis or one value)"},
-    {"actuator", "saturation", "N", "|F_a| ≤ F_max (per axis or one value)"},
+     "|F_a,n − F_a,n−1| ≤ R h (per axis or one value; inf: off)"},
+    {"actuator", "saturation", "N",
+     "|F_a| ≤ F_max (per axis or one value; inf: off)"},
     {"plant", "scale", "",
      "factors > 0 on the true physical parameters: { k = 1.2 } on every axis, "
      "{ osc1 = { k = 1.2 } } on one (names: rfptbench describe)"},
@@ -571,8 +581,10 @@ void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
     a.present = true;
     a.lag = r.NumberOr(*t, "actuator", "lag", 0);
     if (a.lag < 0) r.Fail(t->get("lag"), "actuator.lag", "must be ≥ 0");
-    a.rate_limit = r.PerAxis(*t, "actuator", "rate_limit", n, inf, 0, true);
-    a.saturation = r.PerAxis(*t, "actuator", "saturation", n, inf, 0, true);
+    a.rate_limit =
+        r.PerAxis(*t, "actuator", "rate_limit", n, inf, 0, true, true);
+    a.saturation =
+        r.PerAxis(*t, "actuator", "saturation", n, inf, 0, true, true);
   }
 }
 
