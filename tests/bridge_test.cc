@@ -63,6 +63,43 @@ TEST(Bridge, ControllerAdvancesOncePerStepUnderRk4) {
   EXPECT_LT(r.metrics.rms_e, 5e-3);
 }
 
+// Under RK4 the realised q̈ handed to the controller (qdd = engine) is the
+// step's mean acceleration of the *true* velocity, however noisy the sensor's
+// q̇ is (method §5, §9).
+struct QddSamples final : CycleSink {
+  std::vector<double> qd_true, qdd_given;  // axis 1, one entry per cycle
+  void Write(const CycleSample& s) override {
+    qd_true.push_back((*s.qd)(0));
+    qdd_given.push_back(s.observed->qdd_prev(0));
+  }
+};
+
+TEST(Bridge, RealisedAccelerationUnderRk4IsTheTrueStepMean) {
+  const std::string xml =
+      tu::ReplaceOnce(tu::ReadFile(tu::ShippedModel()), R"(integrator="Euler")",
+                      R"(integrator="RK4")");
+  auto plant =
+      LoadPlant(tu::WriteFile(tu::ScratchDir("rk4_qdd") / "rk4.xml", xml));
+  Scenario s = BuiltinScenario(true, plant);
+  s.duration = 0.05;
+  s.trace_every = 1;
+  s.sensor.present = true;
+  s.sensor.noise_q = s.sensor.quantum_q = AxisVector::Zero(2);
+  s.sensor.noise_qd = AxisVector::Constant(2, 1e-3);  // 10 m/s² over one h
+  QddSamples samples;
+  samples.qd_true.reserve(500);
+  samples.qdd_given.reserve(500);
+  Episode ep(s, MakeController(s, "pd"), &samples);
+  ep.Run();
+  ASSERT_EQ(samples.qd_true.size(), 500u);
+  const double h = plant->timestep();
+  EXPECT_EQ(samples.qdd_given[0], 0.0);  // no step before cycle 0
+  for (size_t n = 1; n < 500; ++n) {
+    const double mean = (samples.qd_true[n] - samples.qd_true[n - 1]) / h;
+    EXPECT_NEAR(samples.qdd_given[n], mean, 1e-9 * (1 + std::abs(mean))) << n;
+  }
+}
+
 TEST(Bridge, AnExtraForwardBetweenStepsChangesNothing) {
   auto plant = LoadPlant(tu::ShippedModel());
   const EpisodeResult plain = RunOne(plant, "rfpt-maidcr", true, 1.0);
