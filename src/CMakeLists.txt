@@ -6,6 +6,7 @@
 #   rfpt_io          scenario TOML, trace CSV, summaries (JSON/CSV/Markdown), atomic files
 #   rfpt_experiment  run specs and batches
 #   rfpt_paper       the paper's claims (validate)
+#   rfpt_sweep       sweeps: specs, the SQLite store, statistics, reports (method §10)
 # A compute node needs none of render/ (RFPT_WITH_RENDER=OFF leaves OSMesa and FFmpeg out).
 set(RFPT_SRC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -54,6 +55,12 @@ if(RFPT_FUZZ)
   return()
 endif()
 
+# Sweeps (method §10): specs, the SQLite store, statistics, reports.
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+rfpt_library(rfpt_sweep sweep/sweep.cc sweep/store.cc sweep/stats.cc sweep/sweep_report.cc)
+target_link_libraries(rfpt_sweep PUBLIC rfpt_io rfpt_sim PRIVATE PkgConfig::TOMLPP
+                      PkgConfig::SQLITE3)
+
 add_executable(rfptbench
   cli/main.cc
   cli/common.cc
@@ -63,9 +70,11 @@ add_executable(rfptbench
   cli/compare_command.cc
   cli/validate_command.cc
   cli/describe_command.cc
+  cli/sweep_command.cc
   $<IF:$<BOOL:${RFPT_WITH_RENDER}>,cli/render_command.cc,cli/render_unavailable.cc>
 )
-target_link_libraries(rfptbench PRIVATE rfpt_core CLI11::CLI11 rfpt_warnings)
+target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_sweep CLI11::CLI11 rfpt_warnings)
+target_compile_definitions(rfptbench PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
 if(RFPT_WITH_RENDER)
   target_link_libraries(rfptbench PRIVATE rfpt_render)
   target_compile_definitions(rfptbench PRIVATE RFPT_WITH_RENDER=1)

@@ -32,6 +32,9 @@ Command AddValidateCommand(CLI::App& app);
 Command AddPlantCheckCommand(CLI::App& app);
 Command AddRenderCommand(CLI::App& app);
 Command AddDescribeCommand(CLI::App& app);
+Command AddSweepCommand(CLI::App& app);
+Command AddSweepMergeCommand(CLI::App& app);
+Command AddSweepReportCommand(CLI::App& app);
 
 // A duration option's check: a finite number > 0 (CLI11's own prints DBL_MAX).
 CLI::Validator PositiveSeconds();

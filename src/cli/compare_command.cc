@@ -74,7 +74,7 @@ int Compare(const CompareOptions& opt) {
   try {
     Progress bar("compare", progress);
     results = RunBatch(specs, opt.jobs, &progress,
-                       [&](const EpisodeResult& r) { bar.RunDone(r); });
+                       [&](size_t, const EpisodeResult& r) { bar.RunDone(r); });
   } catch (const Interrupted& e) {
     const int done = progress.runs_done.load();
     throw Interrupted(e.signal(),

@@ -12,6 +12,7 @@
 #include "plant/mujoco_errors.h"
 #include "plant/mujoco_util.h"
 #include "sim/stop.h"
+#include "sweep/store.h"
 #if RFPT_WITH_RENDER
 #include "render/render_error.h"
 #endif
@@ -24,6 +25,7 @@ bool IsBadInput(const std::exception& e) {
   return dynamic_cast<const rfpt::ModelError*>(&e) != nullptr ||
          dynamic_cast<const rfpt::ScenarioError*>(&e) != nullptr ||
          dynamic_cast<const rfpt::OutputError*>(&e) != nullptr ||
+         dynamic_cast<const rfpt::StoreError*>(&e) != nullptr ||
 #if RFPT_WITH_RENDER
          dynamic_cast<const rfpt::render::RenderError*>(&e) != nullptr ||
 #endif
@@ -48,9 +50,11 @@ int main(int argc, char** argv) {
       "else " RFPT_DEFAULT_DATA_DIR "."};
   app.require_subcommand(1);
   const std::vector<Command> commands = {
-      AddListCommand(app),     AddRunCommand(app),    AddCompareCommand(app),
-      AddValidateCommand(app), AddRenderCommand(app), AddPlantCheckCommand(app),
-      AddDescribeCommand(app)};
+      AddListCommand(app),       AddRunCommand(app),
+      AddCompareCommand(app),    AddValidateCommand(app),
+      AddRenderCommand(app),     AddPlantCheckCommand(app),
+      AddDescribeCommand(app),   AddSweepCommand(app),
+      AddSweepMergeCommand(app), AddSweepReportCommand(app)};
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

@@ -62,8 +62,9 @@ int Validate(const ValidateOptions& opt) {
       }
     });
     try {
-      results = RunBatch(specs, std::max(1, opt.jobs - 1), &progress,
-                         [&](const EpisodeResult& r) { bar.RunDone(r); });
+      results =
+          RunBatch(specs, std::max(1, opt.jobs - 1), &progress,
+                   [&](size_t, const EpisodeResult& r) { bar.RunDone(r); });
     } catch (...) {
       p0_thread.join();
       throw;

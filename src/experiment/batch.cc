@@ -47,7 +47,7 @@ EpisodeResult RunOne(const RunSpec& spec, std::atomic<long>* cycles_done) {
 
 std::vector<EpisodeResult> RunBatch(
     const std::vector<RunSpec>& specs, int jobs, BatchProgress* progress,
-    const std::function<void(const EpisodeResult&)>& on_done) {
+    const std::function<void(size_t, const EpisodeResult&)>& on_done) {
   if (progress != nullptr) {
     progress->runs_total = static_cast<int>(specs.size());
     for (const RunSpec& s : specs)
@@ -73,7 +73,13 @@ std::vector<EpisodeResult> RunBatch(
       }
       std::lock_guard<std::mutex> lock(done_mutex);
       if (progress != nullptr) ++progress->runs_done;
-      if (on_done) on_done(results[i]);
+      try {
+        if (on_done) on_done(i, results[i]);
+      } catch (...) {  // e.g. the store could not take the run
+        if (!failure) failure = std::current_exception();
+        next = specs.size();
+        return;
+      }
     }
   };
   const int n =

@@ -31,12 +31,14 @@ struct BatchProgress {
 };
 
 // Runs every spec on up to `jobs` threads; fills in `progress`'s totals, then
-// advances it. `on_done` (may be empty) is called, serialised, as each run
-// finishes. Output files are written atomically. Throws on I/O errors.
+// advances it. `on_done` (may be empty) is called, serialised, with the spec's
+// index and its result as each run finishes; when it throws, no further run
+// starts and RunBatch rethrows. Output files are written atomically. Throws
+// on I/O errors.
 std::vector<EpisodeResult> RunBatch(
     const std::vector<RunSpec>& specs, int jobs,
     BatchProgress* progress = nullptr,
-    const std::function<void(const EpisodeResult&)>& on_done = {});
+    const std::function<void(size_t, const EpisodeResult&)>& on_done = {});
 
 // Runs one spec on the calling thread (used by RunBatch and `rfptbench run`).
 EpisodeResult RunOne(const RunSpec& spec,

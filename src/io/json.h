@@ -55,6 +55,14 @@ class JsonWriter {
     out_ += "null";
     return *this;
   }
+  // A complete JSON value written elsewhere (another JsonWriter's str()),
+  // inserted as it is; a trailing newline is dropped.
+  JsonWriter& Raw(std::string_view json) {
+    Separate();
+    while (!json.empty() && json.back() == '\n') json.remove_suffix(1);
+    out_ += json;
+    return *this;
+  }
   // Arrays of numbers stay on one line.
   template <typename Range>
   JsonWriter& NumberArray(const Range& values) {

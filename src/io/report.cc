@@ -51,6 +51,12 @@ std::vector<std::string> MetricNames() {
   return names;
 }
 
+std::vector<double> MetricValues(const Metrics& m) {
+  std::vector<double> values;
+  for (const MetricField& f : kMetricFields) values.push_back(m.*(f.member));
+  return values;
+}
+
 void WriteRunJson(JsonWriter& w, const EpisodeResult& r) {
   w.BeginObject();
   w.Key("controller").Value(r.controller);

@@ -12,6 +12,8 @@ namespace rfpt {
 
 // The metric keys of a run's summary (method §6), in output order.
 std::vector<std::string> MetricNames();
+// A run's metrics in MetricNames() order.
+std::vector<double> MetricValues(const Metrics& m);
 
 // One run as a JSON object: method §6's metric names as keys, Θ̂_end as "theta",
 // the timing fields apart under "timing".

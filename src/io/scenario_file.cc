@@ -23,6 +23,7 @@ struct TomlPreconditionFailed : std::runtime_error {
 #pragma pop_macro("NDEBUG")
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -329,6 +330,23 @@ void ApplyOverride(const std::filesystem::path& file, toml::table& root,
     if (n == nullptr) {
       t->insert(parts[i], toml::table{});
       n = t->get(parts[i]);
+    }
+    // A number after an array picks its element: disturbance.0.t0 is the
+    // first [[disturbance]] term's t0.
+    while (n->is_array() && i + 2 < parts.size()) {
+      const toml::array& a = *n->as_array();
+      size_t index = 0;
+      const std::string& part = parts[i + 1];
+      const auto [end, ec] =
+          std::from_chars(part.data(), part.data() + part.size(), index);
+      if (ec != std::errc() || end != part.data() + part.size() ||
+          index >= a.size()) {
+        throw ScenarioError(file.string() + ": --set " + o.key + ": " +
+                            parts[i] + " has no element " + part + " (it has " +
+                            std::to_string(a.size()) + ")");
+      }
+      n = n->as_array()->get(index);
+      ++i;
     }
     if (!n->is_table()) {
       throw ScenarioError(file.string() + ": --set " + o.key + ": " + parts[i] +
@@ -680,22 +698,12 @@ ScenarioOverride ParseOverride(const std::string& assignment) {
   return o;
 }
 
-Scenario LoadScenarioFile(const std::filesystem::path& file,
-                          const std::vector<ScenarioOverride>& overrides) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw ScenarioError(file.string() + ": no such scenario file");
-  }
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw ScenarioError(file.string() + ": cannot read the file");
-  return ParseScenarioText(text.str(), file, overrides);
-}
+namespace {
 
-Scenario ParseScenarioText(std::string_view text,
-                           const std::filesystem::path& file,
-                           const std::vector<ScenarioOverride>& overrides) {
+// The file's TOML with the overrides applied on top.
+toml::table ParseWithOverrides(std::string_view text,
+                               const std::filesystem::path& file,
+                               const std::vector<ScenarioOverride>& overrides) {
   toml::table root;
   try {
     root = toml::parse(text, file.string());
@@ -708,11 +716,45 @@ Scenario ParseScenarioText(std::string_view text,
                         ": not valid TOML (the parser's check " + e.what() +
                         " failed)");
   }
-  std::set<std::string> overridden;
-  for (const ScenarioOverride& o : overrides) {
-    ApplyOverride(file, root, o);
-    overridden.insert(o.key);
+  for (const ScenarioOverride& o : overrides) ApplyOverride(file, root, o);
+  return root;
+}
+
+std::string ReadScenarioFile(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw ScenarioError(file.string() + ": no such scenario file");
   }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw ScenarioError(file.string() + ": cannot read the file");
+  return text.str();
+}
+
+}  // namespace
+
+std::string ResolvedScenarioText(
+    const std::filesystem::path& file,
+    const std::vector<ScenarioOverride>& overrides) {
+  const toml::table root =
+      ParseWithOverrides(ReadScenarioFile(file), file, overrides);
+  std::ostringstream out;
+  out << root;
+  return out.str();
+}
+
+Scenario LoadScenarioFile(const std::filesystem::path& file,
+                          const std::vector<ScenarioOverride>& overrides) {
+  return ParseScenarioText(ReadScenarioFile(file), file, overrides);
+}
+
+Scenario ParseScenarioText(std::string_view text,
+                           const std::filesystem::path& file,
+                           const std::vector<ScenarioOverride>& overrides) {
+  toml::table root = ParseWithOverrides(text, file, overrides);
+  std::set<std::string> overridden;
+  for (const ScenarioOverride& o : overrides) overridden.insert(o.key);
   const SchemaReader r(file, overridden);
   r.OnlyKeys(root, "",
              {"description", "model", "duration", "trace_every", "seed",

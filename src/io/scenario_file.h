@@ -44,6 +44,14 @@ Scenario ParseScenarioText(std::string_view text,
                            const std::filesystem::path& file,
                            const std::vector<ScenarioOverride>& overrides = {});
 
+// The scenario file's TOML with `overrides` applied, serialised by toml++
+// (keys sorted, comments dropped): what the file means, not how it is written,
+// for a sweep's run ids. Throws ScenarioError on unreadable TOML; the schema is
+// LoadScenarioFile's to check.
+std::string ResolvedScenarioText(
+    const std::filesystem::path& file,
+    const std::vector<ScenarioOverride>& overrides = {});
+
 // The folder holding models/ and scenarios/: $RFPTBENCH_DATA_DIR, else the
 // built-in one.
 std::filesystem::path DataDir();

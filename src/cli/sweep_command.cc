@@ -1,0 +1,279 @@
+// rfptbench sweep, sweep-merge, sweep-report (method §10): runs of a sweep
+// into a resumable SQLite store, shards merged by run id, and the statistics.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "experiment/batch.h"
+#include "io/atomic_file.h"
+#include "io/report.h"
+#include "io/scenario_file.h"
+#include "sim/stop.h"
+#include "sweep/store.h"
+#include "sweep/sweep.h"
+#include "sweep/sweep_report.h"
+
+namespace rfpt::cli {
+namespace {
+
+struct SweepOptions {
+  std::string sweep;
+  int jobs =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string db;
+  std::string shard = "0/1";
+  bool resume = false;
+  long max_cycles = kDefaultMaxCycles;
+};
+
+StoreHeader HeaderOf(const ResolvedSweep& sweep) {
+  StoreHeader h;
+  h.name = sweep.spec().name;
+  h.hash = sweep.hash();
+  h.spec_json = sweep.Json();
+  std::ifstream in(sweep.spec().file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  h.sweep_file = text.str();
+  h.tool_version = RFPT_VERSION;
+  for (const SweepAxis& a : sweep.spec().axes) h.axis_keys.push_back(a.key);
+  h.runs_expected = static_cast<long>(sweep.runs().size());
+  return h;
+}
+
+StoreRun RowOf(const ResolvedSweep& sweep, const SweepRun& run,
+               const EpisodeResult& r) {
+  StoreRun row;
+  row.run_id = run.id;
+  row.run_index = run.index;
+  row.cell = run.cell;
+  row.controller = run.controller;
+  row.replicate = run.replicate;
+  row.seed = static_cast<long>(run.seed);
+  const std::vector<int> values = sweep.CellValues(run.cell);
+  for (size_t a = 0; a < values.size(); ++a) {
+    const SweepValue& v =
+        sweep.spec().axes[a].values[static_cast<size_t>(values[a])];
+    if (v.number) {
+      row.axis_values.emplace_back(*v.number);
+    } else {
+      row.axis_values.emplace_back(v.toml);
+    }
+  }
+  row.status = r.diverged_at ? "diverged" : "finished";
+  row.diverged_at = r.diverged_at;
+  row.metrics = MetricValues(r.metrics);
+  row.wall_s = r.timing.wall_s;
+  row.ns_per_step = r.timing.ns_per_step;
+  return row;
+}
+
+int Sweep(const SweepOptions& opt) {
+  const auto [shard, shards] = ParseShard(opt.shard);
+  const ResolvedSweep sweep(LoadSweepFile(ResolveSweepFile(opt.sweep)),
+                            opt.max_cycles);
+  const SweepSpec& spec = sweep.spec();
+  const std::filesystem::path db = opt.db.empty()
+                                       ? std::filesystem::path("results") /
+                                             "sweeps" / (spec.name + ".sqlite")
+                                       : std::filesystem::path(opt.db);
+  if (!db.parent_path().empty()) EnsureWritableDirectory(db.parent_path());
+  SweepStore store(db, HeaderOf(sweep), opt.resume);
+
+  const std::set<std::string> stored = store.RunIds();
+  const std::vector<const SweepRun*> mine = sweep.Shard(shard, shards);
+  std::vector<const SweepRun*> todo;
+  std::vector<RunSpec> specs;
+  for (const SweepRun* r : mine) {
+    if (stored.count(r->id) != 0) continue;
+    todo.push_back(r);
+    specs.push_back({r->controller, r->scenario, {}});
+  }
+  std::printf(
+      "sweep %s: %ld cells × %zu controllers × %d replicates = %zu runs; "
+      "shard %d/%d: %zu runs, %zu already in %s, %zu to run on %d threads\n",
+      spec.name.c_str(), spec.cells(), spec.controllers.size(), spec.replicates,
+      sweep.runs().size(), shard, shards, mine.size(),
+      mine.size() - todo.size(), db.string().c_str(), todo.size(),
+      std::max(1, std::min<int>(opt.jobs, static_cast<int>(todo.size()))));
+  std::fflush(stdout);
+
+  BatchProgress progress;
+  long diverged = 0;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    Progress bar("sweep", progress, false);
+    RunBatch(specs, opt.jobs, &progress, [&](size_t i, const EpisodeResult& r) {
+      store.Insert(RowOf(sweep, *todo[i], r));
+      if (r.diverged_at) ++diverged;
+      bar.RunDone(r);
+    });
+  } catch (const Interrupted& e) {
+    throw Interrupted(e.signal(), std::to_string(progress.runs_done.load()) +
+                                      " runs of this shard are in " +
+                                      db.string() +
+                                      "; run the same command again to resume");
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  const long cycles = progress.cycles_total;
+  std::printf(
+      "sweep %s: %zu runs stored (%ld diverged) in %.1f s: %.2f runs/s, "
+      "%.3g cycles/s; %s holds %zu of the sweep's %zu runs\n",
+      spec.name.c_str(), todo.size(), diverged, wall,
+      wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0,
+      wall > 0 ? static_cast<double>(cycles) / wall : 0.0, db.string().c_str(),
+      store.RunIds().size(), sweep.runs().size());
+  return kOk;
+}
+
+int Merge(const std::string& out, const std::vector<std::string>& inputs) {
+  std::vector<std::unique_ptr<SweepStore>> stores;
+  for (const std::string& in : inputs) {
+    if (std::filesystem::weakly_canonical(in) ==
+        std::filesystem::weakly_canonical(out)) {
+      throw std::invalid_argument(in + " is the output store itself");
+    }
+    stores.push_back(std::make_unique<SweepStore>(in));
+    if (stores.back()->header().hash != stores.front()->header().hash) {
+      throw StoreError(in + ": holds another sweep (\"" +
+                       stores.back()->header().name + "\", hash " +
+                       stores.back()->header().hash + ") than " + inputs[0] +
+                       " (\"" + stores.front()->header().name + "\", hash " +
+                       stores.front()->header().hash + ")");
+    }
+  }
+  const std::filesystem::path out_path(out);
+  if (!out_path.parent_path().empty())
+    EnsureWritableDirectory(out_path.parent_path());
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(out_path, ec);
+  long added = 0, offered = 0;
+  size_t total = 0;
+  try {
+    SweepStore merged(out_path, stores.front()->header());
+    std::vector<StoreRun> all;
+    for (const auto& s : stores) {
+      std::vector<StoreRun> runs = s->Runs();
+      offered += static_cast<long>(runs.size());
+      all.insert(all.end(), std::make_move_iterator(runs.begin()),
+                 std::make_move_iterator(runs.end()));
+    }
+    added = merged.InsertAll(all);
+    total = merged.RunIds().size();
+  } catch (...) {
+    if (!existed) {  // no half-made store left behind
+      for (const char* suffix : {"", "-wal", "-shm"})
+        std::filesystem::remove(out + suffix, ec);
+    }
+    throw;
+  }
+  std::printf(
+      "sweep-merge: %ld runs from %zu stores, %ld new, %ld already in %s; it "
+      "holds %zu of the sweep's %ld runs\n",
+      offered, stores.size(), added, offered - added, out.c_str(), total,
+      stores.front()->header().runs_expected);
+  return kOk;
+}
+
+int Report(const std::string& db, std::string out,
+           const SweepReportOptions& options) {
+  const SweepStore store(db);
+  const SweepReport report = MakeSweepReport(store, options);
+  const std::filesystem::path db_path(db);
+  const std::filesystem::path dir = out.empty()
+                                        ? db_path.parent_path() / db_path.stem()
+                                        : std::filesystem::path(out);
+  EnsureWritableDirectory(dir);
+  std::vector<std::unique_ptr<AtomicFile>> files;
+  for (const auto& [name, text] :
+       {std::pair<const char*, const std::string*>{"report.json", &report.json},
+        {"report.csv", &report.csv},
+        {"report.md", &report.markdown}}) {
+    files.push_back(std::make_unique<AtomicFile>(dir / name));
+    files.back()->Write(*text);
+    files.back()->Close();
+  }
+  for (auto& f : files) f->Commit();
+  std::fputs(report.markdown.c_str(), stdout);
+  std::printf("\nwrote %s/report.{json,csv,md}\n", dir.string().c_str());
+  return kOk;
+}
+
+}  // namespace
+
+Command AddSweepCommand(CLI::App& app) {
+  auto opt = std::make_shared<SweepOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "sweep",
+      "Run a sweep (method §10: cells × controllers × replicates) into an "
+      "SQLite store; a re-run or --resume skips the runs already stored");
+  sub->add_option("sweep", opt->sweep,
+                  "A shipped sweep's name (sweeps/*.toml) or a .toml path")
+      ->required();
+  sub->add_option("-j,--jobs", opt->jobs, "Episodes run in parallel")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--db", opt->db,
+                  "The store (default results/sweeps/<sweep>.sqlite)");
+  sub->add_option("--shard", opt->shard,
+                  "Run only shard K of N: the runs whose index ≡ K (mod N)")
+      ->capture_default_str();
+  sub->add_flag("--resume", opt->resume,
+                "Continue the store, which must exist (a plain re-run also "
+                "continues it)");
+  AddMaxCyclesOption(sub, opt->max_cycles);
+  return {sub, [opt] { return Sweep(*opt); }};
+}
+
+Command AddSweepMergeCommand(CLI::App& app) {
+  auto out = std::make_shared<std::string>();
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  CLI::App* sub = app.add_subcommand(
+      "sweep-merge",
+      "Union sweep stores (shards) into OUT by run id; idempotent; the same "
+      "id with other numbers is an error and changes nothing");
+  sub->add_option("out", *out, "The merged store (created when absent)")
+      ->required();
+  sub->add_option("inputs", *inputs, "The stores to merge in")
+      ->required()
+      ->expected(1, -1);
+  return {sub, [out, inputs] { return Merge(*out, *inputs); }};
+}
+
+Command AddSweepReportCommand(CLI::App& app) {
+  auto db = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto metrics = std::make_shared<std::string>();
+  auto options = std::make_shared<SweepReportOptions>();
+  std::string defaults;
+  for (const std::string& m : options->metrics)
+    defaults += (defaults.empty() ? "" : ",") + m;
+  CLI::App* sub = app.add_subcommand(
+      "sweep-report",
+      "Method §10's statistics of a sweep store per cell and controller "
+      "(median, IQM, mean with 95 % bootstrap CI, CVaR0.9, divergence rate, "
+      "P(improvement) over a baseline) as JSON, CSV and Markdown");
+  sub->add_option("db", *db, "The sweep store")->required();
+  sub->add_option("--out", *out,
+                  "Output folder (default: next to the store, named as it)");
+  sub->add_option("--baseline", options->baseline,
+                  "The controller the others are compared with")
+      ->capture_default_str();
+  sub->add_option("--metrics", *metrics,
+                  "Comma-separated metrics (default " + defaults + ")");
+  return {sub, [db, out, metrics, options] {
+            SweepReportOptions o = *options;
+            if (!metrics->empty()) o.metrics = SplitList(*metrics, "metric");
+            return Report(*db, *out, o);
+          }};
+}
+
+}  // namespace rfpt::cli

@@ -1,0 +1,376 @@
+#include "sweep/store.h"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <ctime>
+#include <sstream>
+
+#include "io/report.h"
+
+namespace rfpt {
+namespace {
+
+std::string Quoted(const std::string& identifier) {
+  std::string out = "\"";
+  for (const char c : identifier) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string AxisColumn(const std::string& key) { return "axis:" + key; }
+
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// A prepared statement, finalised on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& sql, const SweepStore& store)
+      : db_(db) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
+      throw StoreError(store.file().string() + ": " + sqlite3_errmsg(db));
+    }
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  void Bind(int i, double v) {
+    if (std::isnan(v)) {
+      sqlite3_bind_null(stmt_, i);
+    } else {
+      sqlite3_bind_double(stmt_, i, v);
+    }
+  }
+  void Bind(int i, long v) { sqlite3_bind_int64(stmt_, i, v); }
+  void Bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()),
+                      SQLITE_TRANSIENT);
+  }
+  void Bind(int i, const StoreValue& v) {
+    if (const double* d = std::get_if<double>(&v)) {
+      Bind(i, *d);
+    } else {
+      Bind(i, std::get<std::string>(v));
+    }
+  }
+  // true: a row is ready; false: done. Throws on an error.
+  bool Step(const SweepStore& store) {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw StoreError(store.file().string() + ": " + sqlite3_errmsg(db_));
+  }
+  double Double(int i) const {
+    return sqlite3_column_type(stmt_, i) == SQLITE_NULL
+               ? std::nan("")
+               : sqlite3_column_double(stmt_, i);
+  }
+  long Long(int i) const {
+    return static_cast<long>(sqlite3_column_int64(stmt_, i));
+  }
+  std::string Text(int i) const {
+    const unsigned char* t = sqlite3_column_text(stmt_, i);
+    return t == nullptr ? std::string() : reinterpret_cast<const char*>(t);
+  }
+  StoreValue Value(int i) const {
+    if (sqlite3_column_type(stmt_, i) == SQLITE_TEXT) return Text(i);
+    return Double(i);
+  }
+  bool IsNull(int i) const {
+    return sqlite3_column_type(stmt_, i) == SQLITE_NULL;
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+bool SameDouble(double a, double b) {
+  return (std::isnan(a) && std::isnan(b)) || a == b;
+}
+
+}  // namespace
+
+bool StoreRun::SameResult(const StoreRun& o) const {
+  if (run_id != o.run_id || run_index != o.run_index || cell != o.cell ||
+      controller != o.controller || replicate != o.replicate ||
+      seed != o.seed || status != o.status || axis_values != o.axis_values ||
+      metrics.size() != o.metrics.size() ||
+      diverged_at.has_value() != o.diverged_at.has_value()) {
+    return false;
+  }
+  if (diverged_at && *diverged_at != *o.diverged_at) return false;
+  for (size_t i = 0; i < metrics.size(); ++i) {
+    if (!SameDouble(metrics[i], o.metrics[i])) return false;
+  }
+  return true;
+}
+
+SweepStore::SweepStore(const std::filesystem::path& file,
+                       const StoreHeader& header, bool must_exist)
+    : file_(file) {
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(file, ec);
+  if (must_exist && !exists) {
+    throw StoreError(file.string() +
+                     ": no such store to resume (run the sweep without "
+                     "--resume to start it)");
+  }
+  if (sqlite3_open_v2(file.c_str(), &db_,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
+                      nullptr) != SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw StoreError(file.string() + ": cannot open the store: " + why);
+  }
+  sqlite3_busy_timeout(db_, 30000);
+  try {
+    Exec("PRAGMA journal_mode=WAL");
+    Exec("PRAGMA synchronous=NORMAL");
+    ReadHeader();
+    if (header_.hash.empty()) {
+      CreateTables(header);
+      ReadHeader();
+    } else if (header_.hash != header.hash) {
+      Fail("holds sweep \"" + header_.name + "\" with other runs (hash " +
+           header_.hash + ", this sweep's is " + header.hash +
+           "); give another --db, or delete the file to start over");
+    }
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+SweepStore::SweepStore(const std::filesystem::path& file) : file_(file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw StoreError(file.string() + ": no such sweep store");
+  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) !=
+      SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw StoreError(file.string() + ": cannot open the store: " + why);
+  }
+  sqlite3_busy_timeout(db_, 30000);
+  try {
+    ReadHeader();
+    if (header_.hash.empty()) Fail("is an empty store (no sweep in it)");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+SweepStore::~SweepStore() {
+  if (db_ != nullptr) sqlite3_close(db_);
+}
+
+void SweepStore::Fail(const std::string& what) const {
+  throw StoreError(file_.string() + ": " + what);
+}
+
+void SweepStore::Exec(const std::string& sql) const {
+  char* message = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+    std::string why = message != nullptr ? message : sqlite3_errmsg(db_);
+    sqlite3_free(message);
+    if (why.find("file is not a database") != std::string::npos)
+      why = "not an SQLite file (" + why + ")";
+    Fail(why);
+  }
+}
+
+void SweepStore::ReadHeader() {
+  header_ = {};
+  int tables = 0;
+  bool has_sweep = false;
+  {
+    Statement q(db_, "SELECT name FROM sqlite_master WHERE type = 'table'",
+                *this);
+    while (q.Step(*this)) {
+      ++tables;
+      has_sweep = has_sweep || q.Text(0) == "sweep";
+    }
+  }
+  if (!has_sweep) {
+    if (tables > 0) Fail("an SQLite file, but not an rfptbench sweep store");
+    return;  // a new, empty file
+  }
+  Statement q(db_,
+              "SELECT name, hash, spec, sweep_file, tool_version, axis_keys, "
+              "runs_expected FROM sweep",
+              *this);
+  if (!q.Step(*this)) Fail("its sweep table is empty");
+  header_.name = q.Text(0);
+  header_.hash = q.Text(1);
+  header_.spec_json = q.Text(2);
+  header_.sweep_file = q.Text(3);
+  header_.tool_version = q.Text(4);
+  std::istringstream keys(q.Text(5));
+  for (std::string k; std::getline(keys, k);) header_.axis_keys.push_back(k);
+  header_.runs_expected = q.Long(6);
+}
+
+void SweepStore::CreateTables(const StoreHeader& h) {
+  std::string runs =
+      "CREATE TABLE runs (run_id TEXT PRIMARY KEY, run_index INTEGER NOT "
+      "NULL, cell INTEGER NOT NULL, controller TEXT NOT NULL, replicate "
+      "INTEGER NOT NULL, seed INTEGER NOT NULL";
+  for (const std::string& k : h.axis_keys) runs += ", " + Quoted(AxisColumn(k));
+  runs += ", status TEXT NOT NULL, diverged_at REAL";
+  for (const std::string& m : MetricNames()) runs += ", " + Quoted(m) + " REAL";
+  runs += ", wall_s REAL, ns_per_step REAL, finished_utc TEXT)";
+  std::string keys;
+  for (const std::string& k : h.axis_keys) keys += k + "\n";
+  Exec("BEGIN IMMEDIATE");
+  try {
+    Exec(
+        "CREATE TABLE sweep (name TEXT NOT NULL, hash TEXT NOT NULL, spec "
+        "TEXT NOT NULL, sweep_file TEXT NOT NULL, tool_version TEXT NOT NULL, "
+        "axis_keys TEXT NOT NULL, runs_expected INTEGER NOT NULL, created_utc "
+        "TEXT NOT NULL)");
+    Exec(runs);
+    Exec("CREATE INDEX runs_by_index ON runs (run_index)");
+    Statement insert(db_, "INSERT INTO sweep VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                     *this);
+    insert.Bind(1, h.name);
+    insert.Bind(2, h.hash);
+    insert.Bind(3, h.spec_json);
+    insert.Bind(4, h.sweep_file);
+    insert.Bind(5, h.tool_version);
+    insert.Bind(6, keys);
+    insert.Bind(7, h.runs_expected);
+    insert.Bind(8, UtcNow());
+    insert.Step(*this);
+    Exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::set<std::string> SweepStore::RunIds() const {
+  std::set<std::string> ids;
+  Statement q(db_, "SELECT run_id FROM runs", *this);
+  while (q.Step(*this)) ids.insert(q.Text(0));
+  return ids;
+}
+
+namespace {
+
+std::string SelectRuns(const StoreHeader& h) {
+  std::string sql =
+      "SELECT run_id, run_index, cell, controller, replicate, seed";
+  for (const std::string& k : h.axis_keys) sql += ", " + Quoted(AxisColumn(k));
+  sql += ", status, diverged_at";
+  for (const std::string& m : MetricNames()) sql += ", " + Quoted(m);
+  sql += ", wall_s, ns_per_step FROM runs";
+  return sql;
+}
+
+StoreRun ReadRun(const Statement& q, const StoreHeader& h) {
+  StoreRun r;
+  int i = 0;
+  r.run_id = q.Text(i++);
+  r.run_index = q.Long(i++);
+  r.cell = q.Long(i++);
+  r.controller = q.Text(i++);
+  r.replicate = q.Long(i++);
+  r.seed = q.Long(i++);
+  for (size_t a = 0; a < h.axis_keys.size(); ++a)
+    r.axis_values.push_back(q.Value(i++));
+  r.status = q.Text(i++);
+  if (!q.IsNull(i)) r.diverged_at = q.Double(i);
+  ++i;
+  for (size_t m = 0; m < MetricNames().size(); ++m)
+    r.metrics.push_back(q.Double(i++));
+  r.wall_s = q.Double(i++);
+  r.ns_per_step = q.Double(i++);
+  return r;
+}
+
+}  // namespace
+
+std::optional<StoreRun> SweepStore::Find(const std::string& run_id) const {
+  Statement q(db_, SelectRuns(header_) + " WHERE run_id = ?", *this);
+  q.Bind(1, run_id);
+  if (!q.Step(*this)) return std::nullopt;
+  return ReadRun(q, header_);
+}
+
+std::vector<StoreRun> SweepStore::Runs() const {
+  std::vector<StoreRun> runs;
+  Statement q(db_, SelectRuns(header_) + " ORDER BY run_index", *this);
+  while (q.Step(*this)) runs.push_back(ReadRun(q, header_));
+  return runs;
+}
+
+bool SweepStore::InsertInTransaction(const StoreRun& run) {
+  const size_t metric_count = MetricNames().size();
+  if (run.metrics.size() != metric_count ||
+      run.axis_values.size() != header_.axis_keys.size()) {
+    Fail("run " + run.run_id + " does not have this store's columns");
+  }
+  if (const std::optional<StoreRun> old = Find(run.run_id)) {
+    if (!old->SameResult(run)) {
+      Fail("run " + run.run_id + " (" + run.controller + ", cell " +
+           std::to_string(run.cell) + ", replicate " +
+           std::to_string(run.replicate) +
+           ") is already stored with other numbers");
+    }
+    return false;
+  }
+  std::string sql = "INSERT INTO runs VALUES (?";
+  const size_t columns = 6 + header_.axis_keys.size() + 2 + metric_count + 3;
+  for (size_t i = 1; i < columns; ++i) sql += ", ?";
+  sql += ")";
+  Statement insert(db_, sql, *this);
+  int i = 1;
+  insert.Bind(i++, run.run_id);
+  insert.Bind(i++, run.run_index);
+  insert.Bind(i++, run.cell);
+  insert.Bind(i++, run.controller);
+  insert.Bind(i++, run.replicate);
+  insert.Bind(i++, run.seed);
+  for (const StoreValue& v : run.axis_values) insert.Bind(i++, v);
+  insert.Bind(i++, run.status);
+  insert.Bind(i++, run.diverged_at.value_or(std::nan("")));
+  for (const double m : run.metrics) insert.Bind(i++, m);
+  insert.Bind(i++, run.wall_s);
+  insert.Bind(i++, run.ns_per_step);
+  insert.Bind(i++, UtcNow());
+  insert.Step(*this);
+  return true;
+}
+
+bool SweepStore::Insert(const StoreRun& run) { return InsertAll({run}) == 1; }
+
+long SweepStore::InsertAll(const std::vector<StoreRun>& runs) {
+  Exec("BEGIN IMMEDIATE");
+  try {
+    long added = 0;
+    for (const StoreRun& r : runs) added += InsertInTransaction(r) ? 1 : 0;
+    Exec("COMMIT");
+    return added;
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+}  // namespace rfpt

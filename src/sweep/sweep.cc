@@ -1,0 +1,456 @@
+#include "sweep/sweep.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "control/registry.h"
+#include "io/json.h"
+#include "io/scenario_file.h"
+#include "sweep/hash.h"
+
+namespace rfpt {
+namespace {
+
+// Strict reading of a sweep file: every problem names file, line and key.
+class SweepReader {
+ public:
+  explicit SweepReader(const std::filesystem::path& file) : file_(file) {}
+
+  [[noreturn]] void Fail(const toml::node* node, const std::string& key,
+                         const std::string& problem) const {
+    std::string where = file_.string();
+    if (node != nullptr && node->source().begin.line > 0)
+      where += ":" + std::to_string(node->source().begin.line);
+    if (!key.empty()) where += ": " + key;
+    throw ScenarioError(where + ": " + problem);
+  }
+
+  void OnlyKeys(const toml::table& t, const std::string& path,
+                std::initializer_list<std::string_view> allowed) const {
+    for (auto&& [k, v] : t) {
+      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
+        std::string list;
+        for (std::string_view a : allowed)
+          list += (list.empty() ? "" : ", ") + std::string(a);
+        Fail(&v,
+             path.empty() ? std::string(k.str())
+                          : path + "." + std::string(k.str()),
+             "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  double Number(const toml::node& n, const std::string& key) const {
+    if (!n.is_number()) Fail(&n, key, "expected a number");
+    const double v = n.is_integer() ? static_cast<double>(n.as_integer()->get())
+                                    : n.as_floating_point()->get();
+    if (!std::isfinite(v)) Fail(&n, key, "must be finite");
+    return v;
+  }
+
+  int64_t Integer(const toml::node& n, const std::string& key, int64_t lo,
+                  int64_t hi) const {
+    if (!n.is_integer()) Fail(&n, key, "expected a whole number");
+    const int64_t v = n.as_integer()->get();
+    if (v < lo || v > hi) {
+      Fail(&n, key,
+           "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+               "], got " + std::to_string(v));
+    }
+    return v;
+  }
+
+  std::string String(const toml::node& n, const std::string& key) const {
+    if (!n.is_string()) Fail(&n, key, "expected a string");
+    return n.as_string()->get();
+  }
+
+ private:
+  std::filesystem::path file_;
+};
+
+// A finite double as TOML text that reads back as the same float.
+std::string FloatToml(double v) {
+  char buf[64];
+  const auto end = std::to_chars(buf, buf + sizeof(buf), v).ptr;
+  std::string s(buf, end);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+SweepValue ValueOf(const SweepReader& r, const toml::node& n,
+                   const std::string& key) {
+  SweepValue v;
+  if (n.is_integer()) {
+    v.toml = std::to_string(n.as_integer()->get());
+    v.number = static_cast<double>(n.as_integer()->get());
+  } else if (n.is_floating_point()) {
+    const double d = r.Number(n, key);
+    v.toml = FloatToml(d);
+    v.number = d;
+  } else if (n.is_string() || n.is_boolean()) {
+    std::ostringstream out;
+    if (n.is_string()) {
+      out << *n.as_string();
+    } else {
+      out << *n.as_boolean();
+    }
+    v.toml = out.str();
+  } else {
+    r.Fail(&n, key, "expected a number, a string or a boolean");
+  }
+  return v;
+}
+
+SweepAxis ReadAxis(const SweepReader& r, const toml::node& node,
+                   const std::string& path) {
+  if (!node.is_table()) r.Fail(&node, path, "expected a table");
+  const toml::table& t = *node.as_table();
+  r.OnlyKeys(t, path, {"key", "values", "range"});
+  SweepAxis axis;
+  axis.line = node.source().begin.line;
+  const toml::node* key = t.get("key");
+  if (key == nullptr) r.Fail(&t, path + ".key", "missing (a scenario key)");
+  axis.key = r.String(*key, path + ".key");
+  if (axis.key.empty() || axis.key.front() == '.' || axis.key.back() == '.' ||
+      axis.key.find("..") != std::string::npos) {
+    r.Fail(key, path + ".key",
+           "expected a dotted key path such as sensor.noise_q");
+  }
+  const toml::node* values = t.get("values");
+  const toml::node* range = t.get("range");
+  if ((values == nullptr) == (range == nullptr)) {
+    r.Fail(&t, path, "give either values = [...] or range = { ... }");
+  }
+  if (values != nullptr) {
+    if (!values->is_array() || values->as_array()->empty())
+      r.Fail(values, path + ".values", "expected a non-empty array");
+    const toml::array& a = *values->as_array();
+    for (size_t i = 0; i < a.size(); ++i) {
+      axis.values.push_back(
+          ValueOf(r, *a.get(i), path + ".values[" + std::to_string(i) + "]"));
+    }
+    return axis;
+  }
+  if (!range->is_table()) r.Fail(range, path + ".range", "expected a table");
+  const toml::table& rt = *range->as_table();
+  const std::string rp = path + ".range";
+  r.OnlyKeys(rt, rp, {"from", "to", "count", "spacing"});
+  for (const char* k : {"from", "to", "count"}) {
+    if (!rt.contains(k)) r.Fail(&rt, rp + "." + k, "missing");
+  }
+  const double from = r.Number(*rt.get("from"), rp + ".from");
+  const double to = r.Number(*rt.get("to"), rp + ".to");
+  const auto count = r.Integer(*rt.get("count"), rp + ".count", 1, 100000);
+  std::string spacing = "lin";
+  if (const toml::node* s = rt.get("spacing")) {
+    spacing = r.String(*s, rp + ".spacing");
+    if (spacing != "lin" && spacing != "log")
+      r.Fail(s, rp + ".spacing", "expected \"lin\" or \"log\"");
+  }
+  axis.log_spacing = spacing == "log";
+  if (axis.log_spacing && !(from > 0 && to > 0)) {
+    r.Fail(range, rp, "a log range needs from > 0 and to > 0");
+  }
+  for (int64_t i = 0; i < count; ++i) {
+    const double f =
+        count == 1 ? 0.0
+                   : static_cast<double>(i) / static_cast<double>(count - 1);
+    double v = axis.log_spacing
+                   ? std::pow(10.0, std::log10(from) +
+                                        f * (std::log10(to) - std::log10(from)))
+                   : from + f * (to - from);
+    if (i == 0) v = from;  // the ends exactly as written
+    if (i == count - 1 && count > 1) v = to;
+    axis.values.push_back({FloatToml(v), v});
+  }
+  return axis;
+}
+
+}  // namespace
+
+std::filesystem::path ResolveSweepFile(const std::string& name_or_path) {
+  const std::filesystem::path p(name_or_path);
+  std::error_code ec;
+  if (p.extension() == ".toml" || name_or_path.find('/') != std::string::npos) {
+    if (!std::filesystem::is_regular_file(p, ec))
+      throw ScenarioError(name_or_path + ": no such sweep file");
+    return p;
+  }
+  const std::filesystem::path dir = DataDir() / "sweeps";
+  const std::filesystem::path shipped = dir / (name_or_path + ".toml");
+  if (std::filesystem::is_regular_file(shipped, ec)) return shipped;
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem());
+  }
+  std::sort(names.begin(), names.end());
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw ScenarioError("unknown sweep \"" + name_or_path + "\" (shipped: " +
+                      known + "; or give a path to a .toml file)");
+}
+
+long SweepSpec::cells() const {
+  long n = 1;
+  for (const SweepAxis& a : axes) n *= static_cast<long>(a.values.size());
+  return n;
+}
+
+SweepSpec LoadSweepFile(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw ScenarioError(file.string() + ": no such sweep file");
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw ScenarioError(file.string() + ": cannot read the file");
+  return ParseSweepText(text.str(), file);
+}
+
+SweepSpec ParseSweepText(std::string_view text,
+                         const std::filesystem::path& file) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(file.string() + ":" +
+                        std::to_string(e.source().begin.line) +
+                        ": not valid TOML: " + std::string(e.description()));
+  }
+  const SweepReader r(file);
+  r.OnlyKeys(root, "",
+             {"description", "scenario", "controllers", "replicates", "seed",
+              "duration", "axis"});
+  SweepSpec s;
+  s.name = file.stem().string();
+  s.file = file;
+  if (const toml::node* d = root.get("description"))
+    s.description = r.String(*d, "description");
+
+  const toml::node* scenario = root.get("scenario");
+  if (scenario == nullptr)
+    r.Fail(&root, "scenario", "missing (a scenario name or .toml path)");
+  s.scenario = r.String(*scenario, "scenario");
+  const std::filesystem::path as_path(s.scenario);
+  const bool is_path = as_path.extension() == ".toml" ||
+                       s.scenario.find('/') != std::string::npos;
+  try {
+    s.scenario_file = ResolveScenario(
+        is_path && as_path.is_relative()
+            ? (file.parent_path() / as_path).lexically_normal().string()
+            : s.scenario);
+  } catch (const ScenarioError& e) {
+    r.Fail(scenario, "scenario", e.what());
+  }
+
+  const toml::node* controllers = root.get("controllers");
+  if (controllers == nullptr)
+    r.Fail(&root, "controllers", "missing (\"all\" or a list of names)");
+  if (controllers->is_string() && controllers->as_string()->get() == "all") {
+    for (const ControllerInfo& c : AllControllers())
+      s.controllers.emplace_back(c.name);
+  } else if (controllers->is_array() && !controllers->as_array()->empty()) {
+    for (const toml::node& c : *controllers->as_array()) {
+      const std::string name = r.String(c, "controllers");
+      if (FindController(name) == nullptr)
+        r.Fail(&c, "controllers",
+               "unknown controller \"" + name + "\" (see `rfptbench list`)");
+      if (std::find(s.controllers.begin(), s.controllers.end(), name) !=
+          s.controllers.end())
+        r.Fail(&c, "controllers", "\"" + name + "\" is listed twice");
+      s.controllers.push_back(name);
+    }
+  } else {
+    r.Fail(controllers, "controllers",
+           "expected \"all\" or a non-empty array of controller names");
+  }
+
+  if (const toml::node* n = root.get("replicates"))
+    s.replicates = static_cast<int>(r.Integer(*n, "replicates", 1, 1000000));
+  if (const toml::node* n = root.get("seed")) {
+    s.seed = static_cast<uint64_t>(
+        r.Integer(*n, "seed", 0, std::numeric_limits<int64_t>::max() / 2));
+  }
+  if (const toml::node* n = root.get("duration")) {
+    s.duration = r.Number(*n, "duration");
+    if (!(s.duration > 0)) r.Fail(n, "duration", "must be > 0");
+  }
+  if (const toml::node* axes = root.get("axis")) {
+    if (!axes->is_array_of_tables())
+      r.Fail(axes, "axis", "expected [[axis]] tables");
+    const toml::array& a = *axes->as_array();
+    for (size_t i = 0; i < a.size(); ++i) {
+      s.axes.push_back(
+          ReadAxis(r, *a.get(i), "axis[" + std::to_string(i) + "]"));
+      for (size_t j = 0; j + 1 < s.axes.size(); ++j) {
+        if (s.axes[j].key == s.axes.back().key)
+          r.Fail(a.get(i), "axis[" + std::to_string(i) + "].key",
+                 "\"" + s.axes[j].key + "\" is already an axis");
+      }
+    }
+  }
+  if (static_cast<double>(s.cells()) * s.replicates *
+          static_cast<double>(s.controllers.size()) >
+      1e7) {
+    r.Fail(&root, "", "more than 1e7 runs; split the sweep");
+  }
+  return s;
+}
+
+std::vector<int> ResolvedSweep::CellValues(long cell) const {
+  std::vector<int> index(spec_.axes.size());
+  for (size_t a = spec_.axes.size(); a-- > 0;) {
+    const long n = static_cast<long>(spec_.axes[a].values.size());
+    index[a] = static_cast<int>(cell % n);
+    cell /= n;
+  }
+  return index;
+}
+
+ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
+    : spec_(std::move(spec)) {
+  const long cells = spec_.cells();
+  const int replicates = spec_.replicates;
+  scenarios_.reserve(static_cast<size_t>(cells * replicates));
+  runs_.reserve(static_cast<size_t>(spec_.runs()));
+  Fnv128 sweep_hash;
+  sweep_hash.Add("rfptbench sweep v1");
+  for (long cell = 0; cell < cells; ++cell) {
+    const std::vector<int> values = CellValues(cell);
+    std::vector<ScenarioOverride> overrides;
+    std::string where;
+    for (size_t a = 0; a < spec_.axes.size(); ++a) {
+      const SweepValue& v =
+          spec_.axes[a].values[static_cast<size_t>(values[a])];
+      overrides.push_back({spec_.axes[a].key, v.toml});
+      where += (where.empty() ? "" : ", ") + spec_.axes[a].key + " = " + v.toml;
+    }
+    Scenario base;
+    std::string resolved_text, model_bytes;
+    try {
+      base = LoadScenarioFile(spec_.scenario_file, overrides);
+      resolved_text = ResolvedScenarioText(spec_.scenario_file, overrides);
+      if (spec_.duration > 0) {
+        if (spec_.duration > base.duration * (1 + 1e-12)) {
+          throw ScenarioError("duration " + FloatToml(spec_.duration) +
+                              " s is longer than the scenario's " +
+                              FloatToml(base.duration) + " s");
+        }
+        base.duration = spec_.duration;
+      }
+      CheckRunLength(base, max_cycles);
+      std::ifstream model(base.plant->path(), std::ios::binary);
+      std::ostringstream bytes;
+      bytes << model.rdbuf();
+      model_bytes = bytes.str();
+      for (const std::string& c : spec_.controllers) base.GainsFor(c);
+    } catch (const std::exception& e) {
+      throw ScenarioError(
+          spec_.file.string() + ": cell " + std::to_string(cell) +
+          (where.empty() ? "" : " (" + where + ")") + ": " + e.what());
+    }
+    const uint64_t base_seed = spec_.seed.value_or(base.seed);
+    for (int r = 0; r < replicates; ++r) {
+      Scenario& s = scenarios_.emplace_back(base);
+      s.seed = base_seed + static_cast<uint64_t>(r);
+      s.replicate = static_cast<uint64_t>(r);
+      for (const std::string& c : spec_.controllers) {
+        SweepRun run;
+        run.index = static_cast<long>(runs_.size());
+        run.cell = cell;
+        run.controller = c;
+        run.replicate = r;
+        run.seed = s.seed;
+        run.scenario = &s;
+        // Method §10: the id hashes what determines the run's numbers.
+        Fnv128 id;
+        id.Add("rfptbench run v1")
+            .Add(resolved_text)
+            .Add(model_bytes)
+            .Add(FloatToml(s.duration))
+            .Add(c)
+            .Add(std::to_string(s.seed))
+            .Add(std::to_string(s.replicate));
+        run.id = id.Hex();
+        sweep_hash.Add(run.id);
+        runs_.push_back(std::move(run));
+      }
+    }
+  }
+  hash_ = sweep_hash.Hex();
+}
+
+std::vector<const SweepRun*> ResolvedSweep::Shard(int k, int n) const {
+  std::vector<const SweepRun*> out;
+  for (const SweepRun& r : runs_) {
+    if (r.index % n == k) out.push_back(&r);
+  }
+  return out;
+}
+
+std::string ResolvedSweep::Json() const {
+  JsonWriter w;
+  w.BeginObject();
+  w.Key("name").Value(spec_.name);
+  w.Key("description").Value(spec_.description);
+  w.Key("scenario").Value(spec_.scenario);
+  w.Key("controllers").BeginArray();
+  for (const std::string& c : spec_.controllers) w.Value(c);
+  w.EndArray();
+  w.Key("replicates").Value(static_cast<long>(spec_.replicates));
+  w.Key("seed");
+  if (spec_.seed) {
+    w.Value(static_cast<long>(*spec_.seed));
+  } else {
+    w.Null();
+  }
+  w.Key("duration_s").Value(runs_.empty() ? 0.0 : runs_[0].scenario->duration);
+  w.Key("cells").Value(spec_.cells());
+  w.Key("runs").Value(static_cast<long>(runs_.size()));
+  w.Key("axes").BeginArray();
+  for (const SweepAxis& a : spec_.axes) {
+    w.BeginObject();
+    w.Key("key").Value(a.key);
+    w.Key("spacing").Value(a.log_spacing ? "log" : "lin");
+    w.Key("values").BeginArray();
+    for (const SweepValue& v : a.values) {
+      if (v.number) {
+        w.Value(*v.number);
+      } else {
+        w.Value(v.toml);
+      }
+    }
+    w.EndArray();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.Key("hash").Value(hash_);
+  w.EndObject();
+  return w.str();
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  const size_t slash = text.find('/');
+  int k = -1, n = 0;
+  const auto parse = [](std::string_view s, int& out) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+  };
+  if (slash == std::string::npos ||
+      !parse(std::string_view(text).substr(0, slash), k) ||
+      !parse(std::string_view(text).substr(slash + 1), n) || n < 1 || k < 0 ||
+      k >= n) {
+    throw std::invalid_argument("--shard " + text +
+                                ": expected K/N with 0 ≤ K < N, e.g. 0/4");
+  }
+  return {k, n};
+}
+
+}  // namespace rfpt

@@ -1,0 +1,369 @@
+// Sweeps (method §10): the statistics on hand-computed cases, the sweep file's
+// schema, the canonical order, run ids and shards, and the SQLite store.
+#include "sweep/sweep.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "io/report.h"
+#include "sweep/hash.h"
+#include "sweep/stats.h"
+#include "sweep/store.h"
+#include "sweep/sweep_report.h"
+#include "test_util.h"
+
+namespace rfpt {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+namespace tu = testing_util;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(SweepStats, QuantilesMedianIqmAndCvarByHand) {
+  EXPECT_EQ(Median({3, 1, 2}), 2);
+  EXPECT_EQ(Median({4, 1, 3, 2}), 2.5);
+  EXPECT_EQ(SortedQuantile({1, 2, 3, 4, 5}, 0.25), 2);
+  EXPECT_DOUBLE_EQ(SortedQuantile({0, 10}, 0.975), 9.75);
+  // IQM of 1..8: drop 2 at each end, mean of 3, 4, 5, 6.
+  EXPECT_EQ(InterquartileMean({8, 1, 7, 2, 6, 3, 5, 4}), 4.5);
+  // n = 5: ⌊5/4⌋ = 1 dropped at each end: mean of 2, 3, 100.
+  EXPECT_EQ(InterquartileMean({1, 2, 3, 100, 1000}), 35);
+  EXPECT_EQ(InterquartileMean({1, 2, 3, 100}), 2.5);  // ⌊4/4⌋ = 1 each end
+  // CVaR₀.₉ of 1..10: the worst ⌈0.1 · 10⌉ = 1 value; of 1..20: 19, 20.
+  std::vector<double> ten, twenty;
+  for (int i = 1; i <= 20; ++i) {
+    if (i <= 10) ten.push_back(i);
+    twenty.push_back(i);
+  }
+  EXPECT_EQ(ConditionalValueAtRisk(ten, 0.9), 10);
+  EXPECT_EQ(ConditionalValueAtRisk(twenty, 0.9), 19.5);
+  EXPECT_EQ(ConditionalValueAtRisk({5}, 0.9), 5);
+  EXPECT_TRUE(std::isnan(Median({})));
+  EXPECT_TRUE(std::isnan(InterquartileMean({})));
+}
+
+TEST(SweepStats, BootstrapIntervalByHand) {
+  // One value: every resample's mean is it.
+  EXPECT_EQ(BootstrapMeanInterval({0.25}, 2000, 0, "x"),
+            std::make_pair(0.25, 0.25));
+  // {0, 1}: a resample's mean is 0, ½ or 1 with probability ¼, ½, ¼, so the
+  // 2.5 % and 97.5 % quantiles of 2000 of them are 0 and 1.
+  const auto [lo, hi] = BootstrapMeanInterval({0, 1}, 2000, 0, "x");
+  EXPECT_EQ(lo, 0);
+  EXPECT_EQ(hi, 1);
+  // Reproducible from its stream; another stream, another (equally valid)
+  // interval of a larger sample.
+  std::vector<double> v;
+  for (int i = 0; i < 30; ++i) v.push_back(i % 7);
+  EXPECT_EQ(BootstrapMeanInterval(v, 2000, 0, "a"),
+            BootstrapMeanInterval(v, 2000, 0, "a"));
+  const auto [a_lo, a_hi] = BootstrapMeanInterval(v, 2000, 0, "a");
+  EXPECT_LT(a_lo, Mean(v));
+  EXPECT_GT(a_hi, Mean(v));
+  // The mean's standard error is σ/√n ≈ 2.0/√30 ≈ 0.37: the interval spans
+  // about ±1.96 of it.
+  EXPECT_NEAR(a_hi - a_lo, 2 * 1.96 * 0.37, 0.3);
+}
+
+TEST(SweepStats, ProbabilityOfImprovementCountsTiesHalfAndDivergenceWorst) {
+  EXPECT_EQ(ProbabilityOfImprovement({1, 2, 3, 4}, {2, 2, 2, 2}), 0.375);
+  EXPECT_EQ(ProbabilityOfImprovement({1, kInf}, {kInf, kInf}), 0.75);
+  EXPECT_TRUE(std::isnan(ProbabilityOfImprovement({}, {})));
+  const auto [lo, hi] =
+      BootstrapImprovementInterval({1, 1, 1}, {2, 2, 2}, 2000, 0, "p");
+  EXPECT_EQ(lo, 1);
+  EXPECT_EQ(hi, 1);
+}
+
+TEST(SweepHash, Fnv1a128KnownVector) {
+  Fnv128 h;
+  h.Bytes("a");
+  EXPECT_EQ(h.Hex(), "d228cb696f1a8caf78912b704e4a8964");
+  EXPECT_NE(Fnv128().Add("ab").Add("c").Hex(),
+            Fnv128().Add("a").Add("bc").Hex());
+}
+
+std::filesystem::path WriteSweep(const std::string& name,
+                                 const std::string& text) {
+  const auto dir = tu::ScratchDir("sweep_" + name);
+  return tu::WriteFile(dir / (name + ".toml"), text);
+}
+
+constexpr const char* kSmallSweep = R"(
+scenario = "disturbed"
+controllers = ["pd", "rfpt"]
+replicates = 3
+seed = 5
+duration = 0.2
+[[axis]]
+key = "gains.lambda"
+values = [8.0, 12]
+[[axis]]
+key = "sensor.noise_q"
+range = { from = 1e-6, to = 1e-4, count = 3, spacing = "log" }
+)";
+
+TEST(Sweep, CanonicalOrderCellsAndSeeds) {
+  const ResolvedSweep sweep(LoadSweepFile(WriteSweep("order", kSmallSweep)),
+                            kDefaultMaxCycles);
+  const SweepSpec& spec = sweep.spec();
+  EXPECT_EQ(spec.cells(), 6);
+  ASSERT_EQ(sweep.runs().size(), 36u);
+  // The range's ends exactly as written, the middle on the log scale.
+  EXPECT_EQ(*spec.axes[1].values[0].number, 1e-6);
+  EXPECT_NEAR(*spec.axes[1].values[1].number, 1e-5, 1e-20);
+  EXPECT_EQ(*spec.axes[1].values[2].number, 1e-4);
+  EXPECT_EQ(spec.axes[0].values[1].toml, "12");  // an integer stays one
+  // index = (cell · R + r) · C + c; the first axis varies slowest.
+  const SweepRun& r = sweep.runs()[(4 * 3 + 2) * 2 + 1];
+  EXPECT_EQ(r.cell, 4);
+  EXPECT_EQ(r.replicate, 2);
+  EXPECT_EQ(r.controller, "rfpt");
+  EXPECT_EQ(r.seed, 7u);  // seed 5 + r
+  EXPECT_EQ(sweep.CellValues(4), (std::vector<int>{1, 1}));
+  EXPECT_EQ(r.scenario->GainsFor("rfpt")[Gain::kLambda], 12.0);
+  EXPECT_EQ(r.scenario->sensor.noise_q(0), *spec.axes[1].values[1].number);
+  EXPECT_EQ(r.scenario->duration, 0.2);
+  EXPECT_EQ(r.scenario->replicate, 2u);
+}
+
+TEST(Sweep, RunIdsAreStableDistinctAndFollowTheResolvedScenario) {
+  const auto file = WriteSweep("ids", kSmallSweep);
+  const ResolvedSweep a(LoadSweepFile(file), kDefaultMaxCycles);
+  const ResolvedSweep b(LoadSweepFile(file), kDefaultMaxCycles);
+  std::set<std::string> ids;
+  for (size_t i = 0; i < a.runs().size(); ++i) {
+    EXPECT_EQ(a.runs()[i].id, b.runs()[i].id);
+    EXPECT_EQ(a.runs()[i].id.size(), 32u);
+    ids.insert(a.runs()[i].id);
+  }
+  EXPECT_EQ(ids.size(), a.runs().size());
+  EXPECT_EQ(a.hash(), b.hash());
+  // A comment or another layout of the file changes nothing; another value
+  // changes the runs of its cells only.
+  const ResolvedSweep commented(
+      LoadSweepFile(
+          WriteSweep("ids2", std::string("# a comment\n") + kSmallSweep)),
+      kDefaultMaxCycles);
+  EXPECT_EQ(commented.hash(), a.hash());
+  std::string text = kSmallSweep;
+  text = tu::ReplaceOnce(text, "values = [8.0, 12]", "values = [8.0, 13]");
+  const ResolvedSweep other(LoadSweepFile(WriteSweep("ids3", text)),
+                            kDefaultMaxCycles);
+  EXPECT_NE(other.hash(), a.hash());
+  for (size_t i = 0; i < a.runs().size(); ++i) {
+    EXPECT_EQ(a.runs()[i].id == other.runs()[i].id, a.runs()[i].cell < 3) << i;
+  }
+}
+
+TEST(Sweep, ShardsPartitionTheRuns) {
+  const ResolvedSweep sweep(LoadSweepFile(WriteSweep("shards", kSmallSweep)),
+                            kDefaultMaxCycles);
+  for (int n = 1; n <= 7; ++n) {
+    std::vector<int> seen(sweep.runs().size(), 0);
+    for (int k = 0; k < n; ++k) {
+      for (const SweepRun* r : sweep.Shard(k, n)) {
+        EXPECT_EQ(r->index % n, k);
+        ++seen[static_cast<size_t>(r->index)];
+      }
+    }
+    for (const int s : seen) EXPECT_EQ(s, 1) << "n = " << n;
+  }
+  EXPECT_EQ(ParseShard("2/4"), std::make_pair(2, 4));
+  for (const char* bad : {"4/4", "-1/2", "1", "a/b", "1/0", "1/2/3", ""}) {
+    EXPECT_THROW(ParseShard(bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(Sweep, BadFilesNameFileLineAndKey) {
+  struct Case {
+    std::string text, message;
+  } cases[] = {
+      {"controllers = \"all\"\n", "scenario: missing"},
+      {"scenario = \"windy\"\ncontrollers = \"all\"\n",
+       "scenario: unknown scenario \"windy\""},
+      {"scenario = \"nominal\"\ncontrollers = [\"pd\", \"bogus\"]\n",
+       ":2: controllers: unknown controller \"bogus\""},
+      {"scenario = \"nominal\"\ncontrollers = \"all\"\nreplicates = 0\n",
+       ":3: replicates: must be in [1,"},
+      {"scenario = \"nominal\"\ncontrollers = \"all\"\nreplicats = 2\n",
+       ":3: replicats: unknown key"},
+      {"scenario = \"nominal\"\ncontrollers = \"all\"\n[[axis]]\nkey = "
+       "\"gains.lambda\"\n",
+       "axis[0]: give either values = [...] or range"},
+      {"scenario = \"nominal\"\ncontrollers = \"all\"\n[[axis]]\nkey = "
+       "\"x\"\nrange = { from = 0.0, to = 1.0, count = 3, spacing = \"log\" "
+       "}\n",
+       "axis[0].range: a log range needs from > 0"},
+      {"scenario = \"nominal\"\ncontrollers = \"all\"\n[[axis]]\nkey = "
+       "\"x\"\nrange = { from = 0.0, to = 1.0 }\n",
+       "axis[0].range.count: missing"},
+      {"scenario = \"nominal\"\ncontrollers = \"all\"\n[[axis]]\nkey = "
+       "\"x\"\nvalues = [1.0]\n[[axis]]\nkey = \"x\"\nvalues = [2.0]\n",
+       "axis[1].key: \"x\" is already an axis"},
+      {"scenario = \"nominal\"\ncontrollers = \"all\"\nduration = -1.0\n",
+       ":3: duration: must be > 0"},
+  };
+  for (const Case& c : cases) {
+    const auto file = WriteSweep("bad", c.text);
+    try {
+      LoadSweepFile(file);
+      ADD_FAILURE() << "parsed: " << c.text;
+    } catch (const ScenarioError& e) {
+      EXPECT_THAT(e.what(), AllOf(HasSubstr("bad.toml"), HasSubstr(c.message)))
+          << c.text;
+    }
+  }
+  // A value the scenario refuses names the sweep, the cell and the value.
+  const auto file = WriteSweep("badvalue", R"(scenario = "nominal"
+controllers = ["pd"]
+[[axis]]
+key = "sensor.noise_q"
+values = [1e-6, -1.0]
+)");
+  try {
+    ResolvedSweep(LoadSweepFile(file), kDefaultMaxCycles);
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("badvalue.toml: cell 1"),
+                                HasSubstr("sensor.noise_q = -1.0"),
+                                HasSubstr("must be ≥ 0")));
+  }
+}
+
+// Array elements of a scenario are reachable as --set and axis keys.
+TEST(Sweep, AxisKeysReachArrayElements) {
+  const auto file = WriteSweep("array", R"(scenario = "impulse"
+controllers = ["pd"]
+[[axis]]
+key = "disturbance.1.t0"
+values = [5.0]
+)");
+  const ResolvedSweep sweep(LoadSweepFile(file), kDefaultMaxCycles);
+  EXPECT_EQ(sweep.runs()[0].scenario->disturbance_terms.at(1).t0, 5.0);
+  const auto bad = WriteSweep("array_bad", R"(scenario = "impulse"
+controllers = ["pd"]
+[[axis]]
+key = "disturbance.9.t0"
+values = [5.0]
+)");
+  EXPECT_THROW(ResolvedSweep(LoadSweepFile(bad), kDefaultMaxCycles),
+               ScenarioError);
+}
+
+StoreHeader Header(const std::string& hash) {
+  StoreHeader h;
+  h.name = "t";
+  h.hash = hash;
+  h.spec_json = "{}";
+  h.tool_version = "test";
+  h.axis_keys = {"sensor.noise_q", "sensor.qdd"};
+  h.runs_expected = 4;
+  return h;
+}
+
+StoreRun Row(const std::string& id, long index, double rms) {
+  StoreRun r;
+  r.run_id = id;
+  r.run_index = index;
+  r.cell = index / 2;
+  r.controller = index % 2 == 0 ? "pd" : "rfpt";
+  r.replicate = 0;
+  r.seed = 3;
+  r.axis_values = {1e-6, std::string("difference")};
+  r.status = "finished";
+  r.metrics.assign(MetricNames().size(), rms);
+  r.metrics[1] = std::nan("");  // stored as NULL, read back as NaN
+  r.wall_s = 0.5;
+  return r;
+}
+
+TEST(SweepStore, InsertsReadsBackAndRefusesConflicts) {
+  const auto dir = tu::ScratchDir("store");
+  const auto file = dir / "s.sqlite";
+  {
+    SweepStore store(file, Header("h1"));
+    EXPECT_TRUE(store.Insert(Row("a", 0, 0.1)));
+    EXPECT_TRUE(store.Insert(Row("b", 1, 0.2)));
+    EXPECT_FALSE(store.Insert(Row("a", 0, 0.1)));  // the same again: no-op
+    StoreRun timing = Row("a", 0, 0.1);
+    timing.wall_s = 9;  // timing is not a result
+    EXPECT_FALSE(store.Insert(timing));
+    try {
+      store.Insert(Row("a", 0, 0.3));
+      ADD_FAILURE();
+    } catch (const StoreError& e) {
+      EXPECT_THAT(e.what(),
+                  AllOf(HasSubstr("s.sqlite"), HasSubstr("run a (pd, cell 0"),
+                        HasSubstr("other numbers")));
+    }
+    // All or nothing.
+    EXPECT_THROW(store.InsertAll({Row("c", 2, 0.1), Row("b", 1, 0.5)}),
+                 StoreError);
+    EXPECT_EQ(store.RunIds(), (std::set<std::string>{"a", "b"}));
+  }
+  const SweepStore reopened(file);
+  EXPECT_EQ(reopened.header().axis_keys, Header("").axis_keys);
+  EXPECT_EQ(reopened.header().runs_expected, 4);
+  const std::vector<StoreRun> runs = reopened.Runs();
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_TRUE(runs[0].SameResult(Row("a", 0, 0.1)));
+  EXPECT_TRUE(std::isnan(runs[0].metrics[1]));
+  EXPECT_EQ(std::get<std::string>(runs[1].axis_values[1]), "difference");
+  // Another sweep's store is refused, naming both.
+  try {
+    SweepStore other(file, Header("h2"));
+    ADD_FAILURE();
+  } catch (const StoreError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("hash h1"), HasSubstr("h2")));
+  }
+  // Not a store at all.
+  const auto text = tu::WriteFile(dir / "not.sqlite", "hello, world\n");
+  EXPECT_THROW(SweepStore{text}, StoreError);
+  EXPECT_THROW(SweepStore(dir / "absent.sqlite", Header("h1"), true),
+               StoreError);
+}
+
+TEST(SweepReport, AggregatesPerCellAndController) {
+  const auto dir = tu::ScratchDir("report");
+  SweepStore store(dir / "r.sqlite", Header("h"));
+  // Cell 0: pd 1, 2, 3, 4 (four replicates); rfpt 0.5, 3, 1, diverged.
+  const double pd[] = {1, 2, 3, 4}, rfpt[] = {0.5, 3, 1, 0};
+  for (long r = 0; r < 4; ++r) {
+    StoreRun a = Row("pd" + std::to_string(r), 2 * r, pd[r]);
+    StoreRun b = Row("rf" + std::to_string(r), 2 * r + 1, rfpt[r]);
+    a.cell = b.cell = 0;
+    a.replicate = b.replicate = r;
+    if (r == 3) {
+      b.status = "diverged";
+      b.diverged_at = 1.5;
+    }
+    store.Insert(a);
+    store.Insert(b);
+  }
+  SweepReportOptions options;
+  options.metrics = {"rms_e"};
+  const SweepReport report = MakeSweepReport(store, options);
+  EXPECT_EQ(report.runs_found, 8);
+  // rfpt's three finished runs: median 1, mean 1.5; one of four diverged;
+  // P(rfpt < pd) over the pairs (0.5 < 1, 3 > 2, 1 < 3, ∞ > 4) = 0.5.
+  EXPECT_THAT(report.csv,
+              HasSubstr("0,1e-06,difference,rfpt,rms_e,4,1,0.25,3,1,1.5,1.5,"));
+  EXPECT_THAT(report.csv, HasSubstr(",0.5,"));
+  EXPECT_THAT(report.json, HasSubstr("\"divergence_rate\": 0.25"));
+  EXPECT_THAT(report.markdown, HasSubstr("1/4 |"));
+  options.baseline = "slotine-li";
+  EXPECT_THROW(MakeSweepReport(store, options), std::invalid_argument);
+  options.baseline = "pd";
+  options.metrics = {"rms_q"};
+  EXPECT_THROW(MakeSweepReport(store, options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rfpt
