@@ -5,7 +5,7 @@ FUZZ_BUILD ?= build-fuzz
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build build-compute test run asan bench fuzz format clean
+.PHONY: all deps build build-compute test run sweep asan bench fuzz format clean
 
 all: build
 
@@ -33,6 +33,11 @@ fuzz: deps
 
 run: build
 	@bash scripts/run.sh $(BUILD) $(RESULTS)
+
+# The shipped sweeps in full (sweeps/*.toml but the quick one; minutes on 2 cores), each
+# resumable: an interrupted `make sweep` continues where it stopped.
+sweep: build
+	@bash scripts/sweeps.sh $(BUILD) $(RESULTS)
 
 asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFPT_SANITIZE=ON

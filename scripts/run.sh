@@ -14,6 +14,14 @@ rc=0
 "$bin" compare -s robustness --out "$results/robustness" --jobs 2 || rc=$?
 if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi
 echo
+echo "== rfptbench sweep noise-qd-quick: a reduced sweep (method §10), its report and figures"
+rm -f "$results/sweeps/noise-qd-quick.sqlite" "$results/sweeps/noise-qd-quick.sqlite-wal" \
+  "$results/sweeps/noise-qd-quick.sqlite-shm"   # a fresh store: this build's numbers
+"$bin" sweep noise-qd-quick --jobs 2 --db "$results/sweeps/noise-qd-quick.sqlite"
+"$bin" sweep-report "$results/sweeps/noise-qd-quick.sqlite" --metrics rms_e,max_e,tv_F \
+  > /dev/null
+/usr/bin/python3 tools/sweep_figures.py "$results/sweeps/noise-qd-quick"
+echo
 echo "== rfptbench validate: the paper's claims (method §7)"
 status=0
 "$bin" validate --out "$results" --jobs 2 || status=$?

@@ -9,6 +9,7 @@ folder can be zipped and mailed.  Inline CSS only: no scripts, fonts or CDNs.
 """
 import argparse
 import datetime
+import glob
 import html
 import json
 import math
@@ -321,6 +322,54 @@ def robustness_section(results):
             f"{about}.</p>" + "".join(out))
 
 
+def sweeps_section(results):
+    """One part per `rfptbench sweep-report` folder under RESULTS_DIR/sweeps/ (method §10)."""
+    reports = sorted(glob.glob(os.path.join(results, "sweeps", "*", "report.json")))
+    if not reports:
+        return ("<p class=missing>No sweep report in this folder — run <code>rfptbench sweep "
+                "SWEEP --db RESULTS_DIR/sweeps/NAME.sqlite</code>, then <code>rfptbench "
+                "sweep-report</code> on it.</p>")
+    out = []
+    for path in reports:
+        folder = os.path.dirname(path)
+        rel = os.path.relpath(folder, results)
+        doc = load_json(results, os.path.relpath(path, results), required=True)
+        try:
+            name, spec = doc["name"], doc["spec"]
+            found, expected = doc["runs_found"], doc["runs_expected"]
+            about = (f"{spec.get('description', '')} — scenario <code>{esc(spec['scenario'])}"
+                     f"</code>, {found} of {expected} runs"
+                     f"{' (incomplete)' if found < expected else ''}, "
+                     f"{spec['replicates']} replicates per cell and controller; baseline "
+                     f"<code>{esc(doc['baseline'])}</code>.")
+        except (KeyError, TypeError) as e:
+            raise InputError(f"malformed {path}: {e}")
+        out.append(f"<h3 id='sweep-{esc(name)}'>{esc(name)}</h3><p>{about}</p>")
+        figures = load_json(results, os.path.join(rel, "figures.json"), required=False) or []
+        for fig in figures[:1]:  # the first metric's figure; the others are linked
+            src = url(*rel.split(os.sep), f"{fig['file']}.png")
+            svg = url(*rel.split(os.sep), f"{fig['file']}.svg")
+            out.append(f"<figure><img src='{src}' alt='{esc(fig['caption'])}' loading=lazy>"
+                       f"<figcaption>{esc(fig['caption'])}. <a href='{svg}'>SVG</a>"
+                       "</figcaption></figure>")
+        others = ", ".join(f"<a href='{url(*rel.split(os.sep), f['file'] + '.png')}'>"
+                           f"{esc(f['metric'])}</a>" for f in figures[1:])
+        md_path = os.path.join(folder, "report.md")
+        md = ""
+        if os.path.exists(md_path):
+            with open(md_path, encoding="utf-8") as f:
+                md = f.read()
+        out.append("<details class=sweep><summary>Tables (report.md)</summary>"
+                   + markdown_to_html(md) + "</details>")
+        links = [f"<a href='{url(*rel.split(os.sep), n)}'>{n}</a>"
+                 for n in ("report.json", "report.csv", "report.md")]
+        out.append(f"<p><small>{'Other metrics: ' + others + '. ' if others else ''}"
+                   f"Data: {', '.join(links)}.</small></p>")
+    return ("<p>Sweeps over scenario keys with replicates (method §10): per cell and "
+            "controller the mean with its 95 % bootstrap interval, the median and the "
+            "divergence rate.</p>" + "\n".join(out))
+
+
 def videos_section(results, scenarios):
     out = []
     for s in scenarios:
@@ -367,6 +416,7 @@ def build_page(results):
          "those up to divergence, or — if none).</p>" + table),
         ("validate", "The paper's claims (rfptbench validate)", validate),
         ("robustness", "Robustness (method §9)", robustness_section(results)),
+        ("sweeps", "Sweeps (method §10)", sweeps_section(results)),
         ("runtime", "Run time", bench_section(results)),
         ("figures", "Figures", figures_section(results)),
         ("videos", "Videos", videos_section(results, list(scenarios))),

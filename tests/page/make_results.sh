@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Test fixture for the figure and page tests: a real but short results folder, made by the
 # suite's own commands (compare and validate on the defaults cut to 2 s, two 2 s draft videos;
-# compare on the chain's two scenarios, 2 s, in RESULTS-chain3).
+# compare on the chain's two scenarios, 2 s, in RESULTS-chain3; a tiny sweep's report).
 set -euo pipefail
 bin=$1
 out=$2
-rm -rf "$out" "$out-chain3"
+rm -rf "$out" "$out-chain3" "$out-sweep.toml"
 "$bin" compare --duration 2 --jobs 2 --out "$out" > /dev/null
 "$bin" compare -s chain3-nominal,chain3-disturbed --duration 2 --jobs 2 --out "$out-chain3" \
   > /dev/null
@@ -14,6 +14,22 @@ rc=0  # exit 3: a run diverged, which the page shows
 "$bin" compare -c pd,rfpt,rfpt-maidcr -s robustness --duration 1 --jobs 2 \
   --out "$out/robustness" > /dev/null 2>&1 || rc=$?
 if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi
+# A tiny sweep (method §10), its report and figures, as make run makes them.
+tools="$(cd "$(dirname "$0")/../../tools" && pwd)"
+cat > "$out-sweep.toml" <<'TOML'
+description = "page fixture: two noise levels, two controllers, two replicates, 0.5 s"
+scenario = "noise"
+controllers = ["pd", "rfpt-maidcr"]
+replicates = 2
+duration = 0.5
+[[axis]]
+key = "sensor.noise_qd"
+values = [1e-4, 1e-3]
+TOML
+mkdir -p "$out/sweeps"
+"$bin" sweep "$out-sweep.toml" --jobs 2 --db "$out/sweeps/tiny.sqlite" > /dev/null 2>&1
+"$bin" sweep-report "$out/sweeps/tiny.sqlite" --metrics rms_e,tv_F > /dev/null
+/usr/bin/python3 "$tools/sweep_figures.py" "$out/sweeps/tiny" > /dev/null
 for s in nominal disturbed; do
   "$bin" render -s "$s" -c pd,aidcr,rfpt-maidcr --duration 2 --width 960 --height 360 \
     --quality draft -o "$out/videos/$s.mp4" > /dev/null

@@ -15,6 +15,7 @@ failure; chromium is always shut down, and the whole test is bounded by --timeou
 """
 import argparse
 import base64
+import glob
 import json
 import os
 import re
@@ -138,8 +139,18 @@ def check_page(driver, base, args, errors):
     if os.path.exists(captions):
         with open(captions) as f:
             nfig = len(json.load(f)["figures"])
+        # and the first figure of each sweep report
+        for sweep_figs in glob.glob(os.path.join(results, "sweeps", "*", "figures.json")):
+            with open(sweep_figs) as f:
+                nfig += min(1, len(json.load(f)))
         if len(imgs) != nfig:
-            errors.append(f"{len(imgs)} <img> on the page, {captions} lists {nfig} figures")
+            errors.append(f"{len(imgs)} <img> on the page, {captions} and the sweep "
+                          f"reports list {nfig} figures")
+    nsweeps = len(glob.glob(os.path.join(results, "sweeps", "*", "report.json")))
+    tables = driver.execute_script(
+        "return document.querySelectorAll('#sweeps details.sweep table').length")
+    if nsweeps and tables < 2 * nsweeps:  # a metric's table and P(improvement) at least
+        errors.append(f"{nsweeps} sweep reports but {tables} sweep tables on the page")
     print(f"test_page: {len(imgs)} images checked")
 
     with open(os.path.join(results, "summary.json")) as f:
