@@ -52,8 +52,13 @@ if(RFPT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Where the binaries look for the shipped models/ and scenarios/ unless RFPTBENCH_DATA_DIR is set.
+# Where the binaries look for the shipped models/, scenarios/ and sweeps/: $RFPTBENCH_DATA_DIR,
+# else the installed share/rfptbench next to the binary (bin/../share/rfptbench), else this
+# source tree (a build that is not installed).
+include(GNUInstallDirs)
 set(RFPT_DATA_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH "Folder holding models/ and scenarios/")
+file(RELATIVE_PATH RFPT_INSTALL_DATA_RELATIVE "/prefix/${CMAKE_INSTALL_BINDIR}"
+     "/prefix/${CMAKE_INSTALL_DATADIR}/rfptbench")
 
 add_subdirectory(src)
 if(RFPT_FUZZ)
@@ -69,3 +74,20 @@ endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# cmake --install build --prefix P: P/bin/rfptbench and P/share/rfptbench/{models,scenarios,
+# sweeps,tools}; cpack (in build/) makes a .deb of the same.
+install(TARGETS rfptbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY models scenarios sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench)
+install(PROGRAMS tools/figures.py tools/make_page.py tools/sweep_figures.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/tools)
+install(DIRECTORY scripts/slurm DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/scripts
+        USE_SOURCE_PERMISSIONS OPTIONAL)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME rfptbench)
+set(CPACK_PACKAGE_CONTACT "rfptbench maintainers <rfptbench@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "RFPT/AIDCR controllers against baselines on MuJoCo plants: benchmarks, sweeps, videos")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends: from the libraries the binary links
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

@@ -38,7 +38,8 @@ if(RFPT_FUZZ)
 else()
   target_link_libraries(rfpt_io PUBLIC rfpt_sim rfpt_plants PRIVATE PkgConfig::TOMLPP)
 endif()
-target_compile_definitions(rfpt_io PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}")
+target_compile_definitions(rfpt_io PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}"
+                           PRIVATE RFPT_INSTALL_DATA_RELATIVE="${RFPT_INSTALL_DATA_RELATIVE}")
 
 rfpt_library(rfpt_experiment experiment/batch.cc)
 target_link_libraries(rfpt_experiment PUBLIC rfpt_io rfpt_sim)

@@ -59,3 +59,10 @@ endif()
 # The test replaces the global operator new/delete with malloc/free; GCC 12 flags the pair
 # it inlines from the standard library as mismatched although both sides are ours.
 target_compile_options(allocation_test PRIVATE -Wno-mismatched-new-delete)
+
+# The installed tree and the .deb, with the source tree hidden (issue: installable for
+# cluster nodes).
+add_test(NAME install_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_test PROPERTIES TIMEOUT 120)

@@ -5,6 +5,7 @@
 #include "control/registry.h"
 #include "io/scenario_file.h"
 #include "plants/registry.h"
+#include "sweep/sweep.h"
 
 namespace rfpt::cli {
 
@@ -32,6 +33,16 @@ Command AddListCommand(CLI::App& app) {
               std::string what;
               try {
                 what = LoadScenarioFile(ResolveScenario(name)).description;
+              } catch (const ScenarioError& e) {
+                what = std::string("INVALID: ") + e.what();
+              }
+              std::printf("  %-17s %s\n", name.c_str(), what.c_str());
+            }
+            std::printf("sweeps (%s):\n", (DataDir() / "sweeps").c_str());
+            for (const std::string& name : ShippedSweepNames()) {
+              std::string what;
+              try {
+                what = LoadSweepFile(ResolveSweepFile(name)).description;
               } catch (const ScenarioError& e) {
                 what = std::string("INVALID: ") + e.what();
               }

@@ -45,9 +45,9 @@ int main(int argc, char** argv) {
       "rfptbench: RFPT-based adaptivity and the modified AIDCR against "
       "baselines on\n"
       "plants simulated by MuJoCo (see `rfptbench list`; docs/method.md). "
-      "Data folder (models/, scenarios/): "
-      "$RFPTBENCH_DATA_DIR,\n"
-      "else " RFPT_DEFAULT_DATA_DIR "."};
+      "Data folder (models/, scenarios/, sweeps/): $RFPTBENCH_DATA_DIR, else "
+      "bin/../share/rfptbench when installed, else the source tree; here:\n" +
+      rfpt::DataDir().string()};
   app.require_subcommand(1);
   const std::vector<Command> commands = {
       AddListCommand(app),       AddRunCommand(app),

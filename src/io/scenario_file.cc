@@ -931,6 +931,20 @@ std::filesystem::path DataDir() {
       env != nullptr && *env != '\0') {
     return env;
   }
+  // An installed binary: P/bin/rfptbench next to P/share/rfptbench (found
+  // from the binary's own path, so the prefix can be moved).
+  static const std::filesystem::path installed = [] {
+    std::error_code ec;
+    const std::filesystem::path exe =
+        std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) return std::filesystem::path();
+    const std::filesystem::path dir =
+        (exe.parent_path() / RFPT_INSTALL_DATA_RELATIVE).lexically_normal();
+    return std::filesystem::is_directory(dir / "scenarios", ec)
+               ? dir
+               : std::filesystem::path();
+  }();
+  if (!installed.empty()) return installed;
   return RFPT_DEFAULT_DATA_DIR;
 }
 

@@ -52,8 +52,9 @@ std::string ResolvedScenarioText(
     const std::filesystem::path& file,
     const std::vector<ScenarioOverride>& overrides = {});
 
-// The folder holding models/ and scenarios/: $RFPTBENCH_DATA_DIR, else the
-// built-in one.
+// The folder holding models/, scenarios/ and sweeps/: $RFPTBENCH_DATA_DIR,
+// else the installed one next to the binary (bin/../share/rfptbench), else
+// the source tree the binary was built from.
 std::filesystem::path DataDir();
 
 // `name_or_path` is a path when it ends in ".toml" or contains a '/', else the

@@ -175,6 +175,17 @@ SweepAxis ReadAxis(const SweepReader& r, const toml::node& node,
 
 }  // namespace
 
+std::vector<std::string> ShippedSweepNames() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e :
+       std::filesystem::directory_iterator(DataDir() / "sweeps", ec)) {
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::filesystem::path ResolveSweepFile(const std::string& name_or_path) {
   const std::filesystem::path p(name_or_path);
   std::error_code ec;
@@ -183,16 +194,12 @@ std::filesystem::path ResolveSweepFile(const std::string& name_or_path) {
       throw ScenarioError(name_or_path + ": no such sweep file");
     return p;
   }
-  const std::filesystem::path dir = DataDir() / "sweeps";
-  const std::filesystem::path shipped = dir / (name_or_path + ".toml");
+  const std::filesystem::path shipped =
+      DataDir() / "sweeps" / (name_or_path + ".toml");
   if (std::filesystem::is_regular_file(shipped, ec)) return shipped;
-  std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
-    if (e.path().extension() == ".toml") names.push_back(e.path().stem());
-  }
-  std::sort(names.begin(), names.end());
   std::string known;
-  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  for (const std::string& n : ShippedSweepNames())
+    known += (known.empty() ? "" : ", ") + n;
   throw ScenarioError("unknown sweep \"" + name_or_path + "\" (shipped: " +
                       known + "; or give a path to a .toml file)");
 }

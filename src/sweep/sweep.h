@@ -62,6 +62,9 @@ struct SweepSpec {
   }
 };
 
+// The shipped sweeps' names (sorted), from DataDir()/sweeps/*.toml.
+std::vector<std::string> ShippedSweepNames();
+
 // `name_or_path` is a path when it ends in ".toml" or contains a '/', else the
 // name of a file in DataDir()/sweeps. Throws ScenarioError naming the known
 // ones.
