@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# make bench: Google Benchmark's JSON in RESULTS/bench.json and a ratio table in RESULTS/bench.md.
+# make bench: Google Benchmark's JSON in RESULTS/bench.json (step_bench) and
+# RESULTS/bench_sweep.json (sweep_bench; RFPT_BENCH_SWEEP=0 skips it), and the tables in
+# RESULTS/bench.md.
 set -euo pipefail
 build=${1:-build}
 results=${2:-results}
@@ -10,6 +12,13 @@ tmp="$results/bench.json.tmp"
 "$build/bin/step_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=false \
   --benchmark_out="$tmp" --benchmark_out_format=json "$@"
 mv "$tmp" "$results/bench.json"
-/usr/bin/python3 tools/bench_table.py "$results/bench.json" "$results/bench.md"
+sweep_args=()
+if [ "${RFPT_BENCH_SWEEP:-1}" = 1 ]; then
+  "$build/bin/sweep_bench" --benchmark_repetitions=3 --benchmark_out="$tmp" \
+    --benchmark_out_format=json > /dev/null
+  mv "$tmp" "$results/bench_sweep.json"
+  sweep_args=(--sweep "$results/bench_sweep.json")
+fi
+/usr/bin/python3 tools/bench_table.py "$results/bench.json" "$results/bench.md" "${sweep_args[@]}"
 echo "wrote $results/bench.json and $results/bench.md" >&2
 cat "$results/bench.md"

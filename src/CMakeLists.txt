@@ -58,9 +58,11 @@ endif()
 
 # Sweeps (method §10): specs, the SQLite store, statistics, reports.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
-rfpt_library(rfpt_sweep sweep/sweep.cc sweep/store.cc sweep/stats.cc sweep/sweep_report.cc)
-target_link_libraries(rfpt_sweep PUBLIC rfpt_io rfpt_sim PRIVATE PkgConfig::TOMLPP
-                      PkgConfig::SQLITE3)
+rfpt_library(rfpt_sweep sweep/sweep.cc sweep/store.cc sweep/stats.cc sweep/sweep_report.cc
+  sweep/run_sweep.cc)
+target_link_libraries(rfpt_sweep PUBLIC rfpt_experiment rfpt_io rfpt_sim PRIVATE
+                      PkgConfig::TOMLPP PkgConfig::SQLITE3)
+target_compile_definitions(rfpt_sweep PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
 
 add_executable(rfptbench
   cli/main.cc
@@ -75,7 +77,6 @@ add_executable(rfptbench
   $<IF:$<BOOL:${RFPT_WITH_RENDER}>,cli/render_command.cc,cli/render_unavailable.cc>
 )
 target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_sweep CLI11::CLI11 rfpt_warnings)
-target_compile_definitions(rfptbench PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
 if(RFPT_WITH_RENDER)
   target_link_libraries(rfptbench PRIVATE rfpt_render)
   target_compile_definitions(rfptbench PRIVATE RFPT_WITH_RENDER=1)

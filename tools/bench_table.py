@@ -15,6 +15,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("bench_json", help="Google Benchmark JSON output")
     parser.add_argument("out_md", help="Markdown table to write")
+    parser.add_argument("--sweep", help="sweep_bench's JSON: adds the sweep table")
     args = parser.parse_args()
     try:
         with open(args.bench_json, encoding="utf-8") as f:
@@ -57,6 +58,26 @@ def main() -> int:
             continue
         ratio = "" if name.startswith("BM_ControllerCompute/") else f"{ns(b) / ns(bare):.2f}"
         lines.append(f"| {name} | {ns(b):.1f} ns | {ratio} | |")
+    if args.sweep:
+        try:
+            with open(args.sweep, encoding="utf-8") as f:
+                sweep = json.load(f)["benchmarks"]
+        except (OSError, ValueError, KeyError) as e:
+            print(f"bench_table: error: {args.sweep}: {e}", file=sys.stderr)
+            return 2
+        medians = [b for b in sweep if b.get("aggregate_name") == "median"] or \
+                  [b for b in sweep if b.get("run_type", "iteration") == "iteration"]
+        rows = {b.get("run_name", b["name"]).split("/iterations")[0]: b for b in medians}
+        one, two = rows.get("BM_Sweep/jobs:1"), rows.get("BM_Sweep/jobs:2")
+        lines += ["", "Sweep machinery (bench/sweep_bench.cc: 28 runs of 3 s into a fresh "
+                  "SQLite store; overhead = wall × threads / Σ episodes' wall − 1):", "",
+                  "| benchmark | wall per sweep | runs/s | cycles/s | overhead |",
+                  "|---|---:|---:|---:|---:|"]
+        for name, b in rows.items():
+            lines.append(f"| {name} | {ns(b) / 1e6:.0f} ms | {b['runs_per_s']:.1f} | "
+                         f"{b['cycles_per_s']:.3g} | {100 * b['overhead']:.1f} % |")
+        if one and two:
+            lines += ["", f"Scaling from 1 to 2 threads: {ns(one) / ns(two):.2f}×."]
     tmp = args.out_md + ".tmp"
     with open(tmp, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")

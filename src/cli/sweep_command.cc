@@ -2,10 +2,8 @@
 // into a resumable SQLite store, shards merged by run id, and the statistics.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "cli/commands.h"
@@ -15,6 +13,7 @@
 #include "io/report.h"
 #include "io/scenario_file.h"
 #include "sim/stop.h"
+#include "sweep/run_sweep.h"
 #include "sweep/store.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_report.h"
@@ -32,48 +31,6 @@ struct SweepOptions {
   long max_cycles = kDefaultMaxCycles;
 };
 
-StoreHeader HeaderOf(const ResolvedSweep& sweep) {
-  StoreHeader h;
-  h.name = sweep.spec().name;
-  h.hash = sweep.hash();
-  h.spec_json = sweep.Json();
-  std::ifstream in(sweep.spec().file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  h.sweep_file = text.str();
-  h.tool_version = RFPT_VERSION;
-  for (const SweepAxis& a : sweep.spec().axes) h.axis_keys.push_back(a.key);
-  h.runs_expected = static_cast<long>(sweep.runs().size());
-  return h;
-}
-
-StoreRun RowOf(const ResolvedSweep& sweep, const SweepRun& run,
-               const EpisodeResult& r) {
-  StoreRun row;
-  row.run_id = run.id;
-  row.run_index = run.index;
-  row.cell = run.cell;
-  row.controller = run.controller;
-  row.replicate = run.replicate;
-  row.seed = static_cast<long>(run.seed);
-  const std::vector<int> values = sweep.CellValues(run.cell);
-  for (size_t a = 0; a < values.size(); ++a) {
-    const SweepValue& v =
-        sweep.spec().axes[a].values[static_cast<size_t>(values[a])];
-    if (v.number) {
-      row.axis_values.emplace_back(*v.number);
-    } else {
-      row.axis_values.emplace_back(v.toml);
-    }
-  }
-  row.status = r.diverged_at ? "diverged" : "finished";
-  row.diverged_at = r.diverged_at;
-  row.metrics = MetricValues(r.metrics);
-  row.wall_s = r.timing.wall_s;
-  row.ns_per_step = r.timing.ns_per_step;
-  return row;
-}
-
 int Sweep(const SweepOptions& opt) {
   const auto [shard, shards] = ParseShard(opt.shard);
   const ResolvedSweep sweep(LoadSweepFile(ResolveSweepFile(opt.sweep)),
@@ -84,16 +41,13 @@ int Sweep(const SweepOptions& opt) {
                                              "sweeps" / (spec.name + ".sqlite")
                                        : std::filesystem::path(opt.db);
   if (!db.parent_path().empty()) EnsureWritableDirectory(db.parent_path());
-  SweepStore store(db, HeaderOf(sweep), opt.resume);
+  SweepStore store(db, StoreHeaderOf(sweep), opt.resume);
 
   const std::set<std::string> stored = store.RunIds();
   const std::vector<const SweepRun*> mine = sweep.Shard(shard, shards);
   std::vector<const SweepRun*> todo;
-  std::vector<RunSpec> specs;
   for (const SweepRun* r : mine) {
-    if (stored.count(r->id) != 0) continue;
-    todo.push_back(r);
-    specs.push_back({r->controller, r->scenario, {}});
+    if (stored.count(r->id) == 0) todo.push_back(r);
   }
   std::printf(
       "sweep %s: %ld cells × %zu controllers × %d replicates = %zu runs; "
@@ -105,32 +59,25 @@ int Sweep(const SweepOptions& opt) {
   std::fflush(stdout);
 
   BatchProgress progress;
-  long diverged = 0;
-  const auto start = std::chrono::steady_clock::now();
+  SweepRunStats stats;
   try {
     Progress bar("sweep", progress, false);
-    RunBatch(specs, opt.jobs, &progress, [&](size_t i, const EpisodeResult& r) {
-      store.Insert(RowOf(sweep, *todo[i], r));
-      if (r.diverged_at) ++diverged;
-      bar.RunDone(r);
-    });
+    stats = RunSweepRuns(sweep, todo, store, opt.jobs, &progress,
+                         [&](const EpisodeResult& r) { bar.RunDone(r); });
   } catch (const Interrupted& e) {
     throw Interrupted(e.signal(), std::to_string(progress.runs_done.load()) +
                                       " runs of this shard are in " +
                                       db.string() +
                                       "; run the same command again to resume");
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
-  const long cycles = progress.cycles_total;
+  const double wall = stats.wall_s;
   std::printf(
-      "sweep %s: %zu runs stored (%ld diverged) in %.1f s: %.2f runs/s, "
+      "sweep %s: %ld runs stored (%ld diverged) in %.1f s: %.2f runs/s, "
       "%.3g cycles/s; %s holds %zu of the sweep's %zu runs\n",
-      spec.name.c_str(), todo.size(), diverged, wall,
-      wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0,
-      wall > 0 ? static_cast<double>(cycles) / wall : 0.0, db.string().c_str(),
-      store.RunIds().size(), sweep.runs().size());
+      spec.name.c_str(), stats.runs, stats.diverged, wall,
+      wall > 0 ? static_cast<double>(stats.runs) / wall : 0.0,
+      wall > 0 ? static_cast<double>(stats.cycles) / wall : 0.0,
+      db.string().c_str(), store.RunIds().size(), sweep.runs().size());
   return kOk;
 }
 
