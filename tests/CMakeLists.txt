@@ -66,3 +66,10 @@ add_test(NAME install_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_test PROPERTIES TIMEOUT 120)
+
+# A real one-node Slurm cluster (Debian's slurmctld, slurmd, munge; root): a sweep as a job
+# array of 4 tasks through scripts/slurm/sweep.sh, merged, equal to a local run.
+add_test(NAME slurm_test
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm.sh $<TARGET_FILE:rfptbench>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/slurm)
+set_tests_properties(slurm_test PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
