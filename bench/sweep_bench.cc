@@ -1,5 +1,5 @@
-// The sweep machinery's cost and scaling (method §10): one small sweep (2 cells
-// × 7 controllers × 2 replicates of 3 s on `noise`) into a fresh SQLite store,
+// The sweep machinery's cost and scaling (method §10): one small sweep (4 cells
+// × 7 controllers × 2 replicates of 1.5 s on `noise`) into a fresh SQLite store,
 // on 1 and on 2 threads. Counters: runs/s and control cycles/s of the whole
 // sweep, and overhead = wall · threads / Σ episodes' own wall − 1 (what the
 // store, the scheduling and the waiting add to the episodes).
@@ -18,10 +18,10 @@ constexpr const char* kSweep = R"(
 scenario = "noise"
 controllers = "all"
 replicates = 2
-duration = 3.0
+duration = 1.5
 [[axis]]
 key = "sensor.noise_qd"
-values = [1e-4, 1e-3]
+values = [1e-5, 1e-4, 3e-4, 1e-3]
 )";
 
 void BM_Sweep(benchmark::State& state) {

@@ -69,7 +69,7 @@ def main() -> int:
                   [b for b in sweep if b.get("run_type", "iteration") == "iteration"]
         rows = {b.get("run_name", b["name"]).split("/iterations")[0]: b for b in medians}
         one, two = rows.get("BM_Sweep/jobs:1"), rows.get("BM_Sweep/jobs:2")
-        lines += ["", "Sweep machinery (bench/sweep_bench.cc: 28 runs of 3 s into a fresh "
+        lines += ["", "Sweep machinery (bench/sweep_bench.cc: 56 runs of 1.5 s into a fresh "
                   "SQLite store; overhead = wall × threads / Σ episodes' wall − 1):", "",
                   "| benchmark | wall per sweep | runs/s | cycles/s | overhead |",
                   "|---|---:|---:|---:|---:|"]
