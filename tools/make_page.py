@@ -123,10 +123,14 @@ def comparison_table(summary, path):
     def value(run, key):
         return (run.get("timing") or {}).get(key) if key == "ns_per_step" else run.get(key)
 
-    # the best (smallest) finite value of each column among runs that did not diverge
+    # the best (smallest) finite value of each column among runs that did not diverge;
+    # not of ns/step: compare's runs share the cores, so its timing is too noisy to rank
+    # (the run-time comparison is the benchmark section's)
     best = {}
     for s in scens:
         for key, *_ in COLUMNS:
+            if key == "ns_per_step":
+                continue
             vals = [value(r, key) for (c, sc), r in runs.items()
                     if sc == s and r.get("diverged_at") is None
                     and number(value(r, key), "g") is not None]
@@ -412,7 +416,7 @@ def build_page(results):
     sections = [
         ("comparison", "Comparison of the controllers",
          f"<p>{esc(about)}. ‖Θ̂ − Θ‖ is the Euclidean norm of the final estimate's error over "
-         f"the plant's parameters in their SI units ({esc(plant_text)}). Bold: the best value of a column; red: the run diverged (its metrics are "
+         f"the plant's parameters in their SI units ({esc(plant_text)}). Bold: the best value of a column (not of ns/step: the runs of a compare share the cores, so its wall-clock times are noisy; the run-time comparison is in <a href='#runtime'>Run time</a>); red: the run diverged (its metrics are "
          "those up to divergence, or — if none).</p>" + table),
         ("validate", "The paper's claims (rfptbench validate)", validate),
         ("robustness", "Robustness (method §9)", robustness_section(results)),

@@ -158,6 +158,17 @@ def check_page(driver, base, args, errors):
     rows = driver.execute_script("return document.querySelectorAll('table.compare tr').length")
     if rows != ncontrollers + 2:  # two heading rows
         errors.append(f"comparison table has {rows - 2} controller rows, expected {ncontrollers}")
+    bold_timing = driver.execute_script("""
+        const heads = [...document.querySelectorAll('table.compare tr:nth-child(2) th')]
+            .map(t => t.innerText);
+        let n = 0;
+        for (const tr of document.querySelectorAll('table.compare tr'))
+          [...tr.querySelectorAll('td')].forEach((td, i) => {
+            if (td.classList.contains('best') && (heads[i] || '').startsWith('ns/step')) n++;
+          });
+        return n;""")
+    if bold_timing:
+        errors.append(f"{bold_timing} ns/step cells are bolded as best; timing is not ranked")
     rpath = os.path.join(results, "robustness", "summary.json")
     if os.path.exists(rpath):
         with open(rpath) as f:
