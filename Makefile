@@ -5,7 +5,7 @@ FUZZ_BUILD ?= build-fuzz
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build build-compute test run sweep asan bench fuzz format clean
+.PHONY: all deps build build-compute test run sweep asan bench bench-instr fuzz format clean
 
 all: build
 
@@ -48,6 +48,10 @@ asan: deps
 
 bench: build
 	@bash scripts/bench.sh $(BUILD) $(RESULTS)
+
+# Instruction counts per cycle under Callgrind: results/bench-instr.{json,md}.
+bench-instr: build
+	/usr/bin/python3 tools/bench_instr.py $(BUILD)/bin/instr_bench $(RESULTS)
 
 format:
 	clang-format -i --style=Google $$(git ls-files '*.h' '*.cc')

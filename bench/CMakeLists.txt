@@ -17,3 +17,15 @@ if(BUILD_TESTING)
            --benchmark_min_time=0.001)
   set_tests_properties(sweep_bench_smoke PROPERTIES LABELS bench)
 endif()
+
+# Instruction counts under Callgrind (make bench-instr, scripts/bench_instr.sh).
+add_executable(instr_bench instr_bench.cc)
+target_link_libraries(instr_bench PRIVATE rfpt_core rfpt_warnings)
+if(BUILD_TESTING)
+  # Two cases briefly under Callgrind; a repeated one must agree to 0.5 %.
+  add_test(NAME bench_instr_smoke
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/bench_instr.py
+                   $<TARGET_FILE:instr_bench> ${CMAKE_BINARY_DIR}/bench-instr-smoke
+                   --cycles 2000 --cases bare,closed/rfpt-maidcr --max-repeat-deviation 0.005)
+  set_tests_properties(bench_instr_smoke PROPERTIES LABELS bench TIMEOUT 120)
+endif()

@@ -15,6 +15,7 @@ packages=(
   libosmesa6-dev                      # off-screen rendering
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   clang libfuzzer-14-dev              # make fuzz (and its short run in make test)
+  valgrind                            # make bench-instr (Callgrind instruction counts)
   python3-matplotlib                  # figures (tools/figures.py)
   chromium                            # headless check of results/index.html
   chromium-driver python3-selenium    # drives chromium in tests/page/test_page.py

@@ -1,0 +1,116 @@
+// Instruction counts of the measured loops (issue 16): one case per process,
+// run under `valgrind --tool=callgrind --collect-atstart=no`; only the loop of
+// `cycles` control cycles is collected (Callgrind's client requests toggle it),
+// so start-up, model loading and warm-up stay outside. scripts/bench_instr.sh
+// runs every case and divides by the cycles. Outside Valgrind the requests do
+// nothing and the program just runs.
+//
+//   instr_bench CASE CYCLES
+//   CASE: bare | plant | closed/<controller> | trace/<controller>
+#include <valgrind/callgrind.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "experiment/batch.h"
+#include "io/scenario_file.h"
+#include "io/trace.h"
+#include "plant/hooks.h"
+#include "plant/mujoco_errors.h"
+#include "plant/plant_hooks.h"
+#include "plants/registry.h"
+#include "sim/episode.h"
+
+namespace rfpt {
+namespace {
+
+constexpr long kWarmUp = 1000;  // cycles before collection starts
+
+void DriveForce(const PlantModel& plant, mjData* d) {
+  plant.SetControl(
+      d, AxisValues(50 * std::sin(2 * d->time), -30 * std::cos(3 * d->time)));
+}
+
+// mj_step of the paper's plant, with no callbacks (bare) or the passive hook.
+void EngineLoop(bool passive, long cycles) {
+  const auto plant = LoadPlant(DataDir() / "models/coupled_vdp.xml");
+  MjDataPtr d = plant->MakeData();
+  plant->SetState(d.get(), AxisValues(0.5, -0.3), AxisVector::Zero(2));
+  PassiveOnlyHooks hooks(*plant);
+  std::unique_ptr<HookBinding> bind;
+  if (passive) {
+    bind = std::make_unique<HookBinding>(d.get(), &hooks);
+  } else {
+    UninstallHooksForBenchmark();
+  }
+  for (long n = 0; n < kWarmUp; ++n) {
+    DriveForce(*plant, d.get());
+    mj_step(plant->model(), d.get());
+  }
+  CALLGRIND_TOGGLE_COLLECT;
+  for (long n = 0; n < cycles; ++n) {
+    DriveForce(*plant, d.get());
+    mj_step(plant->model(), d.get());
+  }
+  CALLGRIND_TOGGLE_COLLECT;
+  if (!passive) RestoreHooksAfterBenchmark();
+}
+
+// Control cycles of an episode on `disturbed` (trace on or off).
+void EpisodeLoop(const std::string& controller, bool trace, long cycles) {
+  Scenario s = LoadScenarioFile(ResolveScenario("disturbed"));
+  const double needed =
+      static_cast<double>(cycles + kWarmUp + 1) * s.plant->timestep();
+  s.duration = std::max(s.duration, needed);
+  std::unique_ptr<TraceWriter> writer;
+  if (trace) {
+    writer = std::make_unique<TraceWriter>(
+        std::filesystem::temp_directory_path() / "rfptbench_instr_trace.csv",
+        *s.plant);
+  }
+  Episode episode(s, MakeController(s, controller), writer.get());
+  for (long n = 0; n < kWarmUp; ++n) episode.Step();
+  CALLGRIND_TOGGLE_COLLECT;
+  for (long n = 0; n < cycles; ++n) episode.Step();
+  CALLGRIND_TOGGLE_COLLECT;
+}
+
+}  // namespace
+}  // namespace rfpt
+
+int main(int argc, char** argv) {
+  using namespace rfpt;
+  if (argc != 3) {
+    std::fprintf(stderr,
+                 "usage: instr_bench bare|plant|closed/<controller>|"
+                 "trace/<controller> CYCLES\n");
+    return 2;
+  }
+  const std::string which = argv[1];
+  const long cycles = std::atol(argv[2]);
+  if (cycles < 1) {
+    std::fprintf(stderr, "instr_bench: CYCLES must be a whole number ≥ 1\n");
+    return 2;
+  }
+  InstallMujocoErrorHandlers();
+  try {
+    if (which == "bare" || which == "plant") {
+      EngineLoop(which == "plant", cycles);
+    } else if (which.rfind("closed/", 0) == 0) {
+      EpisodeLoop(which.substr(7), false, cycles);
+    } else if (which.rfind("trace/", 0) == 0) {
+      EpisodeLoop(which.substr(6), true, cycles);
+    } else {
+      std::fprintf(stderr, "instr_bench: unknown case \"%s\"\n", which.c_str());
+      return 2;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "instr_bench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
