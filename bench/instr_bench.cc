@@ -6,7 +6,7 @@
 // nothing and the program just runs.
 //
 //   instr_bench CASE CYCLES
-//   CASE: bare | plant | closed/<controller> | trace/<controller>
+//   CASE: bare | bare_scene | plant | closed/<controller> | trace/<controller>
 #include <valgrind/callgrind.h>
 
 #include <cmath>
@@ -35,9 +35,10 @@ void DriveForce(const PlantModel& plant, mjData* d) {
       d, AxisValues(50 * std::sin(2 * d->time), -30 * std::cos(3 * d->time)));
 }
 
-// mj_step of the paper's plant, with no callbacks (bare) or the passive hook.
-void EngineLoop(bool passive, long cycles) {
-  const auto plant = LoadPlant(DataDir() / "models/coupled_vdp.xml");
+// mj_step of the paper's plant (or its render scene), with no callbacks
+// (bare) or the passive hook.
+void EngineLoop(bool passive, long cycles, const char* model) {
+  const auto plant = LoadPlant(DataDir() / "models" / model);
   MjDataPtr d = plant->MakeData();
   plant->SetState(d.get(), AxisValues(0.5, -0.3), AxisVector::Zero(2));
   PassiveOnlyHooks hooks(*plant);
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
   using namespace rfpt;
   if (argc != 3) {
     std::fprintf(stderr,
-                 "usage: instr_bench bare|plant|closed/<controller>|"
+                 "usage: instr_bench bare|bare_scene|plant|closed/<controller>|"
                  "trace/<controller> CYCLES\n");
     return 2;
   }
@@ -99,7 +100,9 @@ int main(int argc, char** argv) {
   InstallMujocoErrorHandlers();
   try {
     if (which == "bare" || which == "plant") {
-      EngineLoop(which == "plant", cycles);
+      EngineLoop(which == "plant", cycles, "coupled_vdp.xml");
+    } else if (which == "bare_scene") {
+      EngineLoop(false, cycles, "coupled_vdp_scene.xml");
     } else if (which.rfind("closed/", 0) == 0) {
       EpisodeLoop(which.substr(7), false, cycles);
     } else if (which.rfind("trace/", 0) == 0) {

@@ -77,6 +77,23 @@ void BM_BareStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BareStep);
 
+// The same on the render scene (the physics file plus floor, rails, ghosts,
+// blocks, light and camera): what every step cost when one file held both.
+void BM_BareStepScene(benchmark::State& state) {
+  static const auto scene =
+      LoadPlant(DataDir() / "models/coupled_vdp_scene.xml");
+  MjDataPtr d = scene->MakeData();
+  scene->SetState(d.get(), AxisValues(0.5, -0.3), AxisVector::Zero(2));
+  UninstallHooksForBenchmark();
+  for (auto _ : state) {
+    DriveForce(*scene, d.get());
+    mj_step(scene->model(), d.get());
+  }
+  RestoreHooksAfterBenchmark();
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BareStepScene)->Name("BM_BareStep/coupled_vdp_scene");
+
 // mj_step with only the van der Pol passive hook.
 void BM_PlantStep(benchmark::State& state) {
   auto plant = Plant();

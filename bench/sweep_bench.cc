@@ -1,8 +1,8 @@
 // The sweep machinery's cost and scaling (method §10): one small sweep (4 cells
-// × 7 controllers × 2 replicates of 1.5 s on `noise`) into a fresh SQLite store,
-// on 1 and on 2 threads. Counters: runs/s and control cycles/s of the whole
-// sweep, and overhead = wall · threads / Σ episodes' own wall − 1 (what the
-// store, the scheduling and the waiting add to the episodes).
+// × 7 controllers × 2 replicates of 1.5 s on `noise`) into a fresh SQLite
+// store, on 1 and on 2 threads. Counters: runs/s and control cycles/s of the
+// whole sweep, and overhead = wall · threads / Σ episodes' own wall − 1 (what
+// the store, the scheduling and the waiting add to the episodes).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

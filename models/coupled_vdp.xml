@@ -4,8 +4,11 @@
 
      The masses are the bodies' only inertia; every other term of eq. 1 is written into
      qfrc_passive by rfptbench's mjcb_passive hook from the numerics below, so this file is
-     the single source of the plant. The ghosts are mocap bodies that the renderer moves
-     along the nominal trajectory; they have no collision and no influence on the dynamics. -->
+     the single source of the plant.
+
+     Physics only: what the dynamics need and nothing else (no geoms, lights or
+     cameras; each would cost every step of every run). The renderer draws the plant with
+     coupled_vdp_scene.xml, which includes this file. -->
 <mujoco model="coupled_vdp">
   <compiler angle="radian" inertiafromgeom="false"/>
   <option timestep="1e-4" integrator="Euler" gravity="0 0 0">
@@ -28,59 +31,15 @@
     <numeric name="osc2_quintic_stiffness_lambda" data="3"/>
   </custom>
 
-  <visual>
-    <global offwidth="1920" offheight="1080" fovy="35"/>
-    <quality shadowsize="2048" offsamples="4"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/>
-    <map znear="0.05" zfar="50"/>
-  </visual>
-
-  <asset>
-    <texture name="grid" type="2d" builtin="checker" rgb1="0.86 0.87 0.89" rgb2="0.78 0.80 0.83"
-             width="512" height="512" mark="edge" markrgb="0.7 0.72 0.75"/>
-    <material name="floor" texture="grid" texrepeat="8 4" reflectance="0.08"/>
-    <material name="rail" rgba="0.45 0.47 0.50 1" specular="0.6" shininess="0.6"/>
-    <material name="wall" rgba="0.30 0.32 0.36 1"/>
-    <material name="osc1" rgba="0.12 0.42 0.85 1" specular="0.4" shininess="0.5"/>
-    <material name="osc2" rgba="0.90 0.45 0.10 1" specular="0.4" shininess="0.5"/>
-    <material name="ghost1" rgba="0.12 0.42 0.85 0.28"/>
-    <material name="ghost2" rgba="0.90 0.45 0.10 0.28"/>
-    <material name="origin" rgba="0.15 0.15 0.15 1"/>
-  </asset>
-
-  <default>
-    <geom contype="0" conaffinity="0"/>
-  </default>
-
   <worldbody>
-    <light name="key" pos="0 -2 4" dir="0 0.45 -1" directional="true" castshadow="true"
-           diffuse="0.55 0.55 0.55"/>
-    <geom name="floor" type="plane" pos="0 0 -0.25" size="3 1.2 0.05" material="floor"/>
-    <geom name="rail1" type="capsule" fromto="-2.2 0.35 0 2.2 0.35 0" size="0.015" material="rail"/>
-    <geom name="rail2" type="capsule" fromto="-2.2 -0.35 0 2.2 -0.35 0" size="0.015" material="rail"/>
-    <geom name="wall" type="box" pos="-2.25 0 -0.05" size="0.03 0.6 0.2" material="wall"/>
-    <geom name="origin1" type="box" pos="0 0.35 -0.12" size="0.006 0.08 0.006" material="origin"/>
-    <geom name="origin2" type="box" pos="0 -0.35 -0.12" size="0.006 0.08 0.006" material="origin"/>
-
     <body name="osc1" pos="0 0.35 0">
       <joint name="slide1" type="slide" axis="1 0 0" damping="0" armature="0" limited="false"/>
       <inertial pos="0 0 0" mass="10" diaginertia="0.1 0.1 0.1"/>
-      <geom name="osc1_block" type="box" size="0.09 0.09 0.09" material="osc1"/>
     </body>
     <body name="osc2" pos="0 -0.35 0">
       <joint name="slide2" type="slide" axis="1 0 0" damping="0" armature="0" limited="false"/>
       <inertial pos="0 0 0" mass="15" diaginertia="0.1 0.1 0.1"/>
-      <geom name="osc2_block" type="box" size="0.1 0.1 0.1" material="osc2"/>
     </body>
-
-    <body name="ghost1" mocap="true" pos="0 0.35 0">
-      <geom name="ghost1_block" type="box" size="0.095 0.095 0.095" material="ghost1" group="1"/>
-    </body>
-    <body name="ghost2" mocap="true" pos="0 -0.35 0">
-      <geom name="ghost2_block" type="box" size="0.105 0.105 0.105" material="ghost2" group="1"/>
-    </body>
-
-    <camera name="side" mode="fixed" pos="0 -4.6 1.6" xyaxes="1 0 0 0 0.33 0.944"/>
   </worldbody>
 
   <actuator>

@@ -9,6 +9,7 @@ add_library(rfpt_render STATIC
   panel_renderer.cc
   render_context.cc
   render_video.cc
+  scene.cc
   temp_output.cc
   video_writer.cc
   view_fit.cc

@@ -78,6 +78,11 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
     for (int b = 0; b < m->nbody && plant.ghost_mocap(i) >= 0; ++b) {
       if (m->body_mocapid[b] == plant.ghost_mocap(i)) ghost_body_[i] = b;
     }
+    // A scene's block for axis i: the mocap body display<i+1>, put where the
+    // physics body is (which has no geom of its own).
+    const std::string display = "display" + std::to_string(i + 1);
+    const int b = mj_name2id(m, mjOBJ_BODY, display.c_str());
+    display_mocap_[i] = b >= 0 ? m->body_mocapid[b] : -1;
   }
 
   mjv_defaultOption(&option_);
@@ -192,6 +197,17 @@ void PanelRenderer::Pose(const PanelSample& s) {
   // Positions only: no dynamics, so no callbacks. mj_camlight places the fixed
   // camera and the lights, which mj_kinematics alone leaves unset.
   mj_kinematics(m, d);
+  bool displayed = false;
+  for (int i = 0; i < dof_; ++i) {
+    const int mocap = display_mocap_[i];
+    if (mocap < 0) continue;
+    std::copy(d->xpos + 3 * body_[i], d->xpos + 3 * body_[i] + 3,
+              d->mocap_pos + 3 * mocap);
+    std::copy(d->xquat + 4 * body_[i], d->xquat + 4 * body_[i] + 4,
+              d->mocap_quat + 4 * mocap);
+    displayed = true;
+  }
+  if (displayed) mj_kinematics(m, d);  // the blocks where the bodies are
   mj_camlight(m, d);
 }
 

@@ -61,6 +61,8 @@ class PanelRenderer {
   std::array<int, kMaxAxes> body_{};  // the bodies the joints move
   std::array<int, kMaxAxes>
       ghost_body_{};  // their ghosts' bodies, -1 if absent
+  std::array<int, kMaxAxes>
+      display_mocap_{};  // a scene's blocks for them (mocap ids), -1 if absent
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;

@@ -16,6 +16,7 @@
 #include "plants/registry.h"
 #include "render/error_range.h"
 #include "render/render_video.h"
+#include "render/scene.h"
 
 namespace rfpt::render {
 namespace {
@@ -48,8 +49,8 @@ std::vector<PanelTrack> ThreeTracks(int frames) {
 
 void BM_RenderVideo(benchmark::State& state, Quality quality) {
   InstallMujocoErrorHandlers();
-  const auto plant = LoadPlant(std::filesystem::path(RFPT_DEFAULT_DATA_DIR) /
-                               "models/coupled_vdp.xml");
+  const auto plant = LoadScene(LoadPlant(
+      std::filesystem::path(RFPT_DEFAULT_DATA_DIR) / "models/coupled_vdp.xml"));
   const std::vector<PanelTrack> tracks =
       ThreeTracks(static_cast<int>(state.range(0)));
   VideoOptions options;  // 1920x720 at 30 fps, as `make run` writes them

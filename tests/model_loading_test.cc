@@ -39,11 +39,37 @@ TEST(ModelLoading, ShippedModelLoads) {
   EXPECT_EQ(m->opt.timestep, 1e-4);
   EXPECT_EQ(m->opt.integrator, mjINT_EULER);
   EXPECT_EQ(m->nv, 2);
-  EXPECT_EQ(m->nmocap, 2);
-  EXPECT_GE(plant->ghost_mocap(0), 0);
-  EXPECT_GE(plant->ghost_mocap(1), 0);
   EXPECT_EQ(m->dof_damping[0], 0);
   EXPECT_EQ(m->dof_armature[1], 0);
+  // Physics only: no geom, light, camera or ghost costs a step (issue 16).
+  EXPECT_EQ(m->ngeom, 0);
+  EXPECT_EQ(m->nlight, 0);
+  EXPECT_EQ(m->ncam, 0);
+  EXPECT_EQ(m->nmocap, 0);
+  EXPECT_EQ(plant->ghost_mocap(0), -1);
+}
+
+// The render scene includes the physics file: the same plant, its truth read
+// from the included numerics, plus ghosts and display blocks.
+TEST(ModelLoading, SceneIncludesThePhysics) {
+  for (const tu::PlantCase& p : tu::AllPlantCases()) {
+    const auto physics = LoadPlant(tu::ShippedModel(p.model));
+    const std::string stem = p.model.substr(0, p.model.size() - 4);
+    const auto scene = LoadPlant(tu::ShippedModel(stem + "_scene.xml"));
+    EXPECT_EQ(scene->type_name(), physics->type_name());
+    EXPECT_EQ(scene->theta_true(), physics->theta_true());
+    const mjModel* m = scene->model();
+    EXPECT_EQ(m->nmocap, 2 * physics->dof()) << p.plant;  // ghosts, blocks
+    EXPECT_GT(m->ngeom, 0);
+    EXPECT_EQ(m->ncam, 1);
+    for (int i = 0; i < physics->dof(); ++i) {
+      EXPECT_GE(scene->ghost_mocap(i), 0);
+      const std::string display = "display" + std::to_string(i + 1);
+      EXPECT_GE(mj_name2id(m, mjOBJ_BODY, display.c_str()), 0) << display;
+      EXPECT_EQ(scene->qpos_adr(i), physics->qpos_adr(i));
+    }
+    EXPECT_TRUE(scene->SelfCheck(1.0).pass()) << p.plant;
+  }
 }
 
 TEST(ModelLoading, MissingFile) {
@@ -127,7 +153,7 @@ TEST(ModelLoading, ChainLoadsAsThreeOscillators) {
   EXPECT_EQ(plant->num_params(), 18);
   EXPECT_EQ(plant->parameters()[12].key, "osc3.m");
   EXPECT_EQ(plant->theta_true()(14), 1.5 * 3);  // μ3·c
-  for (int i = 0; i < 3; ++i) EXPECT_GE(plant->ghost_mocap(i), 0);
+  EXPECT_EQ(plant->model()->ngeom, 0);
 }
 
 TEST(ModelLoading, PlantTypeIsNamedByTheFile) {

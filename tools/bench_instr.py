@@ -18,7 +18,7 @@ import sys
 import tempfile
 
 CONTROLLERS = ["pd", "ct", "aidcr", "maidcr", "rfpt", "rfpt-maidcr", "slotine-li"]
-CASES = (["bare", "plant"] + [f"closed/{c}" for c in CONTROLLERS] + ["trace/rfpt-maidcr"])
+CASES = (["bare", "bare_scene", "plant"] + [f"closed/{c}" for c in CONTROLLERS] + ["trace/rfpt-maidcr"])
 REPEATED = ["bare", "closed/rfpt-maidcr"]
 
 

@@ -19,6 +19,7 @@
 #include "render/frame_pipeline.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
+#include "render/scene.h"
 #include "render/temp_output.h"
 #include "render/tests/video_probe.h"
 #include "tests/test_util.h"
@@ -63,7 +64,7 @@ std::vector<fs::path> Files(const fs::path& dir) {
 class RenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    plant_ = LoadPlant(testing_util::ShippedModel());
+    plant_ = LoadScene(LoadPlant(testing_util::ShippedModel()));
   }
   static void TearDownTestSuite() { plant_.reset(); }
 

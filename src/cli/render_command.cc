@@ -10,6 +10,7 @@
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "render/render_video.h"
+#include "render/scene.h"
 #include "sim/episode.h"
 #include "sim/stop.h"
 
@@ -126,8 +127,8 @@ int Render(RenderOptions opt) {
   }
   render::ShareErrorScale(tracks);
 
-  const render::VideoStats stats =
-      render::RenderVideo(*plant, tracks, opt.video, opt.out);
+  const render::VideoStats stats = render::RenderVideo(
+      *render::LoadScene(plant), tracks, opt.video, opt.out);
   std::printf(
       "wrote %s: %ld frames, %dx%d at %d fps (%.1f s of video), %s quality; "
       "rendered and encoded at %.1f frames/s\n",
