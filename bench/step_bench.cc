@@ -4,6 +4,7 @@
 // ".../vdp_chain3/<controller>" ones the three-oscillator chain of §8.1.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -22,7 +23,10 @@
 #include "plant/plant.h"
 #include "plant/plant_hooks.h"
 #include "plants/registry.h"
+#include "plants/vdp/vdp_model.h"
+#include "plants/vdp/vdp_plant.h"
 #include "sim/episode.h"
+#include "sim/metrics.h"
 
 namespace rfpt {
 namespace {
@@ -169,6 +173,72 @@ void BM_ControllerCompute(benchmark::State& state, std::string scenario,
   state.SetItemsProcessed(state.iterations());
 }
 
+// The same closed loop with no engine: eq. 1 stepped by hand (the semi-implicit
+// Euler MuJoCo uses, on the van der Pol forces of the method's true table),
+// with the nominal trajectory, the disturbance, the controller and the metrics
+// as in an episode: what a hand-written C++ loop costs, so BM_ClosedLoopStep
+// minus this is the price of the engine.
+void BM_ClosedLoopStepNoEngine(benchmark::State& state,
+                               std::string controller) {
+  using Model = VdpModel<2>;
+  const Scenario& s = ShippedScenario("disturbed");
+  const VdpReference& ref = CoupledVdpReference();
+  std::array<Model::Oscillator, 2> osc{};
+  Model::Vec mass;
+  for (int i = 0; i < 2; ++i) {
+    const Eq1Oscillator& o = ref.truth[static_cast<size_t>(i)];
+    osc[static_cast<size_t>(i)] = {o.mu, o.c, o.k, o.beta, o.lambda};
+    mass(i) = o.m;
+  }
+  const double h = s.plant->timestep();
+  const long cycles = s.cycles();
+  auto c = MakeController(s, controller);
+  auto metrics = std::make_unique<MetricsAccumulator>(s.windows, h, cycles);
+  Observation o(2);
+  Model::Vec q, qd, qdd = Model::Vec::Zero();
+  auto restart = [&] {
+    const NominalState start = s.nominal.At(0.0);
+    q << start.q(0), start.q(1);
+    qd << start.qd(0), start.qd(1);
+    qdd.setZero();
+    c->Reset();
+  };
+  restart();
+  long n = 0;
+  AxisVector force(2), e(2);
+  for (auto _ : state) {
+    const double t = static_cast<double>(n) * h;
+    const NominalState nom = s.nominal.At(t);
+    const AxisVector fd = s.disturbance.At(t);
+    o.cycle = n;
+    o.t = t;
+    o.q << q(0), q(1);
+    o.qd << qd(0), qd(1);
+    o.qdd_prev << qdd(0), qdd(1);
+    o.q_nominal = nom.q;
+    o.qd_nominal = nom.qd;
+    o.qdd_nominal = nom.qdd;
+    force = c->Step(o).force;
+    const Model::Vec passive = Model::NonInertialForce(osc, q, qd);
+    for (int i = 0; i < 2; ++i) {
+      qdd(i) = (force(i) + fd(i) - passive(i)) / mass(i);
+      e(i) = nom.q(i) - q(i);
+    }
+    qd += h * qdd;
+    q += h * qd;
+    metrics->Add(n, e, c->last(), force, false);
+    if (++n == cycles) {
+      state.PauseTiming();
+      n = 0;
+      restart();
+      metrics = std::make_unique<MetricsAccumulator>(s.windows, h, cycles);
+      state.ResumeTiming();
+    }
+  }
+  benchmark::DoNotOptimize(q.data());
+  state.SetItemsProcessed(state.iterations());
+}
+
 // A whole episode (20 s, 200 000 cycles) with metrics and the decimated trace.
 void BM_Episode(benchmark::State& state, std::string controller,
                 std::string scenario) {
@@ -204,6 +274,11 @@ void RegisterPerController() {
           (std::string("BM_ControllerCompute/") + p.prefix + name).c_str(),
           BM_ControllerCompute, std::string(p.scenario), name);
     }
+  }
+  for (const ControllerInfo& info : AllControllers()) {
+    const std::string name(info.name);
+    benchmark::RegisterBenchmark(("BM_ClosedLoopStep_NoEngine/" + name).c_str(),
+                                 BM_ClosedLoopStepNoEngine, name);
   }
   for (const ControllerInfo& info : AllControllers()) {
     for (const char* scenario : {"nominal", "disturbed"}) {

@@ -10,6 +10,7 @@ mkdir -p "$results"
 tmp="$results/bench.json.tmp"
 # Repetitions give a median that a second process on the machine disturbs less.
 "$build/bin/step_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=false \
+  --benchmark_enable_random_interleaving=true \
   --benchmark_out="$tmp" --benchmark_out_format=json "$@"
 mv "$tmp" "$results/bench.json"
 sweep_args=()
