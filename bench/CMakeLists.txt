@@ -21,7 +21,7 @@ endif()
 # Instruction counts under Callgrind (make bench-instr, scripts/bench_instr.sh).
 add_executable(instr_bench instr_bench.cc)
 target_link_libraries(instr_bench PRIVATE rfpt_core rfpt_warnings)
-if(BUILD_TESTING)
+if(BUILD_TESTING AND NOT RFPT_SANITIZE)  # Valgrind cannot run an ASan binary
   # Two cases briefly under Callgrind; a repeated one must agree to 0.5 %.
   add_test(NAME bench_instr_smoke
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/bench_instr.py
