@@ -49,7 +49,17 @@ def main() -> int:
         "| benchmark | time per item | ratio to BM_BareStep | counters |",
         "|---|---:|---:|---|",
     ]
-    for b in runs:
+    # A fixed order (repetitions are interleaved at random, so the JSON's is not):
+    # the floors, the closed loops, the controllers alone, the episodes.
+    groups = ["BM_BareStep", "BM_PlantStep", "BM_ClosedLoopStep/", "BM_ClosedLoopStep_NoEngine/",
+              "BM_ControllerCompute/", "BM_Episode/"]
+
+    def order(b):
+        name = b["name"]
+        group = max((i for i, g in enumerate(groups) if name.startswith(g)), default=len(groups))
+        return (group, "vdp_chain3/" in name, name)
+
+    for b in sorted(runs, key=order):
         name = b["name"]
         if name.startswith("BM_Episode/"):
             per_step = b.get("ns_per_step", float("nan"))
