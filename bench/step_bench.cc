@@ -81,22 +81,30 @@ void BM_BareStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BareStep);
 
-// The same on the render scene (the physics file plus floor, rails, ghosts,
-// blocks, light and camera): what every step cost when one file held both.
-void BM_BareStepScene(benchmark::State& state) {
-  static const auto scene =
-      LoadPlant(DataDir() / "models/coupled_vdp_scene.xml");
-  MjDataPtr d = scene->MakeData();
-  scene->SetState(d.get(), AxisValues(0.5, -0.3), AxisVector::Zero(2));
+// The same on another model file: the render scene (the physics file plus
+// floor, rails, ghosts, blocks, light and camera: what every step cost when
+// one file held both), or the chain's physics, the floor of its closed loops.
+void BM_BareStepOf(benchmark::State& state, std::string file) {
+  const auto plant = LoadPlant(DataDir() / "models" / file);
+  const int n = plant->dof();
+  MjDataPtr d = plant->MakeData();
+  AxisVector q0 = AxisVector::Zero(n);
+  q0(0) = 0.5;
+  plant->SetState(d.get(), q0, AxisVector::Zero(n));
+  AxisVector force = AxisVector::Zero(n);
   UninstallHooksForBenchmark();
   for (auto _ : state) {
-    DriveForce(*scene, d.get());
-    mj_step(scene->model(), d.get());
+    for (int i = 0; i < n; ++i) force(i) = 40 * std::sin((1 + i) * d->time + i);
+    plant->SetControl(d.get(), force);
+    mj_step(plant->model(), d.get());
   }
   RestoreHooksAfterBenchmark();
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_BareStepScene)->Name("BM_BareStep/coupled_vdp_scene");
+BENCHMARK_CAPTURE(BM_BareStepOf, scene, std::string("coupled_vdp_scene.xml"))
+    ->Name("BM_BareStep/coupled_vdp_scene");
+BENCHMARK_CAPTURE(BM_BareStepOf, chain, std::string("vdp_chain3.xml"))
+    ->Name("BM_BareStep/vdp_chain3");
 
 // mj_step with only the van der Pol passive hook.
 void BM_PlantStep(benchmark::State& state) {

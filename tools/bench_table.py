@@ -43,7 +43,7 @@ def main() -> int:
     lines = [
         f"Measured on {ctx.get('host_name', '?')} ({ctx.get('num_cpus', '?')} CPUs, "
         f"{ctx.get('mhz_per_cpu', '?')} MHz), {ctx.get('date', '')}; ratios are to "
-        "BM_BareStep of the same run"
+        "BM_BareStep of the same run (the chain's rows to BM_BareStep/vdp_chain3)"
         + (" (medians of repetitions)." if runs and "aggregate_name" in runs[0] else "."),
         "",
         "| benchmark | time per item | ratio to BM_BareStep | counters |",
@@ -66,7 +66,9 @@ def main() -> int:
             counters = f"{per_step:.0f} ns/step, {b.get('realtime_factor', float('nan')):.0f}× real time"
             lines.append(f"| {name} | {ns(b) / 1e6:.1f} ms per episode | {per_step / ns(bare):.2f} | {counters} |")
             continue
-        ratio = "" if name.startswith("BM_ControllerCompute/") else f"{ns(b) / ns(bare):.2f}"
+        # the chain's loops over the chain's own bare step, when measured
+        floor = by_name.get("BM_BareStep/vdp_chain3", bare) if "vdp_chain3/" in name else bare
+        ratio = "" if name.startswith("BM_ControllerCompute/") else f"{ns(b) / ns(floor):.2f}"
         lines.append(f"| {name} | {ns(b):.1f} ns | {ratio} | |")
     if args.sweep:
         try:
