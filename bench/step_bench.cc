@@ -248,14 +248,16 @@ void BM_ClosedLoopStepNoEngine(benchmark::State& state,
 }
 
 // A whole episode (20 s, 200 000 cycles) with metrics and the decimated trace.
+// With `trace` false, as a sweep runs it: metrics only, no file.
 void BM_Episode(benchmark::State& state, std::string controller,
-                std::string scenario) {
+                std::string scenario, bool trace) {
   const Scenario& s = ShippedScenario(scenario);
   const auto dir = std::filesystem::temp_directory_path() / "rfptbench_bench";
   std::filesystem::create_directories(dir);
   double steps = 0, wall = 0, simulated = 0;
   for (auto _ : state) {
-    const EpisodeResult r = RunOne({controller, &s, dir});
+    const EpisodeResult r =
+        RunOne({controller, &s, trace ? dir : std::filesystem::path()});
     steps += static_cast<double>(r.cycles_run);
     wall += r.timing.wall_s;
     simulated += static_cast<double>(r.cycles_run) * s.plant->timestep();
@@ -293,11 +295,17 @@ void RegisterPerController() {
       const std::string name(info.name);
       benchmark::RegisterBenchmark(
           ("BM_Episode/" + name + "/" + scenario).c_str(), BM_Episode, name,
-          std::string(scenario))
+          std::string(scenario), true)
           ->Unit(benchmark::kMillisecond)
           ->Iterations(2);
     }
   }
+  // A sweep's episode: the same without the trace.
+  benchmark::RegisterBenchmark("BM_Episode_NoTrace/rfpt-maidcr/disturbed",
+                               BM_Episode, std::string("rfpt-maidcr"),
+                               std::string("disturbed"), false)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(2);
 }
 
 }  // namespace

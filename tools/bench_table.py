@@ -52,7 +52,7 @@ def main() -> int:
     # A fixed order (repetitions are interleaved at random, so the JSON's is not):
     # the floors, the closed loops, the controllers alone, the episodes.
     groups = ["BM_BareStep", "BM_PlantStep", "BM_ClosedLoopStep/", "BM_ClosedLoopStep_NoEngine/",
-              "BM_ControllerCompute/", "BM_Episode/"]
+              "BM_ControllerCompute/", "BM_Episode/", "BM_Episode_NoTrace/"]
 
     def order(b):
         name = b["name"]
@@ -61,7 +61,7 @@ def main() -> int:
 
     for b in sorted(runs, key=order):
         name = b["name"]
-        if name.startswith("BM_Episode/"):
+        if name.startswith("BM_Episode"):
             per_step = b.get("ns_per_step", float("nan"))
             counters = f"{per_step:.0f} ns/step, {b.get('realtime_factor', float('nan')):.0f}× real time"
             lines.append(f"| {name} | {ns(b) / 1e6:.1f} ms per episode | {per_step / ns(bare):.2f} | {counters} |")
