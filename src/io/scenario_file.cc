@@ -1,33 +1,10 @@
 #include "io/scenario_file.h"
 
-// toml++ 3.3.0 states its parser's preconditions with TOML_ASSERT_ASSUME,
-// which under NDEBUG becomes __builtin_assume where the compiler has it
-// (clang): an input like "[}" that breaks one (parse_key, fixed upstream after
-// 3.3.0) is then undefined behaviour instead of an error. So toml++ is
-// included as if NDEBUG were not defined, in every build of ours, and its
-// assertions throw; LoadScenarioFile reports them as invalid TOML. This file
-// is the only one that includes toml++.
-namespace rfpt {
-struct TomlPreconditionFailed : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-[[noreturn]] inline void FailTomlPrecondition(const char* expr) {
-  throw TomlPreconditionFailed(expr);
-}
-}  // namespace rfpt
-#pragma push_macro("NDEBUG")
-#undef NDEBUG
-#define TOML_ASSERT(expr) \
-  ((expr) ? static_cast<void>(0) : ::rfpt::FailTomlPrecondition(#expr))
-#include <toml++/toml.h>
-#pragma pop_macro("NDEBUG")
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <map>
@@ -36,6 +13,7 @@ struct TomlPreconditionFailed : std::runtime_error {
 #include <sstream>
 
 #include "control/registry.h"
+#include "io/toml_parse.h"
 #include "plants/registry.h"
 
 namespace rfpt {
@@ -704,32 +682,13 @@ namespace {
 toml::table ParseWithOverrides(std::string_view text,
                                const std::filesystem::path& file,
                                const std::vector<ScenarioOverride>& overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file.string());
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(file.string() + ":" +
-                        std::to_string(e.source().begin.line) +
-                        ": not valid TOML: " + std::string(e.description()));
-  } catch (const TomlPreconditionFailed& e) {
-    throw ScenarioError(file.string() +
-                        ": not valid TOML (the parser's check " + e.what() +
-                        " failed)");
-  }
+  toml::table root = ParseToml(text, file);
   for (const ScenarioOverride& o : overrides) ApplyOverride(file, root, o);
   return root;
 }
 
 std::string ReadScenarioFile(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw ScenarioError(file.string() + ": no such scenario file");
-  }
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw ScenarioError(file.string() + ": cannot read the file");
-  return text.str();
+  return ReadTextFile(file, "scenario");
 }
 
 }  // namespace

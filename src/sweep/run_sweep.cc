@@ -1,8 +1,6 @@
 #include "sweep/run_sweep.h"
 
 #include <chrono>
-#include <fstream>
-#include <sstream>
 
 #include "io/report.h"
 
@@ -13,10 +11,7 @@ StoreHeader StoreHeaderOf(const ResolvedSweep& sweep) {
   h.name = sweep.spec().name;
   h.hash = sweep.hash();
   h.spec_json = sweep.Json();
-  std::ifstream in(sweep.spec().file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  h.sweep_file = text.str();
+  h.sweep_file = sweep.spec().text;
   h.tool_version = RFPT_VERSION;
   for (const SweepAxis& a : sweep.spec().axes) h.axis_keys.push_back(a.key);
   h.runs_expected = static_cast<long>(sweep.runs().size());

@@ -1,17 +1,15 @@
 #include "sweep/sweep.h"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "control/registry.h"
 #include "io/json.h"
 #include "io/scenario_file.h"
+#include "io/toml_parse.h"
 #include "sweep/hash.h"
 
 namespace rfpt {
@@ -211,26 +209,12 @@ long SweepSpec::cells() const {
 }
 
 SweepSpec LoadSweepFile(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw ScenarioError(file.string() + ": no such sweep file");
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw ScenarioError(file.string() + ": cannot read the file");
-  return ParseSweepText(text.str(), file);
+  return ParseSweepText(ReadTextFile(file, "sweep"), file);
 }
 
 SweepSpec ParseSweepText(std::string_view text,
                          const std::filesystem::path& file) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file.string());
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(file.string() + ":" +
-                        std::to_string(e.source().begin.line) +
-                        ": not valid TOML: " + std::string(e.description()));
-  }
+  const toml::table root = ParseToml(text, file);
   const SweepReader r(file);
   r.OnlyKeys(root, "",
              {"description", "scenario", "controllers", "replicates", "seed",
@@ -238,6 +222,7 @@ SweepSpec ParseSweepText(std::string_view text,
   SweepSpec s;
   s.name = file.stem().string();
   s.file = file;
+  s.text = std::string(text);
   if (const toml::node* d = root.get("description"))
     s.description = r.String(*d, "description");
 
@@ -353,10 +338,7 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
         base.duration = spec_.duration;
       }
       CheckRunLength(base, max_cycles);
-      std::ifstream model(base.plant->path(), std::ios::binary);
-      std::ostringstream bytes;
-      bytes << model.rdbuf();
-      model_bytes = bytes.str();
+      model_bytes = ReadTextFile(base.plant->path(), "model");
       for (const std::string& c : spec_.controllers) base.GainsFor(c);
     } catch (const std::exception& e) {
       throw ScenarioError(

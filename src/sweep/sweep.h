@@ -47,6 +47,7 @@ struct SweepAxis {
 struct SweepSpec {
   std::string name;  // the file's stem
   std::filesystem::path file;
+  std::string text;  // the file as read (kept in the store)
   std::string description;
   std::string scenario;  // as written
   std::filesystem::path scenario_file;
