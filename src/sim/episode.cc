@@ -49,6 +49,7 @@ Episode::Episode(const Scenario& scenario,
   controller_->Reset();
   const NominalState start = scenario_.nominal.At(0.0);
   plant_->SetState(data_.get(), start.q, start.qd);
+  nominal_ = start;  // sized once; Step evaluates into it
   binding_ = std::make_unique<HookBinding>(data_.get(), this);
 }
 
@@ -94,7 +95,7 @@ bool Episode::Step() {
   mjData* d = data_.get();
   const double t = static_cast<double>(cycle_) * h_;
 
-  nominal_ = scenario_.nominal.At(t);
+  scenario_.nominal.EvalInto(t, nominal_);
   if (disturbance_model_) {
     disturbance_model_->Force(cycle_, t, disturbance_);
   } else {

@@ -58,8 +58,14 @@ struct NominalTrajectory {
   NominalState At(double t) const {
     const int n = static_cast<int>(axis.size());
     NominalState s{AxisVector(n), AxisVector(n), AxisVector(n)};
-    for (int i = 0; i < n; ++i) axis[i].Eval(t, s.q(i), s.qd(i), s.qdd(i));
+    EvalInto(t, s);
     return s;
+  }
+  // The same into `s`, whose vectors already have one entry per axis (the
+  // control cycle's path: no temporary to copy).
+  void EvalInto(double t, NominalState& s) const {
+    for (int i = 0; i < static_cast<int>(axis.size()); ++i)
+      axis[i].Eval(t, s.q(i), s.qd(i), s.qdd(i));
   }
 };
 
