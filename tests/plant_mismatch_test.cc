@@ -19,24 +19,13 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 namespace tu = testing_util;
 
-std::filesystem::path ScenarioFile(const std::string& name) {
-  return tu::DataDir() / "scenarios" / (name + ".toml");
-}
-
-// A shipped scenario's text with `extra` appended, parsed as a file next to
-// it.
+// The shipped scenario `base` with `extra`, as the file mismatch_test.toml.
 Scenario With(const std::string& base, const std::string& extra) {
-  return ParseScenarioText(tu::ReadFile(ScenarioFile(base)) + "\n" + extra,
-                           ScenarioFile("mismatch_test"));
+  return tu::ShippedScenarioWith(base, extra, "mismatch_test");
 }
 
 std::string ErrorOf(const std::string& base, const std::string& extra) {
-  try {
-    With(base, extra);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(parsed without error)";
+  return tu::ShippedScenarioErrorWith(base, extra, "mismatch_test");
 }
 
 EpisodeResult RunScenario(const Scenario& s, const char* controller) {

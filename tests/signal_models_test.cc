@@ -20,26 +20,14 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 namespace tu = testing_util;
 
-std::filesystem::path ScenarioFile(const std::string& name) {
-  return tu::DataDir() / "scenarios" / (name + ".toml");
-}
-
-// A shipped scenario's text with `extra` appended, parsed as if it were a file
-// next to it (so its model path resolves).
+// The shipped scenario `base` with `extra`, as the file models_test.toml.
 Scenario With(const std::string& base, const std::string& extra,
               const std::string& from = "", const std::string& to = "") {
-  std::string text = tu::ReadFile(ScenarioFile(base));
-  if (!from.empty()) text = tu::ReplaceOnce(text, from, to);
-  return ParseScenarioText(text + "\n" + extra, ScenarioFile("models_test"));
+  return tu::ShippedScenarioWith(base, extra, "models_test", from, to);
 }
 
 std::string ErrorOf(const std::string& base, const std::string& extra) {
-  try {
-    With(base, extra);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(parsed without error)";
+  return tu::ShippedScenarioErrorWith(base, extra, "models_test");
 }
 
 // Fd_n over the first `cycles` cycles of the scenario's disturbance model.

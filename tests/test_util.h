@@ -80,4 +80,30 @@ inline std::string ReplaceOnce(std::string text, const std::string& from,
   return text.replace(pos, from.size(), to);
 }
 
+// A shipped scenario's text with `extra` appended (and `from` replaced by `to`
+// when given), parsed as if it were the file scenarios/<as>.toml next to it,
+// so its model path resolves and messages name <as>.toml.
+inline Scenario ShippedScenarioWith(const std::string& base,
+                                    const std::string& extra,
+                                    const std::string& as,
+                                    const std::string& from = "",
+                                    const std::string& to = "") {
+  const std::filesystem::path dir = DataDir() / "scenarios";
+  std::string text = ReadFile(dir / (base + ".toml"));
+  if (!from.empty()) text = ReplaceOnce(text, from, to);
+  return ParseScenarioText(text + "\n" + extra, dir / (as + ".toml"));
+}
+
+// ShippedScenarioWith's error message, or "(parsed without error)".
+inline std::string ShippedScenarioErrorWith(const std::string& base,
+                                            const std::string& extra,
+                                            const std::string& as) {
+  try {
+    ShippedScenarioWith(base, extra, as);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(parsed without error)";
+}
+
 }  // namespace rfpt::testing_util
