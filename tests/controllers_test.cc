@@ -186,7 +186,7 @@ TEST_P(EveryControllerOnEveryPlant, ComputeIsRepeatableUntilAdvance) {
 }
 
 // rms_e and ‖Θ̂ − Θ‖ after 2 s on the nominal scenario, as measured with
-// `rfptbench compare -s nominal,chain3-nominal --duration 2`. The band is
+// `rfptbench compare -s nominal,chain3-nominal --duration 2`. The bands are
 // tight enough that a controller with its adaptation, its RFPT deformation
 // or its model terms switched off falls outside it.
 struct Measured {
@@ -210,6 +210,16 @@ const std::map<std::string, std::map<std::string, Measured>> kMeasured = {
       {"rfpt", {1.755e-3, 0}},
       {"rfpt-maidcr", {7.919e-4, 16.181}},
       {"slotine-li", {3.438e-3, 16.876}}}},
+    // `rfptbench compare -s arm-nominal --duration 2`: Θ̂_0 is 36.362 from
+    // Θ_true, and what aidcr learns in 2 s (0.007) is small but not zero.
+    {"planar_arm2",
+     {{"pd", {5.284e-2, 0}},
+      {"ct", {2.181e-2, 0}},
+      {"aidcr", {2.177e-2, 36.35533}},
+      {"maidcr", {2.127e-2, 36.04705}},
+      {"rfpt", {3.439e-4, 0}},
+      {"rfpt-maidcr", {3.766e-4, 36.04205}},
+      {"slotine-li", {3.640e-3, 20.81743}}}},
 };
 
 TEST_P(EveryControllerOnEveryPlant, TracksAsMeasured) {
@@ -225,8 +235,11 @@ TEST_P(EveryControllerOnEveryPlant, TracksAsMeasured) {
   EXPECT_LT(r.metrics.rms_e, 1.25 * m.rms_e);
   const double initial = (s.theta0 - s.plant->theta_true()).norm();
   if (m.theta_err > 0) {
-    EXPECT_LT(r.metrics.theta_err, m.theta_err + 0.3);
-    EXPECT_GT(r.metrics.theta_err, m.theta_err - 0.3);
+    // What the adaptation learned, ‖Θ̂_0 − Θ‖ − ‖Θ̂ − Θ‖, within the band.
+    const double learned = initial - r.metrics.theta_err;
+    const double measured = initial - m.theta_err;
+    EXPECT_GT(learned, 0.8 * measured);
+    EXPECT_LT(learned, 1.25 * measured);
   } else {
     EXPECT_NEAR(r.metrics.theta_err, initial, 1e-12);
   }

@@ -68,7 +68,7 @@ TEST(ModelLoading, SceneIncludesThePhysics) {
       EXPECT_GE(mj_name2id(m, mjOBJ_BODY, display.c_str()), 0) << display;
       EXPECT_EQ(scene->qpos_adr(i), physics->qpos_adr(i));
     }
-    EXPECT_TRUE(scene->SelfCheck(1.0).pass()) << p.plant;
+    EXPECT_TRUE(AllPass(scene->SelfCheck(1.0))) << p.plant;
   }
 }
 

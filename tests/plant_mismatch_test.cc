@@ -119,13 +119,24 @@ TEST(PlantMismatch, SelfCheckFollowsTheScale) {
     for (const std::string& name : plant->PhysicalParameters())
       scale[name] = 1.25;
     const auto scaled = plant->Scaled(scale);
-    const PlantCheckResult r = scaled->SelfCheck(2.0);
-    EXPECT_TRUE(r.pass()) << p.plant << ": " << r.max_error;
+    for (const PlantCheckResult& r : scaled->SelfCheck(2.0))
+      EXPECT_TRUE(r.pass()) << p.plant << ": " << r.check << r.max_error;
+    // Scaling twice multiplies.
+    const std::string first = plant->PhysicalParameters().front();
+    EXPECT_EQ(scaled->Scaled({{first, 2.0}})->scale().at(first), 2.5);
+    // The controllers' initial model is not the plant's truth: it stays.
+    EXPECT_EQ(scaled->theta_initial(), plant->theta_initial()) << p.plant;
+    if (p.plant == "planar_arm2") {
+      // Every a_i is linear in the masses and in g, b_i in the damping.
+      EXPECT_NEAR(scaled->theta_true()(4), plant->theta_true()(4) * 1.25 * 1.25,
+                  1e-12);
+      EXPECT_NEAR(scaled->theta_true()(1), plant->theta_true()(1) * 1.25,
+                  1e-12);
+      continue;
+    }
     EXPECT_EQ(scaled->theta_true()(0), 1.25 * plant->theta_true()(0));
     // μ·c scales with both.
     EXPECT_EQ(scaled->theta_true()(2), plant->theta_true()(2) * 1.25 * 1.25);
-    // Scaling twice multiplies.
-    EXPECT_EQ(scaled->Scaled({{"osc1.k", 2.0}})->scale().at("osc1.k"), 2.5);
   }
 }
 

@@ -157,9 +157,9 @@ TEST(Inertia, AGeneralMatrixIsSymmetrisedAndItsEigenvaluesClamped) {
   EXPECT_NEAR((ClampedInertia<2>(spd).matrix() - spd).norm(), 0, 1e-14);
 }
 
-class EveryPlant : public ::testing::TestWithParam<tu::PlantCase> {};
+class EveryVdpPlant : public ::testing::TestWithParam<tu::PlantCase> {};
 
-TEST_P(EveryPlant, PassiveHookAndMujocoSolveEq1) {
+TEST_P(EveryVdpPlant, PassiveHookAndMujocoSolveEq1) {
   const auto plant = LoadPlant(tu::ShippedModel(GetParam().model));
   const std::vector<Osc>& truth = plant->dof() == 2 ? kPairTruth : kChainTruth;
   const int n = plant->dof();
@@ -193,7 +193,7 @@ TEST_P(EveryPlant, PassiveHookAndMujocoSolveEq1) {
   }
 }
 
-TEST_P(EveryPlant, PassiveHookIgnoresDataItWasNotBoundTo) {
+TEST_P(EveryVdpPlant, PassiveHookIgnoresDataItWasNotBoundTo) {
   const auto plant = LoadPlant(tu::ShippedModel(GetParam().model));
   MjDataPtr bound = plant->MakeData();
   MjDataPtr other = plant->MakeData();
@@ -207,9 +207,9 @@ TEST_P(EveryPlant, PassiveHookIgnoresDataItWasNotBoundTo) {
   }
 }
 
-TEST_P(EveryPlant, MujocoAgreesWithItsIndependentOracle) {
+TEST_P(EveryVdpPlant, MujocoAgreesWithItsIndependentOracle) {
   const auto plant = LoadPlant(tu::ShippedModel(GetParam().model));
-  const PlantCheckResult r = plant->SelfCheck(20.0);
+  const PlantCheckResult r = plant->SelfCheck(20.0).at(0);
   EXPECT_TRUE(r.finite);
   EXPECT_EQ(r.steps, 200000);
   EXPECT_LE(r.max_error, 1e-9);
@@ -217,7 +217,7 @@ TEST_P(EveryPlant, MujocoAgreesWithItsIndependentOracle) {
   EXPECT_TRUE(r.pass());
 }
 
-TEST_P(EveryPlant, TheCheckDetectsAWrongPlant) {
+TEST_P(EveryVdpPlant, TheCheckDetectsAWrongPlant) {
   // A model whose k1 differs from the method's table must fail P0.
   const std::string xml =
       tu::ReplaceOnce(tu::ReadFile(tu::ShippedModel(GetParam().model)),
@@ -225,13 +225,13 @@ TEST_P(EveryPlant, TheCheckDetectsAWrongPlant) {
                       R"(name="osc1_stiffness_k" data="100.01")");
   const auto path = tu::WriteFile(
       tu::ScratchDir("wrong_" + GetParam().plant) / GetParam().model, xml);
-  const PlantCheckResult r = LoadPlant(path)->SelfCheck(2.0);
+  const PlantCheckResult r = LoadPlant(path)->SelfCheck(2.0).at(0);
   EXPECT_GT(r.max_error, 1e-6);
   EXPECT_FALSE(r.pass());
 }
 
-INSTANTIATE_TEST_SUITE_P(Plants, EveryPlant,
-                         ::testing::ValuesIn(tu::AllPlantCases()),
+INSTANTIATE_TEST_SUITE_P(Plants, EveryVdpPlant,
+                         ::testing::ValuesIn(tu::VdpPlantCases()),
                          [](const auto& param_info) {
                            return param_info.param.plant;
                          });

@@ -209,6 +209,32 @@ TEST(ShippedChain, HasThreeAxesAndTheThirdDisturbance) {
                ScenarioError);
 }
 
+// The arm's scenarios (method §8.2): a constant term { const = a } and the
+// arm's parameter keys a1 … a7.
+TEST(Scenario, ArmScenariosLoad) {
+  const Scenario s = LoadScenarioFile(Shipped("arm-disturbed"));
+  EXPECT_EQ(s.plant->type_name(), "planar_arm2");
+  const double t = 5.5, w = std::sin(M_PI * (t - 4) / 4);
+  const NominalState n = s.nominal.At(t);
+  EXPECT_NEAR(n.q(0), -0.6 + 0.5 * std::sin(1.1 * t) + 0.2 * std::sin(2.3 * t),
+              1e-15);
+  EXPECT_NEAR(n.q(1), 0.9 + 0.6 * std::sin(1.7 * t + 0.4), 1e-15);
+  EXPECT_NEAR(n.qd(1), 0.6 * 1.7 * std::cos(1.7 * t + 0.4), 1e-14);
+  EXPECT_NEAR(s.disturbance.At(t)(0), 20 * w * std::sin(3 * t), 1e-12);
+  EXPECT_EQ(s.theta0, 0.6 * s.plant->theta_true());
+  const Scenario moved = LoadScenarioFile(
+      Shipped("arm-nominal"), {ParseOverride("initial_model.a4=80")});
+  EXPECT_EQ(moved.theta0(3), 80);
+  EXPECT_EQ(moved.theta0(0), s.theta0(0));
+}
+
+TEST(ScenarioErrors, ConstantTermTakesNoOtherKey) {
+  const auto f = Variant("const_omega", "{ sin = 0.3, omega = 2.3 }",
+                         "{ const = 0.3, omega = 2.3 }");
+  EXPECT_THAT(LoadError(f), AllOf(HasSubstr("nominal.q1[1]"),
+                                  HasSubstr("takes no other key")));
+}
+
 TEST(ScenarioErrors, UnknownNestedKey) {
   const auto f = Variant("unknown_gain", "[metrics]",
                          "[gains]\nsl_gama = 300.0\n\n[metrics]");

@@ -30,10 +30,17 @@ struct PlantCase {
   std::string nominal;
   std::string disturbed;
 };
-inline std::vector<PlantCase> AllPlantCases() {
+// The van der Pol plants only (eq. 1 and its oracle).
+inline std::vector<PlantCase> VdpPlantCases() {
   return {
       {"coupled_vdp", "coupled_vdp.xml", "nominal", "disturbed"},
       {"vdp_chain3", "vdp_chain3.xml", "chain3-nominal", "chain3-disturbed"}};
+}
+inline std::vector<PlantCase> AllPlantCases() {
+  return {
+      {"coupled_vdp", "coupled_vdp.xml", "nominal", "disturbed"},
+      {"vdp_chain3", "vdp_chain3.xml", "chain3-nominal", "chain3-disturbed"},
+      {"planar_arm2", "planar_arm2.xml", "arm-nominal", "arm-disturbed"}};
 }
 
 // MuJoCo warnings fail the running test (test_main.cc) unless one of these

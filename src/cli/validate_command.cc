@@ -48,7 +48,7 @@ int Validate(const ValidateOptions& opt) {
   const std::vector<RunSpec> specs = ValidationRuns(nominal, disturbed);
   BatchProgress progress;
   std::vector<EpisodeResult> results;
-  PlantCheckResult p0;
+  std::vector<PlantCheckResult> p0;
   {
     Progress bar("validate", progress);
     // P0 runs beside the episodes on its own thread (the pool takes the other
@@ -89,7 +89,7 @@ int Validate(const ValidateOptions& opt) {
         "plant %s: the paper's claims C1-C7 are reported, not asserted; the "
         "exit status is P0's\n",
         opt.plant.c_str());
-    return p0.pass() ? kOk : kFailed;
+    return AllPass(p0) ? kOk : kFailed;
   }
   const bool diverged = std::any_of(
       results.begin(), results.end(),
@@ -137,17 +137,21 @@ Command AddPlantCheckCommand(CLI::App& app) {
       ->check(PositiveSeconds());
   return {sub, [model, duration] {
             const auto plant = LoadPlant(*model);
-            const PlantCheckResult r = plant->SelfCheck(*duration);
-            const bool pass = r.pass();
-            std::printf("P0  plant %s (%s): %s; %ld steps over %.1f s\n",
-                        plant->type_name().c_str(), model->c_str(),
-                        r.check.c_str(), r.steps, *duration);
-            std::printf(
-                "    max error = %.3e %s at t = %.4f s (threshold %.0e "
-                "%s)%s: %s\n",
-                r.max_error, r.unit.c_str(), r.at_time, r.tolerance,
-                r.unit.c_str(), r.finite ? "" : ", non-finite",
-                pass ? "PASS" : "FAIL");
+            const std::vector<PlantCheckResult> parts =
+                plant->SelfCheck(*duration);
+            std::printf("P0  plant %s (%s), %.1f s runs\n",
+                        plant->type_name().c_str(), model->c_str(), *duration);
+            for (const PlantCheckResult& r : parts) {
+              const std::string unit = r.unit.empty() ? "" : " " + r.unit;
+              std::printf("    %s; %ld %s\n", r.check.c_str(), r.steps,
+                          r.at_time > 0 ? "steps" : "samples");
+              std::printf("    max error = %.3e%s", r.max_error, unit.c_str());
+              if (r.at_time > 0) std::printf(" at t = %.4f s", r.at_time);
+              std::printf(" (threshold %.0e%s)%s: %s\n", r.tolerance,
+                          unit.c_str(), r.finite ? "" : ", non-finite",
+                          r.pass() ? "PASS" : "FAIL");
+            }
+            const bool pass = AllPass(parts);
             return static_cast<int>(pass ? kOk : kFailed);
           }};
 }

@@ -158,6 +158,7 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
   // seen first).
   std::vector<std::string> controllers, scenarios;
   std::map<std::pair<std::string, std::string>, const EpisodeResult*> cell;
+  std::map<std::string, std::string> unit_of;  // scenario → its position unit
   for (const EpisodeResult& r : runs) {
     if (std::find(controllers.begin(), controllers.end(), r.controller) ==
         controllers.end()) {
@@ -168,26 +169,36 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
       scenarios.push_back(r.scenario);
     }
     cell[{r.controller, r.scenario}] = &r;
+    unit_of.emplace(r.scenario, r.position_unit);
   }
-  const std::vector<std::string> sub = {"RMS‖e‖ [m]", "max|e| [m]",
-                                        "RMS‖e‖ 4–8 s [m]", "‖Θ̂−Θ‖", "ns/step"};
+  // The column heads of one scenario, in its plant's unit of position.
+  auto sub_of = [&unit_of](const std::string& scenario) {
+    const std::string u = " [" + unit_of[scenario] + "]";
+    return std::vector<std::string>{"RMS‖e‖" + u, "max|e|" + u,
+                                    "RMS‖e‖ 4–8 s" + u, "‖Θ̂−Θ‖", "ns/step"};
+  };
+  const size_t columns = sub_of(scenarios.empty() ? "" : scenarios[0]).size();
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> header = {"controller"};
+  std::vector<std::string> short_header = {"controller"};
   for (const std::string& s : scenarios) {
-    for (const std::string& c : sub) header.push_back(s + " " + c);
+    for (const std::string& c : sub_of(s)) {
+      header.push_back(s + " " + c);
+      short_header.push_back(c);
+    }
   }
   for (const std::string& c : controllers) {
     std::vector<std::string> row = {c};
     for (const std::string& s : scenarios) {
       const auto it = cell.find({c, s});
       if (it == cell.end()) {
-        row.insert(row.end(), sub.size(), "");
+        row.insert(row.end(), columns, "");
         continue;
       }
       const EpisodeResult& r = *it->second;
       if (r.diverged_at) {
         row.push_back(Format("DIVERGED at t = %.4f s", *r.diverged_at));
-        row.insert(row.end(), sub.size() - 1, "-");
+        row.insert(row.end(), columns - 1, "-");
         continue;
       }
       row.push_back(Sci(r.metrics.rms_e));
@@ -218,9 +229,6 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
     return left ? PadRight(s, w) : PadLeft(s, w);
   };
   std::vector<size_t> widths(header.size(), 0);
-  std::vector<std::string> short_header = {"controller"};
-  for (size_t k = 0; k < scenarios.size(); ++k)
-    short_header.insert(short_header.end(), sub.begin(), sub.end());
   for (size_t i = 0; i < header.size(); ++i)
     widths[i] = DisplayWidth(short_header[i]);
   for (const auto& row : rows) {
@@ -230,8 +238,7 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
   std::string group = pad("", widths[0], true);
   for (size_t k = 0; k < scenarios.size(); ++k) {
     size_t w = 0;
-    for (size_t i = 0; i < sub.size(); ++i)
-      w += widths[1 + k * sub.size() + i] + 2;
+    for (size_t i = 0; i < columns; ++i) w += widths[1 + k * columns + i] + 2;
     group += "  " + pad("── " + scenarios[k] + " ", w - 2, true);
   }
   out += group + "\n";

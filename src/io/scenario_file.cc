@@ -235,11 +235,21 @@ class SchemaReader {
             &term, tk,
             "expected a term { sin = a, omega = w } or { cos = a, omega = w }");
       const toml::table& tt = *term.as_table();
-      OnlyKeys(tt, tk, {"sin", "cos", "omega", "phase"});
+      OnlyKeys(tt, tk, {"sin", "cos", "const", "omega", "phase"});
       const bool has_sin = tt.contains("sin"), has_cos = tt.contains("cos");
-      if (has_sin == has_cos)
-        Fail(&term, tk, "a term needs exactly one of sin = a or cos = a");
       SineTerm s;
+      if (tt.contains("const")) {
+        // { const = a }: a constant offset, a cos(0 t).
+        if (has_sin || has_cos || tt.contains("omega") || tt.contains("phase"))
+          Fail(&term, tk, "a { const = a } term takes no other key");
+        s.cosine = true;
+        s.amplitude = RequiredNumber(tt, tk, "const");
+        sum.terms.push_back(s);
+        continue;
+      }
+      if (has_sin == has_cos)
+        Fail(&term, tk,
+             "a term needs exactly one of sin = a, cos = a or const = a");
       s.cosine = has_cos;
       s.amplitude = RequiredNumber(tt, tk, has_cos ? "cos" : "sin");
       s.omega = RequiredNumber(tt, tk, "omega");
@@ -792,8 +802,9 @@ Scenario ParseScenarioText(std::string_view text,
   ReadSensorAndActuator(r, root, plant, s);
 
   // [initial_model] in the plant's parameter keys: "osc1.m" is read as
-  // osc1 = { m = … }, a key without a dot as a plain number. Absent: the
-  // plant's own initial model.
+  // osc1 = { m = … }, a key without a dot as a plain number. A key not given
+  // keeps the plant's own initial model (`rfptbench describe`), so that
+  // --set initial_model.a4=80 changes one entry.
   s.theta0 = plant.theta_initial();
   if (const toml::table* init = r.Table(root, "", "initial_model")) {
     // The allowed keys: the heads, and the members under each head.
@@ -810,26 +821,22 @@ Scenario ParseScenarioText(std::string_view text,
     for (const auto& [head, keys] : members) {
       if (keys.empty()) continue;
       const toml::table* group = r.Table(*init, "initial_model", head);
-      if (group == nullptr) r.Fail(init, "initial_model." + head, "missing");
-      r.OnlyKeys(*group, "initial_model." + head, keys, unknown_for_plant);
+      if (group != nullptr)
+        r.OnlyKeys(*group, "initial_model." + head, keys, unknown_for_plant);
     }
     const auto params = plant.parameters();
     for (size_t k = 0; k < params.size(); ++k) {
       const std::string& key = params[k].key;
       const size_t dot = key.find('.');
       const std::string path = "initial_model." + key;
-      double v = 0;
       const toml::node* node = nullptr;
       if (dot == std::string::npos) {
         node = init->get(key);
-        if (node == nullptr) r.Fail(init, path, "missing");
-        v = r.Number(*node, path);
-      } else {
-        const toml::table& group = *init->get(key.substr(0, dot))->as_table();
-        v = r.RequiredNumber(group, "initial_model." + key.substr(0, dot),
-                             key.substr(dot + 1));
-        node = group.get(key.substr(dot + 1));
+      } else if (const toml::node* group = init->get(key.substr(0, dot))) {
+        node = group->as_table()->get(key.substr(dot + 1));
       }
+      if (node == nullptr) continue;  // the plant's own
+      const double v = r.Number(*node, path);
       if (params[k].positive && v <= 0) {
         r.Fail(node, path, "the mass must be positive");
       }

@@ -49,8 +49,9 @@ std::vector<RunSpec> ValidationRuns(const Scenario& nominal,
 }
 
 std::vector<ClaimCheck> EvaluateClaims(
-    const std::vector<EpisodeResult>& results, const PlantCheckResult& p0,
-    double p0_duration, double initial_theta_err) {
+    const std::vector<EpisodeResult>& results,
+    std::span<const PlantCheckResult> p0, double p0_duration,
+    double initial_theta_err) {
   if (results.size() != std::size(kRuns)) {
     throw std::logic_error(
         "validate: expected the results of ValidationRuns, in order");
@@ -62,16 +63,26 @@ std::vector<ClaimCheck> EvaluateClaims(
   const EpisodeResult& m_d = results[4];
   const EpisodeResult& a_n = results[5];
   const EpisodeResult& a_d = results[6];
+  // The plant's units of position and acceleration ("m", "rad").
+  const std::string m = " " + sym_n.position_unit;
+  const std::string ms2 = m + "/s²";
 
   std::vector<ClaimCheck> checks;
   {
-    ClaimCheck c{
-        "P0", "eq. 1", "MuJoCo plant = independent integration of eq. 1",
-        "",   "",      false};
-    c.measured = "max |Δq| = " + Sci(p0.max_error) + " " + p0.unit + " over " +
-                 Sci(p0_duration) + " s" + (p0.finite ? "" : " (non-finite)");
-    c.threshold = "≤ " + Sci(p0.tolerance) + " " + p0.unit;
-    c.pass = p0.pass();
+    // One row for the plant's own check, its parts joined.
+    ClaimCheck c{"P0", "", "", "", "", AllPass(p0)};
+    for (const PlantCheckResult& part : p0) {
+      const char* sep = c.check.empty() ? "" : "; ";
+      if (c.paper.find(part.reference) == std::string::npos)
+        c.paper += (c.paper.empty() ? "" : ", ") + part.reference;
+      c.check += sep + part.claim;
+      const std::string unit = part.unit.empty() ? "" : " " + part.unit;
+      c.measured +=
+          sep + part.quantity + " = " + Sci(part.max_error) + unit +
+          (part.at_time > 0 ? " over " + Sci(p0_duration) + " s" : "") +
+          (part.finite ? "" : " (non-finite)");
+      c.threshold += sep + std::string("≤ ") + Sci(part.tolerance) + unit;
+    }
     checks.push_back(c);
   }
   auto add = [&](ClaimCheck c,
@@ -86,8 +97,8 @@ std::vector<ClaimCheck> EvaluateClaims(
   {
     const double ratio = sym_n.metrics.rms_e / ct_n.metrics.rms_e;
     add({"C1", "Fig. 1", "rfpt-maidcr tracks precisely (nominal)",
-         "rms_e = " + Sci(sym_n.metrics.rms_e) + " m; ct " +
-             Sci(ct_n.metrics.rms_e) + " m; ratio " + Sci(ratio),
+         "rms_e = " + Sci(sym_n.metrics.rms_e) + m + "; ct " +
+             Sci(ct_n.metrics.rms_e) + m + "; ratio " + Sci(ratio),
          "rms_e < 1e-3 m and ratio ≤ 0.2",
          sym_n.metrics.rms_e < 1e-3 && ratio <= 0.2},
         {&sym_n, &ct_n});
@@ -104,7 +115,7 @@ std::vector<ClaimCheck> EvaluateClaims(
         sym_n.metrics.rms_def_late / sym_n.metrics.rms_def_early;
     add({"C3", "Fig. 3", "RFPT's deformation fades as Θ̂ improves (nominal)",
          "rms_def early " + Sci(sym_n.metrics.rms_def_early) + ", late " +
-             Sci(sym_n.metrics.rms_def_late) + " m/s²; ratio " + Sci(ratio),
+             Sci(sym_n.metrics.rms_def_late) + ms2 + "; ratio " + Sci(ratio),
          "late ≤ 0.25 × early", ratio <= 0.25},
         {&sym_n});
   }
@@ -112,9 +123,9 @@ std::vector<ClaimCheck> EvaluateClaims(
     const double ratio = m_n.metrics.rms_e_early / sym_n.metrics.rms_e_early;
     add({"C4", "Figs. 4–5",
          "maidcr alone is worse early, then improves (nominal)",
-         "maidcr early " + Sci(m_n.metrics.rms_e_early) + " m, late " +
-             Sci(m_n.metrics.rms_e_late) + " m; rfpt-maidcr early " +
-             Sci(sym_n.metrics.rms_e_early) + " m; ratio " + Sci(ratio),
+         "maidcr early " + Sci(m_n.metrics.rms_e_early) + m + ", late " +
+             Sci(m_n.metrics.rms_e_late) + m + "; rfpt-maidcr early " +
+             Sci(sym_n.metrics.rms_e_early) + m + "; ratio " + Sci(ratio),
          "ratio ≥ 5 and late < early",
          ratio >= 5 && m_n.metrics.rms_e_late < m_n.metrics.rms_e_early},
         {&m_n, &sym_n});

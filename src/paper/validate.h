@@ -1,6 +1,7 @@
 // method §7: the paper's claims as numbers (C1–C7) and the plant check (P0).
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ std::vector<RunSpec> ValidationRuns(const Scenario& nominal,
 // values).
 std::vector<ClaimCheck> EvaluateClaims(
     const std::vector<EpisodeResult>& results,
-    const PlantCheckResult& plant_check, double plant_check_duration,
+    std::span<const PlantCheckResult> plant_check, double plant_check_duration,
     double initial_theta_err);
 
 std::string ValidationJson(const std::vector<ClaimCheck>& checks);

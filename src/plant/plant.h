@@ -47,15 +47,25 @@ struct AxisInfo {
 
 // The outcome of a plant's own independent check (its P0, method §7 and §8).
 struct PlantCheckResult {
-  std::string check;     // what was compared, in words
-  std::string unit;      // unit of max_error
-  double max_error = 0;  // the largest deviation found
-  double tolerance = 0;  // the allowed one
-  double at_time = 0;    // simulated time of the maximum [s], if a run
-  long steps = 0;        // steps or samples compared
-  bool finite = true;    // false when the comparison met a non-finite value
+  std::string check;      // what was compared, in words
+  std::string claim;      // the same as a short claim, for tables
+  std::string quantity;   // what max_error measures, e.g. "max |Δq|"
+  std::string reference;  // where the method states it, e.g. "eq. 1"
+  std::string unit;       // unit of max_error
+  double max_error = 0;   // the largest deviation found
+  double tolerance = 0;   // the allowed one
+  double at_time = 0;     // simulated time of the maximum [s], if a run
+  long steps = 0;         // steps or samples compared
+  bool finite = true;     // false when the comparison met a non-finite value
   bool pass() const { return finite && steps > 0 && max_error <= tolerance; }
 };
+
+inline bool AllPass(std::span<const PlantCheckResult> parts) {
+  for (const PlantCheckResult& r : parts) {
+    if (!r.pass()) return false;
+  }
+  return !parts.empty();
+}
 
 class PlantModel {
  public:
@@ -91,9 +101,10 @@ class PlantModel {
   // The body of the mjcb_passive hook: adds the forces of the plant's
   // equations that MuJoCo does not model itself to d->qfrc_passive.
   virtual void AddPassiveForce(mjData* d) const = 0;
-  // The plant's own check against an oracle that shares no code with its
-  // regressor or its passive hook (P0).
-  virtual PlantCheckResult SelfCheck(double duration) const = 0;
+  // The plant's own checks against oracles that share no code with its
+  // regressor or its passive hook (P0); runs last `duration` simulated
+  // seconds. P0 passes when every part passes (AllPass).
+  virtual std::vector<PlantCheckResult> SelfCheck(double duration) const = 0;
   // The named controller for this plant's regressor; throws
   // std::invalid_argument for an unknown name or an invalid gain.
   virtual std::unique_ptr<Controller> MakeController(

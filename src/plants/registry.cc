@@ -8,12 +8,13 @@
 #include <system_error>
 
 #include "plant/mujoco_errors.h"
+#include "plants/planar_arm2/arm_plant.h"
 #include "plants/vdp/vdp_plant.h"
 
 namespace rfpt {
 namespace {
 
-const std::array<PlantType, 2> kPlants = {{
+const std::array<PlantType, 3> kPlants = {{
     {"coupled_vdp", "two coupled van der Pol oscillators (the paper's plant)",
      "§1–2", "coupled_vdp.xml", "",
      [](MjModelPtr m, const std::filesystem::path& p) {
@@ -25,6 +26,11 @@ const std::array<PlantType, 2> kPlants = {{
      [](MjModelPtr m, const std::filesystem::path& p) {
        return LoadVdpPlant("vdp_chain3", 3, VdpChain3Reference(), std::move(m),
                            p);
+     }},
+    {"planar_arm2", "a two-link arm under gravity", "§8.2", "planar_arm2.xml",
+     "arm-",
+     [](MjModelPtr m, const std::filesystem::path& p) {
+       return LoadArmPlant(std::move(m), p);
      }},
 }};
 

@@ -171,6 +171,7 @@ EpisodeResult Episode::Result() const {
   r.controller = std::string(controller_->name());
   r.scenario = scenario_.name;
   r.plant = plant_->type_name();
+  r.position_unit = plant_->axes()[0].unit;
   r.seed = scenario_.seed;
   r.replicate = scenario_.replicate;
   r.duration = scenario_.duration;

@@ -38,8 +38,9 @@ struct Timing {
 struct EpisodeResult {
   std::string controller;
   std::string scenario;
-  std::string plant;  // the plant type
-  uint64_t seed = 0;  // of the random streams (method §9)
+  std::string plant;                // the plant type
+  std::string position_unit = "m";  // of q and e: "m" or "rad"
+  uint64_t seed = 0;                // of the random streams (method §9)
   uint64_t replicate = 0;
   double duration = 0;  // requested [s]
   long cycles = 0;      // requested N

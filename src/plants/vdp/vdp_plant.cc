@@ -86,7 +86,9 @@ class VdpPlant final : public PlantModel {
     for (int i = 0; i < N; ++i) d->qfrc_passive[dof_adr(i)] -= f(i);
   }
 
-  PlantCheckResult SelfCheck(double duration) const override;
+  std::vector<PlantCheckResult> SelfCheck(double duration) const override {
+    return {Eq1Check(duration)};
+  }
 
   std::unique_ptr<Controller> MakeController(
       std::string_view name, const ControllerConfig& config) const override {
@@ -135,6 +137,8 @@ class VdpPlant final : public PlantModel {
       Fail(joint +
            ": gravity acts along the slide axis (eq. 1 has no gravity)");
   }
+
+  PlantCheckResult Eq1Check(double duration) const;
 
   VdpReference reference_;  // its truth scaled as the model, for P0
   std::array<typename Model::Oscillator, N> oscillators_{};
@@ -198,11 +202,14 @@ std::shared_ptr<const PlantModel> VdpPlant<N>::Scaled(
 // method's table, not the model's numerics, so the check covers the model
 // file as well as the passive hook.
 template <int N>
-PlantCheckResult VdpPlant<N>::SelfCheck(double duration) const {
+PlantCheckResult VdpPlant<N>::Eq1Check(double duration) const {
   PlantCheckResult result;
   result.check =
       "max |q_mujoco − q_eq1| over an open-loop run against an independent "
       "integration of eq. 1 with the method's table (P0)";
+  result.claim = "MuJoCo plant = independent integration of eq. 1";
+  result.quantity = "max |Δq|";
+  result.reference = "eq. 1";
   result.unit = "m";
   result.tolerance = kVdpPlantCheckTolerance;
   const mjModel* m = model();
