@@ -54,6 +54,7 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
       model_(render_model),
       track_(track),
       data_(plant.MakeData()),
+      ghost_data_(plant.MakeData()),
       figure_(std::make_unique<mjvFigure>()) {
   const mjModel* m = model_;
   dof_ = plant.dof();
@@ -72,11 +73,10 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
   }
   for (int i = 0; i < dof_; ++i) {
     for (int j = 0; j < m->njnt; ++j) {
-      if (m->jnt_qposadr[j] == plant.qpos_adr(i)) body_[i] = m->jnt_bodyid[j];
-    }
-    ghost_body_[i] = -1;
-    for (int b = 0; b < m->nbody && plant.ghost_mocap(i) >= 0; ++b) {
-      if (m->body_mocapid[b] == plant.ghost_mocap(i)) ghost_body_[i] = b;
+      if (m->jnt_qposadr[j] == plant.qpos_adr(i)) {
+        joint_[i] = j;
+        body_[i] = m->jnt_bodyid[j];
+      }
     }
     // A scene's block for axis i: the mocap body display<i+1>, put where the
     // physics body is (which has no geom of its own).
@@ -185,29 +185,37 @@ PanelRenderer::~PanelRenderer() { mjv_freeScene(&scene_); }
 void PanelRenderer::Pose(const PanelSample& s) {
   const mjModel* m = model_;
   mjData* d = data_.get();
+  mjData* ghost = ghost_data_.get();
+  bool any_ghost = false;
   for (int i = 0; i < dof_; ++i) {
     d->qpos[plant_.qpos_adr(i)] = Drawable(s.q(i));
-    const int mocap = plant_.ghost_mocap(i);
-    if (mocap < 0 || ghost_body_[i] < 0) continue;
-    const mjtNum* home = m->body_pos + 3 * ghost_body_[i];
-    d->mocap_pos[3 * mocap + 0] = Drawable(s.q_nominal(i));
-    d->mocap_pos[3 * mocap + 1] = home[1];
-    d->mocap_pos[3 * mocap + 2] = home[2];
+    ghost->qpos[plant_.qpos_adr(i)] = Drawable(s.q_nominal(i));
+    any_ghost |= plant_.ghost_mocap(i) >= 0;
   }
   // Positions only: no dynamics, so no callbacks. mj_camlight places the fixed
   // camera and the lights, which mj_kinematics alone leaves unset.
   mj_kinematics(m, d);
-  bool displayed = false;
+  // Each ghost<i> goes where axis i's body is when the plant stands on the
+  // nominal trajectory: a block beside its rail, a link of an arm.
+  if (any_ghost) mj_kinematics(m, ghost);
+  bool moved = false;
   for (int i = 0; i < dof_; ++i) {
-    const int mocap = display_mocap_[i];
-    if (mocap < 0) continue;
-    std::copy(d->xpos + 3 * body_[i], d->xpos + 3 * body_[i] + 3,
-              d->mocap_pos + 3 * mocap);
-    std::copy(d->xquat + 4 * body_[i], d->xquat + 4 * body_[i] + 4,
-              d->mocap_quat + 4 * mocap);
-    displayed = true;
+    const int b = body_[i];
+    if (const int mocap = plant_.ghost_mocap(i); mocap >= 0) {
+      std::copy(ghost->xpos + 3 * b, ghost->xpos + 3 * b + 3,
+                d->mocap_pos + 3 * mocap);
+      std::copy(ghost->xquat + 4 * b, ghost->xquat + 4 * b + 4,
+                d->mocap_quat + 4 * mocap);
+      moved = true;
+    }
+    if (const int mocap = display_mocap_[i]; mocap >= 0) {
+      std::copy(d->xpos + 3 * b, d->xpos + 3 * b + 3, d->mocap_pos + 3 * mocap);
+      std::copy(d->xquat + 4 * b, d->xquat + 4 * b + 4,
+                d->mocap_quat + 4 * mocap);
+      moved = true;
+    }
   }
-  if (displayed) mj_kinematics(m, d);  // the blocks where the bodies are
+  if (moved) mj_kinematics(m, d);  // the mocap bodies where they now are
   mj_camlight(m, d);
 }
 
@@ -224,18 +232,38 @@ void PanelRenderer::UpdateScene(const PanelSample& s, const mjrRect& viewport) {
 }
 
 void PanelRenderer::AddDisturbanceArrows(const PanelSample& s) {
+  const mjModel* m = model_;
   const mjData* d = data_.get();
   for (int i = 0; i < dof_; ++i) {
     const double fd = s.fd(i);
     if (fd == 0 || !std::isfinite(fd) || scene_.ngeom >= scene_.maxgeom)
       continue;
-    const mjtNum* p = d->xpos + 3 * body_[i];
-    const double z = p[2] + kArrowLift;
+    const int b = body_[i];
+    double from[3], dir[3];
+    if (m->jnt_type[joint_[i]] == mjJNT_HINGE) {
+      // A torque: an arrow at the link's centre of mass, along the way the
+      // torque turns it (the hinge axis × the lever from the joint).
+      const mjtNum* axis = d->xaxis + 3 * joint_[i];
+      const mjtNum* anchor = d->xanchor + 3 * joint_[i];
+      const mjtNum* com = d->xipos + 3 * b;
+      mjtNum lever[3];
+      mju_sub3(lever, com, anchor);
+      mju_cross(dir, axis, lever);
+      if (mju_normalize3(dir) < mjMINVAL) continue;
+      mju_copy3(from, com);
+    } else {
+      // A force along the rail, above the body.
+      mju_copy3(dir, d->xaxis + 3 * joint_[i]);
+      mju_copy3(from, d->xpos + 3 * b);
+      from[2] += kArrowLift;
+    }
+    const double length = ArrowLength(fd);
     mjvGeom* g = scene_.geoms + scene_.ngeom++;
     mjv_initGeom(g, mjGEOM_ARROW, nullptr, nullptr, nullptr,
                  kDisturbanceColour);
-    mjv_makeConnector(g, mjGEOM_ARROW, kArrowWidth, p[0], p[1], z,
-                      p[0] + ArrowLength(fd), p[1], z);
+    mjv_makeConnector(g, mjGEOM_ARROW, kArrowWidth, from[0], from[1], from[2],
+                      from[0] + length * dir[0], from[1] + length * dir[1],
+                      from[2] + length * dir[2]);
     g->category = mjCAT_DECOR;
   }
 }

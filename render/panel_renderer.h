@@ -57,10 +57,10 @@ class PanelRenderer {
   const mjModel* model_;
   const PanelTrack& track_;
   MjDataPtr data_;
+  MjDataPtr ghost_data_;  // the plant posed on the nominal trajectory
   int dof_ = 0;
-  std::array<int, kMaxAxes> body_{};  // the bodies the joints move
-  std::array<int, kMaxAxes>
-      ghost_body_{};  // their ghosts' bodies, -1 if absent
+  std::array<int, kMaxAxes> joint_{};  // axis i's joint
+  std::array<int, kMaxAxes> body_{};   // the bodies the joints move
   std::array<int, kMaxAxes>
       display_mocap_{};  // a scene's blocks for them (mocap ids), -1 if absent
   mjvScene scene_;

@@ -220,6 +220,106 @@ TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   EXPECT_NEAR(origin.x, orange0.x, 3.0) << "at q = qN = 0 both sit at x = 0";
 }
 
+// Where in a scene band `pick(r, g, b)` holds: mean row (0 = bottom) as x,
+// mean column, the rows' span, and the count.
+struct Blob : Centroid {
+  double column = 0;
+  int row_min = 1 << 30, row_max = -1;
+};
+template <class Pick>
+Blob RowsWhere(const std::vector<unsigned char>& rgb, int width,
+               const mjrRect& scene, Pick pick) {
+  Blob c;
+  for (int y = 0; y < scene.height; ++y) {
+    for (int x = 0; x < scene.width; ++x) {
+      const unsigned char* p =
+          &rgb[3 * (static_cast<std::size_t>(y + scene.bottom) * width + x +
+                    scene.left)];
+      if (pick(p[0], p[1], p[2])) {
+        c.x += y;
+        c.column += x;
+        c.row_min = std::min(c.row_min, y);
+        c.row_max = std::max(c.row_max, y);
+        ++c.count;
+      }
+    }
+  }
+  if (c.count > 0) {
+    c.x /= static_cast<double>(c.count);
+    c.column /= static_cast<double>(c.count);
+  }
+  return c;
+}
+
+// The arm (method §8.2): its links are drawn where the joints put them, its
+// ghost where the nominal trajectory does, and a disturbance torque as an
+// arrow along the way it turns the link.
+TEST(ArmRender, LinksGhostAndTorqueArrowFollowTheSamples) {
+  const auto arm =
+      LoadScene(LoadPlant(testing_util::ShippedModel("planar_arm2.xml")));
+  PanelTrack track;
+  track.label = "arm";
+  track.error_top = 1e-3;
+  track.frames.assign(4, PanelSample(2));
+  for (int k = 0; k < 4; ++k) track.frames[k].t = k / 30.0;
+  // 0: arm and ghost along +x. 1: the ghost raised to vertical. 2: the arm
+  // raised, the ghost along +x. 3: as 0, with a shoulder torque.
+  track.frames[1].q_nominal = AxisValues(M_PI / 2, 0.0);
+  track.frames[2].q = AxisValues(M_PI / 2, 0.0);
+  track.frames[3].fd = AxisValues(40.0, 0.0);
+  constexpr int kWidth = 480, kHeight = 640;
+  const std::vector<PanelTrack> tracks = {track};  // outlives the renderer
+  FrameRenderer renderer(*arm, tracks, kWidth, kHeight, Quality::kDraft);
+  std::vector<std::vector<unsigned char>> frames(
+      4, std::vector<unsigned char>(3 * kWidth * kHeight));
+  for (int k = 0; k < 4; ++k) renderer.Render(k, frames[k].data());
+  const mjrRect scene = renderer.layout(0).scene;
+  ASSERT_GT(scene.height, 40);
+
+  // Link 1's solid blue.
+  auto solid_blue = [](int r, int g, int b) {
+    return b > 120 && r < 80 && b > r + 90 && g < b;
+  };
+  const Blob flat = RowsWhere(frames[0], kWidth, scene, solid_blue);
+  const Blob ghost_up = RowsWhere(frames[1], kWidth, scene, solid_blue);
+  const Blob arm_up = RowsWhere(frames[2], kWidth, scene, solid_blue);
+  ASSERT_GT(flat.count, 30) << "link 1 is visible";
+  EXPECT_NEAR(ghost_up.x, flat.x, 2.0) << "the ghost moved, not the link";
+  EXPECT_GT(arm_up.x - flat.x, 20) << "the raised link is drawn higher";
+
+  // The ghost: pixels that change between frames 0 and 1 lie above the arm.
+  Centroid changed;
+  for (int y = 0; y < scene.height; ++y) {
+    for (int x = 0; x < scene.width; ++x) {
+      const std::size_t i =
+          3 * (static_cast<std::size_t>(y + scene.bottom) * kWidth + x +
+               scene.left);
+      int diff = 0;
+      for (int c = 0; c < 3; ++c)
+        diff += std::abs(frames[1][i + c] - frames[0][i + c]);
+      if (diff > 30) {
+        changed.x += y;
+        ++changed.count;
+      }
+    }
+  }
+  ASSERT_GT(changed.count, 30) << "the ghost moved";
+  changed.x /= static_cast<double>(changed.count);
+  EXPECT_GT(changed.x - flat.x, 20) << "the ghost rose with q1N";
+
+  // A positive shoulder torque turns link 1 up: the red arrow starts at its
+  // centre of mass and points up.
+  auto red = [](int r, int g, int b) { return r > 150 && g < 70 && b < 70; };
+  EXPECT_EQ(RowsWhere(frames[0], kWidth, scene, red).count, 0);
+  const Blob arrow = RowsWhere(frames[3], kWidth, scene, red);
+  ASSERT_GT(arrow.count, 30) << "the torque arrow is drawn";
+  EXPECT_GT(arrow.x - flat.x, 10) << "it points up";
+  // It rises from the middle of link 1 (whose blue spans the link).
+  EXPECT_NEAR(arrow.column, flat.column, 0.1 * scene.width);
+  EXPECT_LE(arrow.row_min, flat.row_max + 3) << "from the link itself";
+  EXPECT_GT(arrow.row_max - arrow.row_min, 20) << "a long arrow, upwards";
+}
+
 TEST_F(RenderTest, OddSizeIsRejectedAndWritesNothing) {
   const fs::path dir = ScratchDir("odd");
   VideoOptions options = kSmall;
