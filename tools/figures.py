@@ -12,6 +12,7 @@ import math
 import os
 import sys
 import tempfile
+import textwrap
 
 import matplotlib
 
@@ -233,9 +234,12 @@ def fig_theta(tr, ctx):
     """Figs. 2, 5, 8, 11: Θ̂, one row per axis when Θ splits evenly over the axes (the
     oscillators), true values dotted."""
     params = ctx.plant["parameters"]
-    rows = ctx.n if len(params) % ctx.n == 0 else 1
-    cols = len(params) // rows if rows > 1 else min(6, len(params))
-    rows = rows if rows > 1 else math.ceil(len(params) / cols)
+    per_axis = ctx.n > 1 and len(params) % ctx.n == 0
+    if per_axis:
+        rows, cols = ctx.n, len(params) // ctx.n
+    else:  # e.g. the arm's 7 lumped parameters: rows of at most 6, evenly filled
+        rows = math.ceil(len(params) / 6)
+        cols = math.ceil(len(params) / rows)
     fig, axes = plt.subplots(rows, cols, figsize=(2.5 * cols, 2.75 * rows), sharex=True,
                              squeeze=False)
     s = slice(None, None, thin(len(tr.t)))
@@ -250,7 +254,10 @@ def fig_theta(tr, ctx):
         ax.set_xlabel("t [s]")
     for k in range(len(params), rows * cols):
         axes[k // cols, k % cols].set_visible(False)
-    if rows == ctx.n:
+        above = axes[k // cols - 1, k % cols]  # the bottom of its column now
+        above.xaxis.set_tick_params(labelbottom=True)
+        above.set_xlabel("t [s]")
+    if per_axis:
         for i in range(rows):
             axes[i, 0].set_ylabel(ctx.plant["axes"][i]["name"])
     axes[0, 0].legend(loc="best")
@@ -395,7 +402,9 @@ def figure_plan(res):
 
 def save(fig, out_dir, stem, title):
     """Write stem.png and stem.svg via temporary names, so a reader never sees half a file."""
-    fig.suptitle(mpl(title), fontsize=11)
+    # Long titles (a long scenario or plant name) wrap instead of running off the figure.
+    width = max(40, int(fig.get_figwidth() * 12))
+    fig.suptitle(mpl("\n".join(textwrap.wrap(title, width))), fontsize=11)
     fig.tight_layout()
     for ext in ("png", "svg"):
         fd, tmp = tempfile.mkstemp(prefix=f".{stem}.", suffix=f".{ext}", dir=out_dir)

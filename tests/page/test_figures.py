@@ -3,14 +3,15 @@
 
   /usr/bin/python3 tests/page/test_figures.py RESULTS_DIR
 
-  /usr/bin/python3 tests/page/test_figures.py RESULTS_DIR --chain CHAIN_DIR
+  /usr/bin/python3 tests/page/test_figures.py RESULTS_DIR --chain CHAIN_DIR --arm ARM_DIR
 
 Checks: figures.py exits 0; RESULTS_DIR/figures/ holds fig01..fig11 and overview as PNG and
 SVG plus captions.json listing each with a caption naming controller and scenario; every PNG
 has the PNG signature and a valid IHDR (width, height > 0, CRC), reads back with matplotlib
 and is not blank (pixel variance, and some pixels far from the background); every SVG parses
 as XML with an <svg> root and draws paths; the Θ figures have one panel per parameter of the
-folder's plant (12 on coupled_vdp, 18 on vdp_chain3, read by figures.py from summary.json).  Also checks that figures.py fails cleanly (exit
+folder's plant (12 on coupled_vdp, 18 on vdp_chain3, 7 on planar_arm2, read by figures.py
+from summary.json).  Also checks that figures.py fails cleanly (exit
 2, one line naming the file) when a needed trace is missing.  Exits 1 on any failure.
 """
 import argparse
@@ -149,11 +150,15 @@ def main():
                     help="written by rfptbench compare on the default scenarios")
     ap.add_argument("--chain", metavar="CHAIN_DIR",
                     help="also check a compare folder of chain3-nominal,chain3-disturbed")
+    ap.add_argument("--arm", metavar="ARM_DIR",
+                    help="also check a compare folder of arm-nominal,arm-disturbed")
     args = ap.parse_args()
     check_folder(args.results_dir, "coupled_vdp", 12)
     check_missing_trace_error(args.results_dir)
     if args.chain:
         check_folder(args.chain, "vdp_chain3", 18)
+    if args.arm:
+        check_folder(args.arm, "planar_arm2", 7)
 
     for e in errors:
         print(f"test_figures: FAIL: {e}", file=sys.stderr)
