@@ -299,6 +299,31 @@ TEST(SignalModels, NoiseChangesTheRunAndTheSeedChangesTheNoise) {
   EXPECT_NE(a, other);
 }
 
+// The models need nothing from a plant but its axes: on every plant, zero-size
+// models change nothing and noise changes the run, the same way each time.
+TEST(SignalModels, WorkOnEveryPlant) {
+  for (const tu::PlantCase& p : tu::AllPlantCases()) {
+    const std::string zero =
+        "[sensor]\nnoise_q = 0.0\ndelay = 0\n[actuator]\nlag = 0.0\n"
+        "saturation = inf\n[plant]\ninitial_model_error = 0.0\n";
+    const std::string noisy =
+        "[sensor]\nnoise_q = 1e-5\nqdd = \"difference\"\n"
+        "[[disturbance]]\ntype = \"ou\"\nsigma = 2.0\ntau = 0.2\n";
+    auto rms = [](Scenario s) {
+      s.duration = 1.0;
+      Episode e(s, MakeController(s, "rfpt-maidcr"));
+      const EpisodeResult r = e.Run();
+      EXPECT_FALSE(r.diverged_at.has_value()) << s.name;
+      return r.metrics.rms_e;
+    };
+    const double plain = rms(With(p.nominal, ""));
+    EXPECT_EQ(rms(With(p.nominal, zero)), plain) << p.plant;
+    const double a = rms(With(p.nominal, noisy));
+    EXPECT_NE(a, plain) << p.plant;
+    EXPECT_EQ(rms(With(p.nominal, noisy)), a) << p.plant;
+  }
+}
+
 // The trace keeps the truth in q, e and shows what the controller was given
 // and what the engine got next to it.
 TEST(SignalModels, TraceHasTruthMeasurementAndAppliedForce) {

@@ -59,6 +59,39 @@ void ExpectSameRuns(const std::filesystem::path& a,
   }
 }
 
+// A sweep needs nothing of the plant but its scenario: the arm's, over its
+// initial model error and sensor noise, stores every run and reports them.
+TEST(SweepCli, SweepsTheArm) {
+  const auto dir = tu::ScratchDir("sweep_arm");
+  const auto sweep = tu::WriteFile(dir / "arm.toml", R"(
+description = "the arm, noise and model error"
+scenario = "arm-disturbed"
+controllers = ["rfpt", "slotine-li"]
+replicates = 2
+duration = 0.5
+[[axis]]
+key = "plant.initial_model_error"
+values = [0.0, 0.2]
+[[axis]]
+key = "sensor.noise_q"
+values = [0.0, 1e-4]
+)");
+  const tu::CliResult r = tu::RunCli("sweep " + Arg(sweep) + " --jobs 2 --db " +
+                                     Arg(dir / "arm.sqlite"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<StoreRun> runs = SweepStore(dir / "arm.sqlite").Runs();
+  ASSERT_EQ(runs.size(), 16u);
+  for (const StoreRun& run : runs) EXPECT_EQ(run.status, "finished");
+  // Model error changes the run; a replicate without any randomness does not.
+  EXPECT_NE(runs[0].metrics[0], runs[8].metrics[0]);
+  EXPECT_EQ(runs[0].metrics[0], runs[2].metrics[0]);
+  const tu::CliResult report =
+      tu::RunCli("sweep-report " + Arg(dir / "arm.sqlite") +
+                 " --baseline rfpt --out " + Arg(dir / "rep"));
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "rep" / "report.md"));
+}
+
 TEST(SweepCli, SameStoreForAnyJobsAndAReportOfIt) {
   const auto dir = tu::ScratchDir("sweep_jobs");
   const auto sweep = SweepFile(dir);
