@@ -1,7 +1,7 @@
 // Run-time benchmarks (issue 5): the engine's own step, the plant's passive
 // hook, a full control cycle per controller, each controller alone, and whole
-// episodes. The unqualified names are the paper's plant (coupled_vdp); the
-// ".../vdp_chain3/<controller>" ones the three-oscillator chain of §8.1.
+// episodes. Names are BM_<what>/<plant>[/<controller>]: coupled_vdp is the
+// paper's pair, vdp_chain3 the chain of §8.1, planar_arm2 the arm of §8.2.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -31,15 +31,16 @@
 namespace rfpt {
 namespace {
 
-// The plants the per-controller benchmarks run on: the paper's under the
-// unqualified names (scripts/bench.sh and tools/bench_table.py read them), the
-// chain under "vdp_chain3/"; each on its disturbed scenario.
+// The plants the per-controller benchmarks run on, each on its disturbed
+// scenario (tools/bench_table.py divides each plant's rows by its own
+// BM_BareStep/<plant>).
 struct BenchPlant {
-  const char* prefix;
+  const char* plant;
   const char* scenario;
 };
-constexpr BenchPlant kBenchPlants[] = {{"", "disturbed"},
-                                       {"vdp_chain3/", "chain3-disturbed"}};
+constexpr BenchPlant kBenchPlants[] = {{"coupled_vdp", "disturbed"},
+                                       {"vdp_chain3", "chain3-disturbed"},
+                                       {"planar_arm2", "arm-disturbed"}};
 
 // A shipped scenario (with its plant), loaded once on first use. Episodes keep
 // a reference to it, so it lives until the process exits.
@@ -79,7 +80,7 @@ void BM_BareStep(benchmark::State& state) {
   RestoreHooksAfterBenchmark();
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_BareStep);
+BENCHMARK(BM_BareStep)->Name("BM_BareStep/coupled_vdp");
 
 // The same on another model file: the render scene (the physics file plus
 // floor, rails, ghosts, blocks, light and camera: what every step cost when
@@ -105,6 +106,10 @@ BENCHMARK_CAPTURE(BM_BareStepOf, scene, std::string("coupled_vdp_scene.xml"))
     ->Name("BM_BareStep/coupled_vdp_scene");
 BENCHMARK_CAPTURE(BM_BareStepOf, chain, std::string("vdp_chain3.xml"))
     ->Name("BM_BareStep/vdp_chain3");
+BENCHMARK_CAPTURE(BM_BareStepOf, arm, std::string("planar_arm2.xml"))
+    ->Name("BM_BareStep/planar_arm2");
+BENCHMARK_CAPTURE(BM_BareStepOf, arm_scene, std::string("planar_arm2_scene.xml"))
+    ->Name("BM_BareStep/planar_arm2_scene");
 
 // mj_step with only the van der Pol passive hook.
 void BM_PlantStep(benchmark::State& state) {
@@ -119,7 +124,7 @@ void BM_PlantStep(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_PlantStep);
+BENCHMARK(BM_PlantStep)->Name("BM_PlantStep/coupled_vdp");
 
 // One full control cycle on the engine: nominal state, disturbance, mj_step
 // with the passive hook and the controller in mjcb_control, metrics. The
@@ -273,7 +278,7 @@ void RegisterPerController() {
     for (const ControllerInfo& info : AllControllers()) {
       const std::string name(info.name);
       benchmark::RegisterBenchmark(
-          (std::string("BM_ClosedLoopStep/") + p.prefix + name).c_str(),
+          (std::string("BM_ClosedLoopStep/") + p.plant + "/" + name).c_str(),
           BM_ClosedLoopStep, std::string(p.scenario), name);
     }
   }
@@ -281,7 +286,8 @@ void RegisterPerController() {
     for (const ControllerInfo& info : AllControllers()) {
       const std::string name(info.name);
       benchmark::RegisterBenchmark(
-          (std::string("BM_ControllerCompute/") + p.prefix + name).c_str(),
+          (std::string("BM_ControllerCompute/") + p.plant + "/" + name)
+              .c_str(),
           BM_ControllerCompute, std::string(p.scenario), name);
     }
   }

@@ -2,6 +2,7 @@
 // Y, and each plant's P0 (MuJoCo vs an independent integration).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 
@@ -154,7 +155,15 @@ TEST(Inertia, AGeneralMatrixIsSymmetrisedAndItsEigenvaluesClamped) {
   // A symmetric positive definite matrix is kept as it is.
   Eigen::Matrix2d spd;
   spd << 3, 1, 1, 2;
-  EXPECT_NEAR((ClampedInertia<2>(spd).matrix() - spd).norm(), 0, 1e-14);
+  EXPECT_EQ(ClampedInertia<2>(spd).matrix(), spd);
+  // Positive but below the clamp: raised to it.
+  const Eigen::Matrix2d r = Eigen::Rotation2Dd(0.7).toRotationMatrix();
+  const Eigen::Matrix2d tiny =
+      r * Eigen::Vector2d(5e-7, 3).asDiagonal() * r.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> raised(
+      ClampedInertia<2>(tiny).matrix());
+  EXPECT_NEAR(raised.eigenvalues()(0), 1e-6, 1e-12);
+  EXPECT_NEAR(raised.eigenvalues()(1), 3, 1e-12);
 }
 
 class EveryVdpPlant : public ::testing::TestWithParam<tu::PlantCase> {};

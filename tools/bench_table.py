@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Turns Google Benchmark's JSON (results/bench.json) into the Markdown table results/bench.md.
 
-Each closed-loop step is shown as a ratio to BM_BareStep measured in the same run, so the
-table says what the plant's passive forces and the controller cost on top of MuJoCo's own step.
+Each closed-loop step is shown as a ratio to its plant's BM_BareStep/<plant> measured in the
+same run, so the table says what the plant's passive forces and the controller cost on top of
+MuJoCo's own step. Names are BM_<what>/<plant>[/<controller>]; the engine-free loop and the
+episodes are the paper's plant (coupled_vdp).
 Usage: tools/bench_table.py BENCH_JSON OUT_MD
 """
 import argparse
@@ -30,10 +32,19 @@ def main() -> int:
         print(f"bench_table: error: {args.bench_json}: {e}", file=sys.stderr)
         return 2
     by_name = {b["name"]: b for b in runs}
-    bare = by_name.get("BM_BareStep")
+    bare = by_name.get("BM_BareStep/coupled_vdp")
     if bare is None:
-        print(f"bench_table: error: {args.bench_json}: no BM_BareStep", file=sys.stderr)
+        print(f"bench_table: error: {args.bench_json}: no BM_BareStep/coupled_vdp",
+              file=sys.stderr)
         return 2
+    plants = [n.split("/", 1)[1] for n in by_name
+              if n.startswith("BM_BareStep/") and not n.endswith("_scene")]
+
+    def plant_of(name):
+        """The plant a benchmark runs on: its second name segment, else the paper's."""
+        parts = name.split("/")
+        plant = parts[1].removesuffix("_scene") if len(parts) > 1 else ""
+        return plant if plant in plants else "coupled_vdp"
 
     def ns(b):
         scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
@@ -43,10 +54,10 @@ def main() -> int:
     lines = [
         f"Measured on {ctx.get('host_name', '?')} ({ctx.get('num_cpus', '?')} CPUs, "
         f"{ctx.get('mhz_per_cpu', '?')} MHz), {ctx.get('date', '')}; ratios are to "
-        "BM_BareStep of the same run (the chain's rows to BM_BareStep/vdp_chain3)"
+        "the bare step of the same plant in the same run (BM_BareStep/<plant>)"
         + (" (medians of repetitions)." if runs and "aggregate_name" in runs[0] else "."),
         "",
-        "| benchmark | time per item | ratio to BM_BareStep | counters |",
+        "| benchmark | time per item | ratio to the plant's bare step | counters |",
         "|---|---:|---:|---|",
     ]
     # A fixed order (repetitions are interleaved at random, so the JSON's is not):
@@ -57,7 +68,8 @@ def main() -> int:
     def order(b):
         name = b["name"]
         group = max((i for i, g in enumerate(groups) if name.startswith(g)), default=len(groups))
-        return (group, "vdp_chain3/" in name, name)
+        plant = plant_of(name)
+        return (group, plants.index(plant) if plant in plants else 0, name)
 
     for b in sorted(runs, key=order):
         name = b["name"]
@@ -66,8 +78,8 @@ def main() -> int:
             counters = f"{per_step:.0f} ns/step, {b.get('realtime_factor', float('nan')):.0f}× real time"
             lines.append(f"| {name} | {ns(b) / 1e6:.1f} ms per episode | {per_step / ns(bare):.2f} | {counters} |")
             continue
-        # the chain's loops over the chain's own bare step, when measured
-        floor = by_name.get("BM_BareStep/vdp_chain3", bare) if "vdp_chain3/" in name else bare
+        # each plant's rows over its own bare step (a scene file over its physics file's)
+        floor = by_name.get("BM_BareStep/" + plant_of(name), bare)
         ratio = "" if name.startswith("BM_ControllerCompute/") else f"{ns(b) / ns(floor):.2f}"
         lines.append(f"| {name} | {ns(b):.1f} ns | {ratio} | |")
     if args.sweep:

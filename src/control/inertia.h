@@ -60,6 +60,17 @@ class ClampedInertia {
       diag_ = sym.diagonal().cwiseMax(kMinInertiaEigenvalue);
       return;
     }
+    // The usual case, every eigenvalue above the clamp: then sym − εI is
+    // positive definite (its Cholesky factorisation succeeds) and the clamp
+    // changes nothing, so the eigendecomposition (≈ 4× the cost on the arm) is
+    // needed only when it fails.
+    Mat shifted = sym;
+    shifted.diagonal().array() -= kMinInertiaEigenvalue;
+    if (Eigen::LLT<Mat>(shifted).info() == Eigen::Success) {
+      m_ = sym;
+      llt_.compute(m_);
+      return;
+    }
     const Eigen::SelfAdjointEigenSolver<Mat> eig(sym);
     const Vec values = eig.eigenvalues().cwiseMax(kMinInertiaEigenvalue);
     m_ = eig.eigenvectors() * values.asDiagonal() *

@@ -308,7 +308,11 @@ std::shared_ptr<const PlantModel> ArmPlant::Scaled(
   mjModel* m = copy.get();
   ParameterScale scale = this->scale();
   bool mass_changed = false;
-  for (const auto& [name, factor] : factors) {
+  for (const auto& entry : factors) {
+    const std::string& name = entry.first;
+    const double factor = entry.second;
+    // (a structured binding cannot be captured by clang 14, which builds the
+    // fuzzer)
     const auto found =
         std::find_if(kPhysicalNames.begin(), kPhysicalNames.end(),
                      [&name](const char* p) { return name == p; });
