@@ -94,10 +94,19 @@ void BM_BareStepOf(benchmark::State& state, std::string file) {
   plant->SetState(d.get(), q0, AxisVector::Zero(n));
   AxisVector force = AxisVector::Zero(n);
   UninstallHooksForBenchmark();
+  long steps = 0;
   for (auto _ : state) {
     for (int i = 0; i < n; ++i) force(i) = 40 * std::sin((1 + i) * d->time + i);
     plant->SetControl(d.get(), force);
     mj_step(plant->model(), d.get());
+    // Back to the start every simulated second: an uncontrolled arm would
+    // otherwise wind its angles up to ~100 rad over the benchmark (measured:
+    // its step then creeps from 775 to 816 ns), far from any working state.
+    if (++steps == 10000) {
+      steps = 0;
+      plant->SetState(d.get(), q0, AxisVector::Zero(n));
+      d->time = 0;
+    }
   }
   RestoreHooksAfterBenchmark();
   state.SetItemsProcessed(state.iterations());

@@ -37,8 +37,9 @@ def main() -> int:
         print(f"bench_table: error: {args.bench_json}: no BM_BareStep/coupled_vdp",
               file=sys.stderr)
         return 2
-    plants = [n.split("/", 1)[1] for n in by_name
-              if n.startswith("BM_BareStep/") and not n.endswith("_scene")]
+    plants = sorted((n.split("/", 1)[1] for n in by_name
+                     if n.startswith("BM_BareStep/") and not n.endswith("_scene")),
+                    key=lambda p: (p != "coupled_vdp", p))  # the paper's plant first
 
     def plant_of(name):
         """The plant a benchmark runs on: its second name segment, else the paper's."""
