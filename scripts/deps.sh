@@ -11,6 +11,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev
   libpcg-cpp-dev                      # random streams of the robustness models (method §9)
   libsqlite3-dev                      # the sweep store (method §10)
+  libnlopt-cxx-dev                    # the fair tuner's search (method §11)
   slurmctld slurmd slurm-client munge # the one-node Slurm cluster of tests/slurm (make test)
   libosmesa6-dev                      # off-screen rendering
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev

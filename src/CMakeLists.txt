@@ -7,6 +7,7 @@
 #   rfpt_experiment  run specs and batches
 #   rfpt_paper       the paper's claims (validate)
 #   rfpt_sweep       sweeps: specs, the SQLite store, statistics, reports (method §10)
+#   rfpt_tune        the fair tuner's search (NLopt, method §11)
 # A compute node needs none of render/ (RFPT_WITH_RENDER=OFF leaves OSMesa and FFmpeg out).
 set(RFPT_SRC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -64,6 +65,11 @@ rfpt_library(rfpt_sweep sweep/sweep.cc sweep/store.cc sweep/stats.cc sweep/sweep
 target_link_libraries(rfpt_sweep PUBLIC rfpt_experiment rfpt_io rfpt_sim PRIVATE
                       PkgConfig::TOMLPP PkgConfig::SQLITE3)
 target_compile_definitions(rfpt_sweep PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
+
+# Fair tuning (method §11): NLopt's derivative-free search over a controller's gains.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+rfpt_library(rfpt_tune tune/tuner.cc)
+target_link_libraries(rfpt_tune PRIVATE PkgConfig::NLOPT)
 
 add_executable(rfptbench
   cli/main.cc
