@@ -81,9 +81,10 @@ add_executable(rfptbench
   cli/validate_command.cc
   cli/describe_command.cc
   cli/sweep_command.cc
+  cli/tune_command.cc
   $<IF:$<BOOL:${RFPT_WITH_RENDER}>,cli/render_command.cc,cli/render_unavailable.cc>
 )
-target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_sweep CLI11::CLI11 rfpt_warnings)
+target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_sweep rfpt_tune CLI11::CLI11 rfpt_warnings)
 if(RFPT_WITH_RENDER)
   target_link_libraries(rfptbench PRIVATE rfpt_render)
   target_compile_definitions(rfptbench PRIVATE RFPT_WITH_RENDER=1)

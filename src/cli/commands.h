@@ -35,6 +35,7 @@ Command AddDescribeCommand(CLI::App& app);
 Command AddSweepCommand(CLI::App& app);
 Command AddSweepMergeCommand(CLI::App& app);
 Command AddSweepReportCommand(CLI::App& app);
+Command AddTuneCommand(CLI::App& app);
 
 // A duration option's check: a finite number > 0 (CLI11's own prints DBL_MAX).
 CLI::Validator PositiveSeconds();

@@ -1,4 +1,5 @@
 // rfptbench compare: every controller × scenario on a thread pool, one table.
+#include <algorithm>
 #include <cstdio>
 #include <set>
 #include <thread>
@@ -24,7 +25,34 @@ struct CompareOptions {
   std::vector<std::string> sets;
   long max_cycles = kDefaultMaxCycles;
   SeedOptions seeds;
+  std::string gains;  // a tuned-gains file or a folder of them (tune --out)
 };
+
+// The gains of `path`: one file, or every *.toml in a folder (sorted, so that
+// a gain set twice is set by the later file).
+TunedGains LoadTunedGains(const std::filesystem::path& path) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    for (const auto& e : std::filesystem::directory_iterator(path)) {
+      if (e.path().extension() == ".toml") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) {
+      throw ScenarioError(path.string() +
+                          ": no tuned-gains file (*.toml) in the folder");
+    }
+  } else {
+    files.push_back(path);
+  }
+  TunedGains all;
+  for (const auto& f : files) {
+    for (const auto& [controller, gains] : LoadGainsFile(f)) {
+      for (const auto& [name, value] : gains) all[controller][name] = value;
+    }
+  }
+  return all;
+}
 
 int Compare(const CompareOptions& opt) {
   const std::vector<std::string> controllers =
@@ -32,6 +60,8 @@ int Compare(const CompareOptions& opt) {
   std::vector<ScenarioOverride> overrides;
   for (const std::string& s : opt.sets) overrides.push_back(ParseOverride(s));
 
+  const TunedGains tuned =
+      opt.gains.empty() ? TunedGains{} : LoadTunedGains(opt.gains);
   std::vector<Scenario> scenarios;
   std::set<std::string> names;
   std::vector<std::string> requested;  // a named set stands for its members
@@ -47,6 +77,7 @@ int Compare(const CompareOptions& opt) {
     scenarios.push_back(LoadScenarioFile(ResolveScenario(s), overrides));
     ApplyDuration(scenarios.back(), opt.duration, opt.max_cycles);
     ApplySeed(scenarios.back(), opt.seeds);
+    ApplyTunedGains(tuned, scenarios.back());
     if (!names.insert(scenarios.back().name).second) {
       throw ScenarioError("two scenarios are named \"" + scenarios.back().name +
                           "\"");
@@ -130,6 +161,10 @@ Command AddCompareCommand(CLI::App& app) {
   sub->add_option("--out", opt->out, "Output folder")->capture_default_str();
   sub->add_option("--set", opt->sets,
                   "Override a key in every scenario (repeatable)");
+  sub->add_option("--gains", opt->gains,
+                  "Tuned gains over the scenarios' own: a file of "
+                  "[gains.<controller>] tables or a folder of them (the --out "
+                  "of `rfptbench tune`)");
   AddMaxCyclesOption(sub, opt->max_cycles);
   AddSeedOptions(sub, opt->seeds);
   return {sub, [opt] { return Compare(*opt); }};

@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
       AddCompareCommand(app),    AddValidateCommand(app),
       AddRenderCommand(app),     AddPlantCheckCommand(app),
       AddDescribeCommand(app),   AddSweepCommand(app),
-      AddSweepMergeCommand(app), AddSweepReportCommand(app)};
+      AddSweepMergeCommand(app), AddSweepReportCommand(app),
+      AddTuneCommand(app)};
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

@@ -960,4 +960,30 @@ std::filesystem::path ResolveScenario(const std::string& name_or_path) {
   return shipped;
 }
 
+TunedGains LoadGainsFile(const std::filesystem::path& file) {
+  const toml::table root = ParseToml(ReadTextFile(file, "gains"), file);
+  const SchemaReader r(file, {});
+  TunedGains out;
+  const toml::table* gains = r.Table(root, "", "gains");
+  r.OnlyKeys(root, "", {"gains"});
+  if (gains == nullptr) r.Fail(&root, "gains", "missing");
+  for (auto&& [k, v] : *gains) {
+    const std::string name(k.str());
+    const ControllerInfo* controller = FindController(name);
+    if (!v.is_table() || controller == nullptr) {
+      r.Fail(&v, "gains." + name,
+             "expected a table [gains.<controller>] of a known controller");
+    }
+    r.Gains(*v.as_table(), "gains." + name, controller, out[name]);
+  }
+  return out;
+}
+
+void ApplyTunedGains(const TunedGains& tuned, Scenario& scenario) {
+  for (const auto& [controller, gains] : tuned) {
+    for (const auto& [name, value] : gains)
+      scenario.controller_gains[controller][name] = value;
+  }
+}
+
 }  // namespace rfpt

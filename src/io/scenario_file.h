@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -81,5 +82,13 @@ std::vector<std::string> ScenarioSet(const std::string& name);
 
 // The shipped scenarios' names (sorted), from DataDir()/scenarios/*.toml.
 std::vector<std::string> ShippedScenarioNames();
+
+// A file of tuned gains (`rfptbench tune`'s <controller>.toml): only tables
+// [gains.<controller>], checked as a scenario's are. Throws ScenarioError
+// naming the file, line and key.
+using TunedGains = std::map<std::string, GainOverrides, std::less<>>;
+TunedGains LoadGainsFile(const std::filesystem::path& file);
+// Puts them into `scenario` over its own per-controller gains.
+void ApplyTunedGains(const TunedGains& tuned, Scenario& scenario);
 
 }  // namespace rfpt

@@ -1,0 +1,86 @@
+// rfptbench tune as a user runs it (method §11): gain files that compare
+// --gains loads, a report with the budget spent, the same gains on a re-run,
+// and bad input refused with one line and exit 2.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli_util.h"
+#include "io/scenario_file.h"
+
+namespace rfpt {
+namespace {
+
+using ::testing::HasSubstr;
+namespace tu = testing_util;
+
+std::string Arg(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
+
+std::string Tune(const std::filesystem::path& out, const std::string& extra) {
+  return "tune -c pd,rfpt -s nominal --budget 6 --replicates 1 --held-out 1 "
+         "--duration 0.5 --evaluate none --jobs 2 --out " +
+         Arg(out) + " " + extra;
+}
+
+TEST(TuneCli, WritesLoadableGainsAndAReportAndRepeatsItself) {
+  const auto dir = tu::ScratchDir("tune_cli");
+  const tu::CliResult r = tu::RunCli(Tune(dir / "a", ""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("pd           6 evaluations x 1 runs"));
+  const TunedGains pd = LoadGainsFile(dir / "a" / "pd.toml");
+  ASSERT_EQ(pd.count("pd"), 1u);
+  const double lambda = pd.at("pd").at("lambda");
+  EXPECT_GE(lambda, 1);
+  EXPECT_LE(lambda, 100);
+  const TunedGains rfpt = LoadGainsFile(dir / "a" / "rfpt.toml");
+  EXPECT_EQ(rfpt.at("rfpt").size(), 3u);  // lambda, rfpt_Kc, rfpt_Ac
+  const std::string report = tu::ReadFile(dir / "a" / "report.json");
+  EXPECT_THAT(report, HasSubstr("\"budget\": 6"));
+  EXPECT_THAT(report, HasSubstr("GN_CRS2_LM"));
+  // Same version, same seed: the same gains.
+  const tu::CliResult again = tu::RunCli(Tune(dir / "b", ""));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(tu::ReadFile(dir / "a" / "pd.toml"),
+            tu::ReadFile(dir / "b" / "pd.toml"));
+  // Another seed searches elsewhere.
+  const tu::CliResult other = tu::RunCli(Tune(dir / "c", "--seed 5"));
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_NE(LoadGainsFile(dir / "c" / "rfpt.toml").at("rfpt"), rfpt.at("rfpt"));
+  // compare --gains runs the tuned pd: its rms_e is the report's tuned one.
+  const tu::CliResult cmp =
+      tu::RunCli("compare -c pd -s nominal --duration 0.5 --jobs 1 --gains " +
+                 Arg(dir / "a") + " --out " + Arg(dir / "cmp"));
+  ASSERT_EQ(cmp.exit_code, 0) << cmp.err;
+  const std::string tuned_line = r.out.substr(r.out.find("pd "));
+  const std::string tuned = tuned_line.substr(tuned_line.find("-> ") + 3, 9);
+  EXPECT_THAT(cmp.out, HasSubstr(tuned)) << r.out << cmp.out;
+}
+
+TEST(TuneCli, BadInputIsRefused) {
+  const auto dir = tu::ScratchDir("tune_cli_bad");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"tune --budget 0 --out " + Arg(dir), "--budget"},
+      {"tune -c nosuch --out " + Arg(dir), "nosuch"},
+      {"tune -s nominal,arm-nominal --budget 2 --duration 0.1 --out " +
+           Arg(dir),
+       "tune one plant at a time"},
+      {"tune -s nosuch --out " + Arg(dir), "nosuch"},
+  };
+  for (const auto& [args, message] : cases) {
+    const tu::CliResult r = tu::RunCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+  }
+  const tu::CliResult g =
+      tu::RunCli("compare -c pd -s nominal --duration 0.1 --gains " +
+                 Arg(dir / "none.toml") + " --out " + Arg(dir / "cmp"));
+  EXPECT_EQ(g.exit_code, 2);
+  EXPECT_THAT(g.err, HasSubstr("no such gains file"));
+}
+
+}  // namespace
+}  // namespace rfpt
