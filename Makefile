@@ -5,7 +5,7 @@ FUZZ_BUILD ?= build-fuzz
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build build-compute test run sweep asan bench bench-instr fuzz format clean
+.PHONY: all deps build build-compute test run sweep tune asan bench bench-instr fuzz format clean
 
 all: build
 
@@ -38,6 +38,12 @@ run: build
 # resumable: an interrupted `make sweep` continues where it stopped.
 sweep: build
 	@bash scripts/sweeps.sh $(BUILD) $(RESULTS)
+
+# Fair tuning (method §11): all 7 controllers on `disturbed`, budget 60, 3 replicates, 5 s runs;
+# writes $(RESULTS)/tuned/. The shipped scenarios/tuned/*.toml are its gain files.
+tune: build
+	$(BUILD)/bin/rfptbench tune -s disturbed --budget 60 --replicates 3 --duration 5 \
+	  --jobs $(JOBS) --out $(RESULTS)/tuned
 
 asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFPT_SANITIZE=ON

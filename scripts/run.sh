@@ -9,6 +9,11 @@ mkdir -p "$results"
 echo "== rfptbench compare: 7 controllers x 2 scenarios, 20 s each"
 "$bin" compare --out "$results" --jobs 2
 echo
+echo "== rfptbench compare --gains scenarios/tuned: the same with the shipped tuned gains (make tune)"
+rc=0  # exit 3: a tuned run diverged (tuning saw 5 s runs, these are 20 s); the page shows it
+"$bin" compare --gains scenarios/tuned --out "$results/tuned-gains" --jobs 2 || rc=$?
+if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi
+echo
 echo "== rfptbench compare -s robustness: method §9's scenarios (exit 3 = some runs diverged)"
 rc=0
 "$bin" compare -s robustness --out "$results/robustness" --jobs 2 || rc=$?

@@ -326,6 +326,61 @@ def robustness_section(results):
             f"{about}.</p>" + "".join(out))
 
 
+def tuned_section(results):
+    """Default vs tuned gains (method §11): RESULTS_DIR/summary.json beside
+    RESULTS_DIR/tuned-gains/summary.json (compare --gains), and the tuning's own held-out
+    report RESULTS_DIR/tuned/report.md when `make tune` wrote one."""
+    def runs_of(rel):
+        doc = load_json(results, rel, required=False)
+        if doc is None:
+            return None
+        try:
+            return {(r["controller"], r["scenario"]): r for r in doc["runs"]}, doc
+        except (KeyError, TypeError) as e:
+            raise InputError(f"malformed {os.path.join(results, rel)}: {e}")
+
+    default = runs_of("summary.json")
+    tuned = runs_of(os.path.join("tuned-gains", "summary.json"))
+    if tuned is None:
+        return ("<p class=missing>No <code>tuned-gains/summary.json</code> in this folder — run "
+                "<code>rfptbench compare --gains scenarios/tuned --out "
+                "RESULTS_DIR/tuned-gains</code>.</p>")
+    truns, tdoc = tuned
+    controllers, scenarios, _ = metadata(tdoc, os.path.join(results, "tuned-gains"))
+    ctrls = ordered({c for c, _ in truns}, controllers)
+    scens = ordered({s for _, s in truns}, list(scenarios))
+
+    def cell(run):
+        if run is None:
+            return "<td>not run</td>"
+        if run.get("diverged_at") is not None:
+            t = number(run["diverged_at"], ".3g") or "?"
+            return f"<td class='num div'>diverged at {esc(t)} s</td>"
+        return f"<td class=num>{esc(number(run.get('rms_e'), '.3g') or '—')}</td>"
+
+    out = ["<table class=tuned><tr><th rowspan=2>controller</th>"]
+    out += [f"<th colspan=2>{esc(s)}</th>" for s in scens]
+    out.append("</tr><tr>" + "<th>default</th><th>tuned</th>" * len(scens) + "</tr>")
+    druns = default[0] if default else {}
+    for c in ctrls:
+        out.append(f"<tr><th>{esc(c)}</th>")
+        for sc in scens:
+            out.append(cell(druns.get((c, sc))) + cell(truns.get((c, sc))))
+        out.append("</tr>")
+    out.append("</table>")
+    text = ("<p>RMS ‖e‖ [m] with each scenario's gains (the paper's) and with the shipped "
+            "tuned gains <code>scenarios/tuned/*.toml</code> (<code>make tune</code>: every "
+            "controller the same budget of 60 evaluations of 3 replicates of 5 s runs of "
+            "<code>disturbed</code>, NLopt CRS2, method §11); red: the run diverged. The "
+            "tuning saw the first 5 s only, these runs last 20 s.</p>")
+    report = os.path.join(results, "tuned", "report.md")
+    if os.path.exists(report):
+        with open(report, encoding="utf-8") as f:
+            text += ("<details><summary>The tuning's report: held-out replicates and the other "
+                     "scenarios</summary>" + markdown_to_html(f.read()) + "</details>")
+    return text + "".join(out)
+
+
 def sweeps_section(results):
     """One part per `rfptbench sweep-report` folder under RESULTS_DIR/sweeps/ (method §10)."""
     reports = sorted(glob.glob(os.path.join(results, "sweeps", "*", "report.json")))
@@ -353,7 +408,7 @@ def sweeps_section(results):
         for fig in figures[:1]:  # the first metric's figure; the others are linked
             src = url(*rel.split(os.sep), f"{fig['file']}.png")
             svg = url(*rel.split(os.sep), f"{fig['file']}.svg")
-            out.append(f"<figure><img src='{src}' alt='{esc(fig['caption'])}' loading=lazy>"
+            out.append(f"<figure><img src='{src}' alt='{esc(fig['caption'])}'>"
                        f"<figcaption>{esc(fig['caption'])}. <a href='{svg}'>SVG</a>"
                        "</figcaption></figure>")
         others = ", ".join(f"<a href='{url(*rel.split(os.sep), f['file'] + '.png')}'>"
@@ -420,6 +475,7 @@ def build_page(results):
          "those up to divergence, or — if none).</p>" + table),
         ("validate", "The paper's claims (rfptbench validate)", validate),
         ("robustness", "Robustness (method §9)", robustness_section(results)),
+        ("tuned", "Tuned gains (method §11)", tuned_section(results)),
         ("sweeps", "Sweeps (method §10)", sweeps_section(results)),
         ("runtime", "Run time", bench_section(results)),
         ("figures", "Figures", figures_section(results)),

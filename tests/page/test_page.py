@@ -158,6 +158,14 @@ def check_page(driver, base, args, errors):
     rows = driver.execute_script("return document.querySelectorAll('table.compare tr').length")
     if rows != ncontrollers + 2:  # two heading rows
         errors.append(f"comparison table has {rows - 2} controller rows, expected {ncontrollers}")
+    tuned_summary = os.path.join(results, "tuned-gains", "summary.json")
+    if os.path.exists(tuned_summary):
+        with open(tuned_summary) as f:
+            ntuned = len({r["controller"] for r in json.load(f)["runs"]})
+        trows = driver.execute_script(
+            "return document.querySelectorAll('#tuned table.tuned tr').length")
+        if trows != ntuned + 2:
+            errors.append(f"tuned table has {trows - 2} controller rows, expected {ntuned}")
     bold_timing = driver.execute_script("""
         const heads = [...document.querySelectorAll('table.compare tr:nth-child(2) th')]
             .map(t => t.innerText);
