@@ -194,6 +194,16 @@ TEST(Cli, ValidatePassesOnTheDefaults) {
   EXPECT_THAT(r.out, HasSubstr("8 of 8 checks pass"));
   EXPECT_THAT(tu::ReadFile(dir / "validate.json"),
               HasSubstr("\"all_pass\": true"));
+  // The claims read again with the shipped tuned gains: information only,
+  // in their own files (most do not hold there, the exit status is still 0).
+  EXPECT_THAT(r.out, HasSubstr("With the tuned gains of"));
+  EXPECT_THAT(r.out, HasSubstr("(information, not part of the exit status)"));
+  EXPECT_THAT(tu::ReadFile(dir / "validate-tuned.md"), HasSubstr("| P0 |"));
+  const auto none = tu::ScratchDir("cli_validate_none");
+  const tu::CliResult n =
+      tu::RunCli("validate --jobs 2 --tuned none --out " + none.string());
+  EXPECT_EQ(n.exit_code, 0) << n.err;
+  EXPECT_FALSE(std::filesystem::exists(none / "validate-tuned.md"));
 }
 
 TEST(Cli, BadInputExitsTwoWithOneLine) {

@@ -28,32 +28,6 @@ struct CompareOptions {
   std::string gains;  // a tuned-gains file or a folder of them (tune --out)
 };
 
-// The gains of `path`: one file, or every *.toml in a folder (sorted, so that
-// a gain set twice is set by the later file).
-TunedGains LoadTunedGains(const std::filesystem::path& path) {
-  std::vector<std::filesystem::path> files;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    for (const auto& e : std::filesystem::directory_iterator(path)) {
-      if (e.path().extension() == ".toml") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    if (files.empty()) {
-      throw ScenarioError(path.string() +
-                          ": no tuned-gains file (*.toml) in the folder");
-    }
-  } else {
-    files.push_back(path);
-  }
-  TunedGains all;
-  for (const auto& f : files) {
-    for (const auto& [controller, gains] : LoadGainsFile(f)) {
-      for (const auto& [name, value] : gains) all[controller][name] = value;
-    }
-  }
-  return all;
-}
-
 int Compare(const CompareOptions& opt) {
   const std::vector<std::string> controllers =
       ParseControllerList(opt.controllers);
@@ -61,7 +35,7 @@ int Compare(const CompareOptions& opt) {
   for (const std::string& s : opt.sets) overrides.push_back(ParseOverride(s));
 
   const TunedGains tuned =
-      opt.gains.empty() ? TunedGains{} : LoadTunedGains(opt.gains);
+      opt.gains.empty() ? TunedGains{} : LoadTunedGainsPath(opt.gains);
   std::vector<Scenario> scenarios;
   std::set<std::string> names;
   std::vector<std::string> requested;  // a named set stands for its members

@@ -2,6 +2,7 @@
 // plant's own P0 on any model file).
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 #include "cli/commands.h"
@@ -23,7 +24,23 @@ struct ValidateOptions {
   int jobs =
       static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string out = "results";
+  // Tuned gains for the information-only second reading of the claims
+  // (method §11): a file or folder, "none", or "" for the shipped
+  // scenarios/tuned/ on the paper's plant.
+  std::string tuned;
 };
+
+// The tuned gains validate reads the claims with as well, if any.
+std::optional<std::filesystem::path> TunedGainsPath(const ValidateOptions& opt,
+                                                    const std::string& plant) {
+  if (opt.tuned == "none") return std::nullopt;
+  if (!opt.tuned.empty()) return std::filesystem::path(opt.tuned);
+  const std::filesystem::path shipped = DataDir() / "scenarios" / "tuned";
+  std::error_code ec;
+  if (plant == "coupled_vdp" && std::filesystem::is_directory(shipped, ec))
+    return shipped;
+  return std::nullopt;
+}
 
 int Validate(const ValidateOptions& opt) {
   const PlantType* type = &PlantNamed(opt.plant);
@@ -84,6 +101,33 @@ int Validate(const ValidateOptions& opt) {
   std::printf("%ld of %zu checks pass; wrote %s and %s\n", passed,
               checks.size(), (out / "validate.json").c_str(),
               (out / "validate.md").c_str());
+  // Information, not the exit status: the claims again with every controller
+  // on its tuned gains (method §11), the same P0.
+  if (const auto tuned_path = TunedGainsPath(opt, std::string(type->name))) {
+    const TunedGains tuned = LoadTunedGainsPath(*tuned_path);
+    Scenario tuned_nominal = nominal, tuned_disturbed = disturbed;
+    ApplyTunedGains(tuned, tuned_nominal);
+    ApplyTunedGains(tuned, tuned_disturbed);
+    const std::vector<EpisodeResult> tuned_results =
+        RunBatch(ValidationRuns(tuned_nominal, tuned_disturbed), opt.jobs);
+    const std::vector<ClaimCheck> tuned_checks =
+        EvaluateClaims(tuned_results, p0, kPlantCheckDuration, initial_error);
+    std::printf(
+        "\nWith the tuned gains of %s (information, not part of the exit "
+        "status):\n",
+        tuned_path->c_str());
+    std::fputs(ValidationTable(tuned_checks, false).c_str(), stdout);
+    WriteFileAtomically(out / "validate-tuned.json",
+                        ValidationJson(tuned_checks));
+    WriteFileAtomically(out / "validate-tuned.md",
+                        ValidationTable(tuned_checks, true));
+    const long tuned_passed =
+        std::count_if(tuned_checks.begin(), tuned_checks.end(),
+                      [](const ClaimCheck& c) { return c.pass; });
+    std::printf("with tuned gains %ld of %zu checks hold; wrote %s\n",
+                tuned_passed, tuned_checks.size(),
+                (out / "validate-tuned.md").c_str());
+  }
   if (!assert_claims) {
     std::printf(
         "plant %s: the paper's claims C1-C7 are reported, not asserted; the "
@@ -120,6 +164,11 @@ Command AddValidateCommand(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   sub->add_option("--out", opt->out, "Folder for validate.json and validate.md")
       ->capture_default_str();
+  sub->add_option("--tuned", opt->tuned,
+                  "Also read the claims with these tuned gains (a file or "
+                  "folder; information only, written to validate-tuned.*): "
+                  "default scenarios/tuned/ on the paper's plant, \"none\" "
+                  "to skip");
   return {sub, [opt] { return Validate(*opt); }};
 }
 

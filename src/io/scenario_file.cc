@@ -979,6 +979,30 @@ TunedGains LoadGainsFile(const std::filesystem::path& file) {
   return out;
 }
 
+TunedGains LoadTunedGainsPath(const std::filesystem::path& path) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    for (const auto& e : std::filesystem::directory_iterator(path)) {
+      if (e.path().extension() == ".toml") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) {
+      throw ScenarioError(path.string() +
+                          ": no tuned-gains file (*.toml) in the folder");
+    }
+  } else {
+    files.push_back(path);
+  }
+  TunedGains all;
+  for (const auto& f : files) {
+    for (const auto& [controller, gains] : LoadGainsFile(f)) {
+      for (const auto& [name, value] : gains) all[controller][name] = value;
+    }
+  }
+  return all;
+}
+
 void ApplyTunedGains(const TunedGains& tuned, Scenario& scenario) {
   for (const auto& [controller, gains] : tuned) {
     for (const auto& [name, value] : gains)

@@ -88,6 +88,9 @@ std::vector<std::string> ShippedScenarioNames();
 // naming the file, line and key.
 using TunedGains = std::map<std::string, GainOverrides, std::less<>>;
 TunedGains LoadGainsFile(const std::filesystem::path& file);
+// One such file, or every *.toml of a folder (sorted: a gain set twice is set
+// by the later file); ScenarioError for an empty folder or a bad file.
+TunedGains LoadTunedGainsPath(const std::filesystem::path& path);
 // Puts them into `scenario` over its own per-controller gains.
 void ApplyTunedGains(const TunedGains& tuned, Scenario& scenario);
 
