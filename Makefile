@@ -44,6 +44,7 @@ sweep: build
 tune: build
 	$(BUILD)/bin/rfptbench tune -s disturbed --budget 60 --replicates 3 --duration 5 \
 	  --jobs $(JOBS) --out $(RESULTS)/tuned
+	/usr/bin/python3 tools/tune_figures.py $(RESULTS)/tuned
 
 asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFPT_SANITIZE=ON

@@ -373,6 +373,11 @@ def tuned_section(results):
             "controller the same budget of 60 evaluations of 3 replicates of 5 s runs of "
             "<code>disturbed</code>, NLopt CRS2, method §11); red: the run diverged. The "
             "tuning saw the first 5 s only, these runs last 20 s.</p>")
+    if os.path.exists(os.path.join(results, "tuned", "convergence.png")):
+        text += ("<figure><img src='" + url("tuned", "convergence.png") + "' alt='tuning "
+                 "convergence'><figcaption>The best training objective after each "
+                 "evaluation, per controller (<code>tools/tune_figures.py</code>).</figcaption>"
+                 "</figure>")
     report = os.path.join(results, "tuned", "report.md")
     if os.path.exists(report):
         with open(report, encoding="utf-8") as f:

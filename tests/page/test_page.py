@@ -143,6 +143,8 @@ def check_page(driver, base, args, errors):
         for sweep_figs in glob.glob(os.path.join(results, "sweeps", "*", "figures.json")):
             with open(sweep_figs) as f:
                 nfig += min(1, len(json.load(f)))
+        # and the tuning's convergence figure, when make tune wrote one
+        nfig += os.path.exists(os.path.join(results, "tuned", "convergence.png"))
         if len(imgs) != nfig:
             errors.append(f"{len(imgs)} <img> on the page, {captions} and the sweep "
                           f"reports list {nfig} figures")
