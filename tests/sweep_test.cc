@@ -257,6 +257,38 @@ values = [5.0]
                ScenarioError);
 }
 
+// gains = "…" puts tuned gains into every cell, and into the run ids.
+TEST(Sweep, TunedGainsEnterEveryCellAndTheIds) {
+  const auto dir = tu::ScratchDir("sweep_gains");
+  tu::WriteFile(dir / "tuned" / "pd.toml", "[gains.pd]\nlambda = 42.5\n");
+  const std::string text = R"(scenario = "disturbed"
+controllers = ["pd", "rfpt"]
+[[axis]]
+key = "sensor.noise_q"
+values = [0.0, 1e-6]
+)";
+  const auto plain = tu::WriteFile(dir / "plain.toml", text);
+  const auto tuned =
+      tu::WriteFile(dir / "tuned.toml", "gains = \"tuned\"\n" + text);
+  const ResolvedSweep a(LoadSweepFile(plain), kDefaultMaxCycles);
+  const ResolvedSweep b(LoadSweepFile(tuned), kDefaultMaxCycles);
+  ASSERT_EQ(a.runs().size(), b.runs().size());
+  for (size_t i = 0; i < b.runs().size(); ++i) {
+    const SweepRun& r = b.runs()[i];
+    const double lambda = r.scenario->GainsFor(r.controller)[Gain::kLambda];
+    EXPECT_EQ(lambda, r.controller == "pd" ? 42.5 : 10.0) << r.controller;
+    EXPECT_NE(r.id, a.runs()[i].id);  // another run, another id
+  }
+  const auto missing =
+      tu::WriteFile(dir / "missing.toml", "gains = \"nowhere\"\n" + text);
+  try {
+    LoadSweepFile(missing);
+    ADD_FAILURE() << "accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("gains"));
+  }
+}
+
 StoreHeader Header(const std::string& hash) {
   StoreHeader h;
   h.name = "t";

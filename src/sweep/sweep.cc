@@ -218,7 +218,7 @@ SweepSpec ParseSweepText(std::string_view text,
   const SweepReader r(file);
   r.OnlyKeys(root, "",
              {"description", "scenario", "controllers", "replicates", "seed",
-              "duration", "axis"});
+              "duration", "gains", "axis"});
   SweepSpec s;
   s.name = file.stem().string();
   s.file = file;
@@ -274,6 +274,22 @@ SweepSpec ParseSweepText(std::string_view text,
     s.duration = r.Number(*n, "duration");
     if (!(s.duration > 0)) r.Fail(n, "duration", "must be > 0");
   }
+  if (const toml::node* g = root.get("gains")) {
+    s.gains = r.String(*g, "gains");
+    const std::filesystem::path p(s.gains);
+    try {
+      const TunedGains tuned = LoadTunedGainsPath(
+          p.is_relative() ? (file.parent_path() / p).lexically_normal() : p);
+      for (const auto& [controller, gains] : tuned) {
+        for (const auto& [name, value] : gains) {
+          s.gain_overrides.push_back(
+              {"gains." + controller + "." + name, FloatToml(value)});
+        }
+      }
+    } catch (const ScenarioError& e) {
+      r.Fail(g, "gains", e.what());
+    }
+  }
   if (const toml::node* axes = root.get("axis")) {
     if (!axes->is_array_of_tables())
       r.Fail(axes, "axis", "expected [[axis]] tables");
@@ -316,7 +332,7 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
   sweep_hash.Add("rfptbench sweep v1");
   for (long cell = 0; cell < cells; ++cell) {
     const std::vector<int> values = CellValues(cell);
-    std::vector<ScenarioOverride> overrides;
+    std::vector<ScenarioOverride> overrides = spec_.gain_overrides;
     std::string where;
     for (size_t a = 0; a < spec_.axes.size(); ++a) {
       const SweepValue& v =

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "io/scenario_file.h"
 #include "sim/scenario.h"
 
 namespace rfpt {
@@ -56,6 +57,11 @@ struct SweepSpec {
   std::optional<uint64_t> seed;  // absent: the scenario's
   double duration = 0;           // 0: the scenario's
   std::vector<SweepAxis> axes;
+  // `gains = "path"`: tuned gains (a file or folder of `rfptbench tune`),
+  // relative to the sweep file; applied to every cell as --set
+  // gains.<controller>.<gain> overrides, so they are part of each run's id.
+  std::string gains;
+  std::vector<ScenarioOverride> gain_overrides;
 
   long cells() const;
   long runs() const {
