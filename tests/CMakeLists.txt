@@ -33,6 +33,7 @@ target_compile_definitions(sweep_cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:r
 add_dependencies(sweep_cli_test rfptbench)
 rfpt_test(tune_cli_test tune_cli_test.cc)
 target_compile_definitions(tune_cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
+target_link_libraries(tune_cli_test PRIVATE rfpt_sweep)
 add_dependencies(tune_cli_test rfptbench)
 rfpt_test(cli_test cli_test.cc)
 target_compile_definitions(cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")

@@ -1,13 +1,18 @@
 // Runs the rfptbench binary as a subprocess and captures its output.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "test_util.h"
 
@@ -40,6 +45,31 @@ inline CliResult RunCli(const std::string& args, const std::string& env = "") {
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+// Starts rfptbench with `args` and kills it with SIGKILL after `delay`.
+inline void RunAndKill(const std::vector<std::string>& args,
+                       std::chrono::milliseconds delay) {
+  std::vector<char*> argv;
+  std::string bin = RFPTBENCH_BIN;
+  argv.push_back(bin.data());
+  std::vector<std::string> copy = args;
+  for (std::string& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (!freopen("/dev/null", "w", stdout) ||
+        !freopen("/dev/null", "w", stderr)) {
+      _exit(126);
+    }
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  std::this_thread::sleep_for(delay);
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
 }
 
 // Number of '\n' in s.

@@ -127,31 +127,6 @@ TEST(SweepCli, SameStoreForAnyJobsAndAReportOfIt) {
               HasSubstr("| sensor.noise_qd | pd | rfpt-maidcr |"));
 }
 
-// Starts rfptbench with `args` and kills it with SIGKILL after `delay`.
-void RunAndKill(const std::vector<std::string>& args,
-                std::chrono::milliseconds delay) {
-  std::vector<char*> argv;
-  std::string bin = RFPTBENCH_BIN;
-  argv.push_back(bin.data());
-  std::vector<std::string> copy = args;
-  for (std::string& a : copy) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    if (!freopen("/dev/null", "w", stdout) ||
-        !freopen("/dev/null", "w", stderr)) {
-      _exit(126);
-    }
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  std::this_thread::sleep_for(delay);
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-}
-
 TEST(SweepCli, KilledFiveTimesThenResumedIsTheUninterruptedStore) {
   const auto dir = tu::ScratchDir("sweep_kill");
   // 3 s runs: the whole sweep takes about 1.5 s on 2 cores, so each kill
@@ -166,8 +141,9 @@ TEST(SweepCli, KilledFiveTimesThenResumedIsTheUninterruptedStore) {
   std::uniform_int_distribution<int> ms(100, 400);
   std::vector<size_t> counts;
   for (int k = 0; k < 5; ++k) {
-    RunAndKill({"sweep", sweep.string(), "--jobs", "2", "--db", db.string()},
-               std::chrono::milliseconds(ms(rng)));
+    tu::RunAndKill(
+        {"sweep", sweep.string(), "--jobs", "2", "--db", db.string()},
+        std::chrono::milliseconds(ms(rng)));
     try {
       counts.push_back(SweepStore(db).RunIds().size());
     } catch (const StoreError&) {  // killed before its tables were made

@@ -9,6 +9,7 @@
 
 #include "cli_util.h"
 #include "io/scenario_file.h"
+#include "sweep/store.h"
 
 namespace rfpt {
 namespace {
@@ -58,6 +59,41 @@ TEST(TuneCli, WritesLoadableGainsAndAReportAndRepeatsItself) {
   const std::string tuned_line = r.out.substr(r.out.find("pd "));
   const std::string tuned = tuned_line.substr(tuned_line.find("-> ") + 3, 9);
   EXPECT_THAT(cmp.out, HasSubstr(tuned)) << r.out << cmp.out;
+}
+
+// Killed with SIGKILL mid-search three times, then run to the end: the same
+// gains and report as an uninterrupted tuning, every run stored once.
+TEST(TuneCli, KilledThenResumedGivesTheUninterruptedGains) {
+  const auto dir = tu::ScratchDir("tune_cli_kill");
+  const std::string opts =
+      "-c rfpt,slotine-li -s disturbed --budget 10 --replicates 2 --held-out 1 "
+      "--duration 1 --evaluate none --jobs 2 --out ";
+  ASSERT_EQ(tu::RunCli("tune " + opts + Arg(dir / "whole")).exit_code, 0);
+  std::vector<std::string> args = {"tune"};
+  std::istringstream words(opts + (dir / "killed").string());
+  for (std::string w; words >> w;) args.push_back(w);
+  for (const int ms : {300, 500, 700}) {
+    tu::RunAndKill(args, std::chrono::milliseconds(ms));
+  }
+  const tu::CliResult r = tu::RunCli("tune " + opts + Arg(dir / "killed"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("tune: resuming:"));
+  for (const char* f : {"rfpt.toml", "slotine-li.toml"}) {
+    EXPECT_EQ(tu::ReadFile(dir / "killed" / f), tu::ReadFile(dir / "whole" / f))
+        << f;
+  }
+  // Every run stored once; run again, every one is read back, none rerun.
+  const size_t runs = SweepStore(dir / "whole" / "tune.sqlite").Runs().size();
+  EXPECT_EQ(SweepStore(dir / "killed" / "tune.sqlite").Runs().size(), runs);
+  const tu::CliResult again = tu::RunCli("tune " + opts + Arg(dir / "killed"));
+  EXPECT_THAT(again.out,
+              HasSubstr("(" + std::to_string(runs) + " runs read back"));
+  // Other options into the same folder are refused.
+  const tu::CliResult other =
+      tu::RunCli("tune -c rfpt -s disturbed --budget 3 --duration 1 --out " +
+                 Arg(dir / "killed"));
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_THAT(other.err, HasSubstr("holds the runs of another tuning"));
 }
 
 TEST(TuneCli, BadInputIsRefused) {

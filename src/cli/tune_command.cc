@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 #include "cli/commands.h"
@@ -12,8 +13,12 @@
 #include "experiment/batch.h"
 #include "io/atomic_file.h"
 #include "io/json.h"
+#include "io/report.h"
 #include "io/scenario_file.h"
+#include "io/toml_parse.h"
+#include "sweep/hash.h"
 #include "sweep/stats.h"
+#include "sweep/store.h"
 #include "tune/tuner.h"
 
 namespace rfpt::cli {
@@ -55,32 +60,110 @@ std::vector<TuneDimension> DimensionsOf(const ControllerInfo& controller,
   return dims;
 }
 
-// rms_e of `controller` with `gains` on `replicates` replicates (from
-// `first`) of each scenario, a diverged run as kDivergedObjective; in the
-// order scenario, replicate.
-std::vector<double> RunValues(const std::vector<const Scenario*>& bases,
-                              const std::string& controller,
-                              const GainOverrides& gains, uint64_t first,
-                              int replicates, int jobs) {
-  std::vector<Scenario> runs;
-  runs.reserve(bases.size() * static_cast<size_t>(replicates));
-  for (const Scenario* base : bases) {
-    for (int r = 0; r < replicates; ++r) {
-      Scenario s = *base;
-      for (const auto& [name, value] : gains)
-        s.controller_gains[controller][name] = value;
-      s.replicate = first + static_cast<uint64_t>(r);
-      runs.push_back(std::move(s));
+// Every run of a tuning, in OUT/tune.sqlite (the sweep store): a killed
+// tuning, run again with the same options, reads the runs it had finished
+// instead of running them again, and so follows the same search.
+class TuneRuns {
+ public:
+  TuneRuns(const std::filesystem::path& file, const StoreHeader& header)
+      : store_(file, header),
+        rms_index_(RmsIndex()),
+        next_index_(static_cast<long>(store_.RunIds().size())),
+        stored_at_start_(next_index_) {}
+
+  // rms_e of `controller` with `gains` on `replicates` replicates (from
+  // `first`) of each scenario, a diverged run as kDivergedObjective; in the
+  // order scenario, replicate. Runs already in the store are read back.
+  std::vector<double> Values(const std::vector<const Scenario*>& bases,
+                             const std::string& controller,
+                             const GainOverrides& gains, uint64_t first,
+                             int replicates, int jobs) {
+    std::vector<Scenario> runs;
+    std::vector<std::string> ids;
+    runs.reserve(bases.size() * static_cast<size_t>(replicates));
+    for (const Scenario* base : bases) {
+      for (int r = 0; r < replicates; ++r) {
+        Scenario s = *base;
+        for (const auto& [name, value] : gains)
+          s.controller_gains[controller][name] = value;
+        s.replicate = first + static_cast<uint64_t>(r);
+        ids.push_back(RunId(s, controller, gains));
+        runs.push_back(std::move(s));
+      }
     }
+    std::vector<double> values(runs.size());
+    std::vector<RunSpec> todo;
+    std::vector<size_t> where;
+    for (size_t k = 0; k < runs.size(); ++k) {
+      if (const auto stored = store_.Find(ids[k])) {
+        values[k] = stored->status == "diverged" ? kDivergedObjective
+                                                 : stored->metrics[rms_index_];
+        ++reused_;
+      } else {
+        todo.push_back({controller, &runs[k], {}});
+        where.push_back(k);
+      }
+    }
+    RunBatch(todo, jobs, nullptr, [&](size_t i, const EpisodeResult& r) {
+      const size_t k = where[i];
+      values[k] = r.diverged_at ? kDivergedObjective : r.metrics.rms_e;
+      StoreRun row;
+      row.run_id = ids[k];
+      row.run_index = next_index_++;
+      row.controller = controller;
+      row.replicate = static_cast<long>(runs[k].replicate);
+      row.seed = static_cast<long>(runs[k].seed);
+      row.axis_values = {runs[k].name, GainsText(gains)};
+      row.status = r.diverged_at ? "diverged" : "finished";
+      row.diverged_at = r.diverged_at;
+      row.metrics = MetricValues(r.metrics);
+      row.wall_s = r.timing.wall_s;
+      row.ns_per_step = r.timing.ns_per_step;
+      store_.Insert(row);
+    });
+    return values;
   }
-  std::vector<RunSpec> specs;
-  for (const Scenario& s : runs) specs.push_back({controller, &s, {}});
-  std::vector<double> values;
-  for (const EpisodeResult& r : RunBatch(specs, jobs)) {
-    values.push_back(r.diverged_at ? kDivergedObjective : r.metrics.rms_e);
+
+  long reused() const { return reused_; }
+  long stored_at_start() const { return stored_at_start_; }
+
+  static std::string GainsText(const GainOverrides& gains) {
+    std::string t;
+    for (const auto& [name, value] : gains) {
+      char b[64];
+      std::snprintf(b, sizeof(b), "%s=%.17g", name.c_str(), value);
+      t += (t.empty() ? "" : ",") + std::string(b);
+    }
+    return t;
   }
-  return values;
-}
+
+ private:
+  static size_t RmsIndex() {
+    const std::vector<std::string> names = MetricNames();
+    return static_cast<size_t>(std::find(names.begin(), names.end(), "rms_e") -
+                               names.begin());
+  }
+  static std::string RunId(const Scenario& s, const std::string& controller,
+                           const GainOverrides& gains) {
+    char d[32];
+    std::snprintf(d, sizeof(d), "%.17g", s.duration);
+    Fnv128 h;
+    h.Add("rfptbench tune run v1")
+        .Add(controller)
+        .Add(s.name)
+        .Add(GainsText(gains))
+        .Add(std::to_string(s.seed))
+        .Add(std::to_string(s.replicate))
+        .Add(d);
+    return h.Hex();
+  }
+
+  SweepStore store_;
+  size_t rms_index_;
+  long next_index_;
+  long stored_at_start_;
+  long reused_ = 0;
+};
 
 GainOverrides AsOverrides(const std::vector<TuneDimension>& dims,
                           const std::vector<double>& gains) {
@@ -308,6 +391,37 @@ int TuneAll(const TuneOptions& opt) {
   const std::filesystem::path out(opt.out);
   EnsureWritableDirectory(out);
   const DirectoryLock lock(out);
+  // The store belongs to these options and scenario files: another tuning
+  // into the same folder is refused by name (StoreError).
+  StoreHeader header;
+  header.name = "tune";
+  {
+    Fnv128 h;
+    h.Add("rfptbench tune v1").Add(CommandLine(opt)).Add(opt.evaluate);
+    for (const Scenario& s : evaluate)
+      h.Add(s.name).Add(ReadTextFile(ResolveScenario(s.name), "scenario"));
+    header.hash = h.Hex();
+  }
+  header.spec_json = "{\"command\": \"" + CommandLine(opt) + "\"}";
+  header.sweep_file = CommandLine(opt);
+  header.tool_version = "rfptbench";
+  header.axis_keys = {"scenario", "gains"};
+  std::optional<TuneRuns> opened;
+  try {
+    opened.emplace(out / "tune.sqlite", header);
+  } catch (const StoreError& e) {
+    if (std::string(e.what()).find("with other runs") == std::string::npos)
+      throw;
+    throw StoreError((out / "tune.sqlite").string() +
+                     ": holds the runs of another tuning (other options or "
+                     "scenario files); give another --out, or delete the file "
+                     "to start over");
+  }
+  TuneRuns& store = *opened;
+  if (store.stored_at_start() > 0) {
+    std::printf("tune: resuming: %ld runs already in %s\n",
+                store.stored_at_start(), (out / "tune.sqlite").c_str());
+  }
   std::vector<ControllerReport> reports;
   for (const std::string& name : controllers) {
     const auto start = std::chrono::steady_clock::now();
@@ -322,8 +436,8 @@ int TuneAll(const TuneOptions& opt) {
     const TuneSettings settings{opt.budget, static_cast<uint64_t>(opt.seed)};
     const TuneResult result =
         Tune(r.dims, settings, [&](const std::vector<double>& gains) {
-          return Mean(RunValues(train_ptrs, name, AsOverrides(r.dims, gains), 0,
-                                opt.replicates, opt.jobs));
+          return Mean(store.Values(train_ptrs, name, AsOverrides(r.dims, gains),
+                                   0, opt.replicates, opt.jobs));
         });
     r.tuned_gains = result.evaluations[result.best].gains;
     r.train_tuned = result.evaluations[result.best].objective;
@@ -333,10 +447,11 @@ int TuneAll(const TuneOptions& opt) {
     for (const TuneDimension& d : r.dims) defaults.push_back(d.start);
     for (const Scenario* s : eval_ptrs) {
       Comparison c{s->name, {}, {}};
-      c.by_default = RunValues({s}, name, AsOverrides(r.dims, defaults),
-                               kHeldOutFirstReplicate, opt.held_out, opt.jobs);
-      c.tuned = RunValues({s}, name, AsOverrides(r.dims, r.tuned_gains),
-                          kHeldOutFirstReplicate, opt.held_out, opt.jobs);
+      c.by_default =
+          store.Values({s}, name, AsOverrides(r.dims, defaults),
+                       kHeldOutFirstReplicate, opt.held_out, opt.jobs);
+      c.tuned = store.Values({s}, name, AsOverrides(r.dims, r.tuned_gains),
+                             kHeldOutFirstReplicate, opt.held_out, opt.jobs);
       r.held_out.push_back(std::move(c));
     }
     r.seconds =
@@ -351,8 +466,10 @@ int TuneAll(const TuneOptions& opt) {
   }
   WriteFileAtomically(out / "report.json", ReportJson(reports, opt));
   WriteFileAtomically(out / "report.md", ReportMarkdown(reports, opt));
-  std::printf("wrote %zu gain files, report.json and report.md to %s\n",
-              reports.size(), out.c_str());
+  std::printf(
+      "wrote %zu gain files, report.json and report.md to %s (%ld runs read "
+      "back from tune.sqlite)\n",
+      reports.size(), out.c_str(), store.reused());
   return kOk;
 }
 
