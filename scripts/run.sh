@@ -9,9 +9,11 @@ mkdir -p "$results"
 echo "== rfptbench compare: 7 controllers x 2 scenarios, 20 s each"
 "$bin" compare --out "$results" --jobs 2
 echo
-echo "== rfptbench compare --gains scenarios/tuned: the same with the shipped tuned gains (make tune)"
+echo "== rfptbench compare --gains scenarios/tuned: the shipped tuned gains (make tune) on"
+echo "   nominal, disturbed and the robustness set, held-out replicate 1000"
 rc=0  # exit 3: a tuned run diverged (tuning saw 5 s runs, these are 20 s); the page shows it
-"$bin" compare --gains scenarios/tuned --out "$results/tuned-gains" --jobs 2 || rc=$?
+"$bin" compare --gains scenarios/tuned -s nominal,disturbed,robustness --replicate 1000 \
+  --out "$results/tuned-gains" --jobs 2 || rc=$?
 if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi
 echo
 echo "== rfptbench compare -s robustness: method §9's scenarios (exit 3 = some runs diverged)"

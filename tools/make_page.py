@@ -340,6 +340,7 @@ def tuned_section(results):
             raise InputError(f"malformed {os.path.join(results, rel)}: {e}")
 
     default = runs_of("summary.json")
+    robust = runs_of(os.path.join("robustness", "summary.json"))
     tuned = runs_of(os.path.join("tuned-gains", "summary.json"))
     if tuned is None:
         return ("<p class=missing>No <code>tuned-gains/summary.json</code> in this folder — run "
@@ -361,18 +362,25 @@ def tuned_section(results):
     out = ["<table class=tuned><tr><th rowspan=2>controller</th>"]
     out += [f"<th colspan=2>{esc(s)}</th>" for s in scens]
     out.append("</tr><tr>" + "<th>default</th><th>tuned</th>" * len(scens) + "</tr>")
-    druns = default[0] if default else {}
+    druns = dict(default[0]) if default else {}
+    if robust:
+        druns.update(robust[0])
     for c in ctrls:
         out.append(f"<tr><th>{esc(c)}</th>")
         for sc in scens:
             out.append(cell(druns.get((c, sc))) + cell(truns.get((c, sc))))
         out.append("</tr>")
     out.append("</table>")
-    text = ("<p>RMS ‖e‖ [m] with each scenario's gains (the paper's) and with the shipped "
-            "tuned gains <code>scenarios/tuned/*.toml</code> (<code>make tune</code>: every "
-            "controller the same budget of 60 evaluations of 3 replicates of 5 s runs of "
-            "<code>disturbed</code>, NLopt CRS2, method §11); red: the run diverged. The "
-            "tuning saw the first 5 s only, these runs last 20 s.</p>")
+    reps = sorted({r.get("replicate") for r in truns.values() if r.get("replicate") is not None})
+    text = ("<p>RMS ‖e‖ [m] with each scenario's gains (the paper's; the comparison and "
+            "robustness runs above) and with the shipped tuned gains "
+            "<code>scenarios/tuned/*.toml</code> (<code>make tune</code>: every controller the "
+            "same budget of 60 evaluations of 3 training replicates, 0–2, of 5 s runs of "
+            "<code>disturbed</code>, NLopt CRS2, method §11), run on held-out replicate "
+            f"{esc(', '.join(str(r) for r in reps) or '?')}; red: the run diverged. The tuning "
+            "saw the first 5 s only, these runs last 20 s. Only the noisy scenarios (noise, "
+            "coloured, realistic) draw differently per replicate; the others are the same run "
+            "whatever the replicate.</p>")
     if os.path.exists(os.path.join(results, "tuned", "convergence.png")):
         text += ("<figure><img src='" + url("tuned", "convergence.png") + "' alt='tuning "
                  "convergence'><figcaption>The best training objective after each "

@@ -14,7 +14,8 @@ rm -rf "$out" "$out-chain3" "$out-arm" "$out-sweep.toml"
 "$bin" validate --jobs 2 --out "$out" > /dev/null
 rc=0  # the shipped tuned gains (method §11); exit 3: a run diverged, which the page shows
 data="$(cd "$(dirname "$0")/../.." && pwd)"
-"$bin" compare --gains "$data/scenarios/tuned" --duration 2 --jobs 2 --out "$out/tuned-gains" \
+"$bin" compare --gains "$data/scenarios/tuned" --duration 2 --replicate 1000 --jobs 2 \
+  --out "$out/tuned-gains" \
   > /dev/null 2>&1 || rc=$?
 if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi
 rc=0  # exit 3: a run diverged, which the page shows
