@@ -61,9 +61,10 @@ void EngineLoop(bool passive, long cycles, const char* model) {
   if (!passive) RestoreHooksAfterBenchmark();
 }
 
-// Control cycles of an episode on `disturbed` (trace on or off).
-void EpisodeLoop(const std::string& controller, bool trace, long cycles) {
-  Scenario s = LoadScenarioFile(ResolveScenario("disturbed"));
+// Control cycles of an episode on `scenario` (trace on or off).
+void EpisodeLoop(const std::string& controller, const std::string& scenario,
+                 bool trace, long cycles) {
+  Scenario s = LoadScenarioFile(ResolveScenario(scenario));
   const double needed =
       static_cast<double>(cycles + kWarmUp + 1) * s.plant->timestep();
   s.duration = std::max(s.duration, needed);
@@ -87,8 +88,9 @@ int main(int argc, char** argv) {
   using namespace rfpt;
   if (argc != 3) {
     std::fprintf(stderr,
-                 "usage: instr_bench bare|bare_scene|plant|closed/<controller>|"
-                 "trace/<controller> CYCLES\n");
+                 "usage: instr_bench bare|bare_scene|plant|"
+                 "closed/<controller>[@<scenario>]|"
+                 "trace/<controller>[@<scenario>] CYCLES\n");
     return 2;
   }
   const std::string which = argv[1];
@@ -103,10 +105,17 @@ int main(int argc, char** argv) {
       EngineLoop(which == "plant", cycles, "coupled_vdp.xml");
     } else if (which == "bare_scene") {
       EngineLoop(false, cycles, "coupled_vdp_scene.xml");
-    } else if (which.rfind("closed/", 0) == 0) {
-      EpisodeLoop(which.substr(7), false, cycles);
-    } else if (which.rfind("trace/", 0) == 0) {
-      EpisodeLoop(which.substr(6), true, cycles);
+    } else if (which.rfind("closed/", 0) == 0 ||
+               which.rfind("trace/", 0) == 0) {
+      // closed/<controller>[@<scenario>], default the paper's `disturbed`.
+      const bool trace = which[0] == 't';
+      std::string controller = which.substr(trace ? 6 : 7);
+      std::string scenario = "disturbed";
+      if (const size_t at = controller.find('@'); at != std::string::npos) {
+        scenario = controller.substr(at + 1);
+        controller.resize(at);
+      }
+      EpisodeLoop(controller, scenario, trace, cycles);
     } else {
       std::fprintf(stderr, "instr_bench: unknown case \"%s\"\n", which.c_str());
       return 2;

@@ -67,22 +67,25 @@ class ClampedInertia {
     Mat shifted = sym;
     shifted.diagonal().array() -= kMinInertiaEigenvalue;
     if (Eigen::LLT<Mat>(shifted).info() == Eigen::Success) {
-      m_ = sym;
-      llt_.compute(m_);
+      m_ = sym;  // factorised on the first Solve: Apply needs no factors
       return;
     }
     const Eigen::SelfAdjointEigenSolver<Mat> eig(sym);
     const Vec values = eig.eigenvalues().cwiseMax(kMinInertiaEigenvalue);
     m_ = eig.eigenvectors() * values.asDiagonal() *
          eig.eigenvectors().transpose();
-    llt_.compute(m_);
   }
 
   Vec Apply(const Vec& v) const {
     return diagonal_ ? Vec(diag_.cwiseProduct(v)) : Vec(m_ * v);
   }
   Vec Solve(const Vec& v) const {
-    return diagonal_ ? Vec(v.cwiseQuotient(diag_)) : Vec(llt_.solve(v));
+    if (diagonal_) return v.cwiseQuotient(diag_);
+    if (!factorised_) {
+      llt_.compute(m_);
+      factorised_ = true;
+    }
+    return llt_.solve(v);
   }
   Mat matrix() const { return diagonal_ ? Mat(diag_.asDiagonal()) : m_; }
 
@@ -90,7 +93,8 @@ class ClampedInertia {
   bool diagonal_ = true;
   Vec diag_ = Vec::Zero();
   Mat m_ = Mat::Zero();
-  Eigen::LLT<Mat> llt_;
+  mutable Eigen::LLT<Mat> llt_;
+  mutable bool factorised_ = false;
 };
 
 }  // namespace rfpt

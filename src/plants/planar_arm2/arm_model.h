@@ -33,8 +33,12 @@ struct ArmModel : PlantTypes<2, kArmParams> {
   // C = [[−η q̇2, −η (q̇1 + q̇2)], [η q̇1, 0]] and η = a2 sin q2 (the factoring
   // for which Ṁ − 2C is skew-symmetric, as Slotine–Li needs).
   static Regressor Y(const Vec& q, const Vec& qd, const Vec& v, const Vec& a) {
+    // cos(q1 + q2) from the angles' own sines and cosines: two sincos
+    // instead of three trigonometric calls (the arm's controllers evaluate Y
+    // twice a cycle).
     const double c2 = std::cos(q(1)), s2 = std::sin(q(1));
-    const double g1 = std::cos(q(0)), g12 = std::cos(q(0) + q(1));
+    const double g1 = std::cos(q(0)), s1 = std::sin(q(0));
+    const double g12 = g1 * c2 - s1 * s2;
     Regressor y = Regressor::Zero();
     y(0, kArmA1) = a(0);
     y(0, kArmA2) =
