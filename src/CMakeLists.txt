@@ -85,6 +85,7 @@ add_executable(rfptbench
   $<IF:$<BOOL:${RFPT_WITH_RENDER}>,cli/render_command.cc,cli/render_unavailable.cc>
 )
 target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_sweep rfpt_tune CLI11::CLI11 rfpt_warnings)
+target_compile_definitions(rfptbench PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
 if(RFPT_WITH_RENDER)
   target_link_libraries(rfptbench PRIVATE rfpt_render)
   target_compile_definitions(rfptbench PRIVATE RFPT_WITH_RENDER=1)

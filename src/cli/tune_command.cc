@@ -402,9 +402,13 @@ int TuneAll(const TuneOptions& opt) {
       h.Add(s.name).Add(ReadTextFile(ResolveScenario(s.name), "scenario"));
     header.hash = h.Hex();
   }
-  header.spec_json = "{\"command\": \"" + CommandLine(opt) + "\"}";
+  {
+    JsonWriter spec;
+    spec.BeginObject().Key("command").Value(CommandLine(opt)).EndObject();
+    header.spec_json = spec.str();
+  }
   header.sweep_file = CommandLine(opt);
-  header.tool_version = "rfptbench";
+  header.tool_version = RFPT_VERSION;
   header.axis_keys = {"scenario", "gains"};
   std::optional<TuneRuns> opened;
   try {
