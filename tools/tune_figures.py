@@ -11,12 +11,13 @@ import json
 import math
 import os
 import sys
-import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after use("Agg"))
+
+from sweep_figures import save  # noqa: E402  (the same atomic PNG + SVG write)
 
 plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
                      "figure.dpi": 100, "savefig.dpi": 110, "legend.fontsize": 8,
@@ -40,21 +41,6 @@ def load(path):
         raise InputError(f"{path}: cannot read ({e.strerror})")
     except (ValueError, KeyError, TypeError) as e:
         raise InputError(f"{path}: not a tuning report ({e})")
-
-
-def save(fig, out_dir, stem):
-    """Both formats under temporary names, then renamed: no half-written figure."""
-    for ext in ("png", "svg"):
-        fd, tmp = tempfile.mkstemp(dir=out_dir, suffix="." + ext)
-        os.close(fd)
-        try:
-            fig.savefig(tmp, format=ext, bbox_inches="tight")
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, os.path.join(out_dir, f"{stem}.{ext}"))
-        except BaseException:
-            os.unlink(tmp)
-            raise
-    plt.close(fig)
 
 
 def main():

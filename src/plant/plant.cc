@@ -1,6 +1,8 @@
 #include "plant/plant.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 namespace rfpt {
@@ -68,6 +70,25 @@ double PlantModel::ReadNumeric(const std::string& name) const {
          ")");
   }
   return value;
+}
+
+int PlantModel::ScaleIndex(const std::string& name, double factor) const {
+  const std::vector<std::string> known = PhysicalParameters();
+  const auto found = std::find(known.begin(), known.end(), name);
+  if (found == known.end()) {
+    throw std::invalid_argument("plant " + type_name() +
+                                " has no physical parameter \"" + name + "\"");
+  }
+  if (!std::isfinite(factor) || factor <= 0) {
+    throw std::invalid_argument("the scale of " + name +
+                                " must be finite and > 0");
+  }
+  return static_cast<int>(found - known.begin());
+}
+
+void PlantModel::ScaleBodyMass(mjModel* m, int body, double factor) {
+  m->body_mass[body] *= factor;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] *= factor;
 }
 
 MjDataPtr PlantModel::MakeData() const {

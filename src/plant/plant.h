@@ -142,6 +142,13 @@ class PlantModel {
   void BindJoints(int n, int joint_type, const std::string& ghost_prefix);
   // A <custom><numeric> entry holding exactly one finite value.
   double ReadNumeric(const std::string& name) const;
+  // For Scaled: the index of `name` in PhysicalParameters(); throws
+  // std::invalid_argument for an unknown name or a factor that is not finite
+  // and > 0.
+  int ScaleIndex(const std::string& name, double factor) const;
+  // For Scaled: multiplies a body's mass and inertia in `m` (the same shape of
+  // another density); the caller then runs mj_setConst once.
+  static void ScaleBodyMass(mjModel* m, int body, double factor);
 
   std::vector<AxisInfo> axes_;
   std::vector<ParameterInfo> params_;

@@ -308,29 +308,11 @@ std::shared_ptr<const PlantModel> ArmPlant::Scaled(
   mjModel* m = copy.get();
   ParameterScale scale = this->scale();
   bool mass_changed = false;
-  for (const auto& entry : factors) {
-    const std::string& name = entry.first;
-    const double factor = entry.second;
-    // (a structured binding cannot be captured by clang 14, which builds the
-    // fuzzer)
-    const auto found =
-        std::find_if(kPhysicalNames.begin(), kPhysicalNames.end(),
-                     [&name](const char* p) { return name == p; });
-    if (found == kPhysicalNames.end()) {
-      throw std::invalid_argument("plant " + type_name() +
-                                  " has no physical parameter \"" + name +
-                                  "\"");
-    }
-    if (!std::isfinite(factor) || factor <= 0) {
-      throw std::invalid_argument("the scale of " + name +
-                                  " must be finite and > 0");
-    }
-    const int index = static_cast<int>(found - kPhysicalNames.begin());
+  for (const auto& [name, factor] : factors) {
+    const int index = ScaleIndex(name, factor);
     if (index < 2) {
       // A link of the same shape and another density: mass and inertia.
-      const int body = m->jnt_bodyid[index];
-      m->body_mass[body] *= factor;
-      for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] *= factor;
+      ScaleBodyMass(m, m->jnt_bodyid[index], factor);
       mass_changed = true;
     } else if (index < 4) {
       m->dof_damping[m->jnt_dofadr[index - 2]] *= factor;

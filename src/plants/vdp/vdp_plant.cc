@@ -158,23 +158,10 @@ std::shared_ptr<const PlantModel> VdpPlant<N>::Scaled(
   ParameterScale scale = this->scale();
   bool mass_changed = false;
   for (const auto& [name, factor] : factors) {
-    const std::vector<std::string> known = PhysicalParameters();
-    const auto found = std::find(known.begin(), known.end(), name);
-    if (found == known.end()) {
-      throw std::invalid_argument("plant " + type_name() +
-                                  " has no physical parameter \"" + name +
-                                  "\"");
-    }
-    if (!std::isfinite(factor) || factor <= 0) {
-      throw std::invalid_argument("the scale of " + name +
-                                  " must be finite and > 0");
-    }
-    const int index = static_cast<int>(found - known.begin());
+    const int index = ScaleIndex(name, factor);
     const int axis = index / 6, column = index % 6;
     if (column == 0) {
-      const int body = m->jnt_bodyid[axis];
-      m->body_mass[body] *= factor;
-      for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] *= factor;
+      ScaleBodyMass(m, m->jnt_bodyid[axis], factor);
       mass_changed = true;
     } else {
       const std::string numeric =
