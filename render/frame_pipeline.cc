@@ -89,9 +89,9 @@ void Work(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
                            settings.quality);
     const std::size_t frames = tracks.front().frames.size();
     for (std::size_t f = 0; f < frames; ++f) {
-      unsigned char* rgb = slots.Claim(f);
-      if (rgb == nullptr) return;
-      renderer.Render(f, rgb);
+      unsigned char* bgra = slots.Claim(f);
+      if (bgra == nullptr) return;
+      renderer.Render(f, bgra);
       slots.Publish(f);
     }
   } catch (...) {
@@ -124,15 +124,14 @@ void RenderFramesInOrder(const PlantModel& plant,
                          const PipelineSettings& settings,
                          const FrameSink& sink) {
   const std::size_t frames = tracks.front().frames.size();
-  Slots slots(kBuffers,
-              3 * static_cast<std::size_t>(settings.width) * settings.height);
+  Slots slots(kBuffers, FrameBytes(settings.width, settings.height));
   {
     RenderThread thread(plant, tracks, settings, slots);
     try {
       for (std::size_t f = 0; f < frames; ++f) {
-        const unsigned char* rgb = slots.Take(f);
-        if (rgb == nullptr) break;  // the render thread failed: rethrown below
-        sink(f, rgb);
+        const unsigned char* bgra = slots.Take(f);
+        if (bgra == nullptr) break;  // the render thread failed: rethrown below
+        sink(f, bgra);
         slots.Release(f);
       }
     } catch (...) {

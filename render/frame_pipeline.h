@@ -17,10 +17,11 @@ struct PipelineSettings {
   Quality quality = Quality::kHigh;
 };
 
-// Called on the calling thread with frame 0, 1, 2, ... in order; `rgb` holds
-// width x height RGB pixels, rows bottom-up, valid until the call returns.
+// Called on the calling thread with frame 0, 1, 2, ... in order; `bgra` holds
+// width x height BGRA pixels (video_options.h), rows bottom-up, valid until
+// the call returns.
 using FrameSink =
-    std::function<void(std::size_t frame, const unsigned char* rgb)>;
+    std::function<void(std::size_t frame, const unsigned char* bgra)>;
 
 // Renders every frame of `tracks` (non-empty, of equal length) on one render
 // thread with its own OSMesa context, and passes each to `sink` on the calling

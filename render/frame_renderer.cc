@@ -35,7 +35,7 @@ PanelLayout FrameRenderer::layout(int i) const {
   return panels_[i]->Layout(PanelRect(i), context_.con());
 }
 
-void FrameRenderer::Render(std::size_t frame, unsigned char* rgb) {
+void FrameRenderer::Render(std::size_t frame, unsigned char* bgra) {
   try {
     const int n = static_cast<int>(panels_.size());
     std::vector<mjrRect> scenes(n);
@@ -48,7 +48,7 @@ void FrameRenderer::Render(std::size_t frame, unsigned char* rgb) {
     for (int i = 0; i < n; ++i) {
       panels_[i]->DrawOverlay(frame, PanelRect(i), context_.con());
     }
-    context_.ReadPixels(rgb);
+    context_.ReadPixels(bgra);
   } catch (const MujocoError& e) {
     throw RenderError(std::string("cannot render frame ") +
                       std::to_string(frame) + ": " + e.what());

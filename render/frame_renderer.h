@@ -1,5 +1,5 @@
 // Renders whole video frames: one panel per track, side by side, read back as
-// RGB.
+// BGRA.
 #pragma once
 
 #include <cstddef>
@@ -23,9 +23,10 @@ class FrameRenderer {
   FrameRenderer(const PlantModel& plant, const std::vector<PanelTrack>& tracks,
                 int width, int height, Quality quality);
 
-  // Draws frame `frame` of every track and reads it into `rgb` (width*height*3
-  // bytes), rows bottom-up as OpenGL stores them.
-  void Render(std::size_t frame, unsigned char* rgb);
+  // Draws frame `frame` of every track and reads it into `bgra`
+  // (FrameBytes(width, height) bytes, video_options.h), rows bottom-up as
+  // OpenGL stores them.
+  void Render(std::size_t frame, unsigned char* bgra);
 
   int width() const { return width_; }
   int height() const { return height_; }

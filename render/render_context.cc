@@ -78,9 +78,10 @@ void RenderContext::BindOverlay(const std::vector<mjrRect>& scenes) {
   glDrawBuffer(GL_COLOR_ATTACHMENT0);
 }
 
-void RenderContext::ReadPixels(unsigned char* rgb) const {
+void RenderContext::ReadPixels(unsigned char* bgra) const {
+  static_assert(kBytesPerPixel == 4, "GL_BGRA has four bytes a pixel");
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+  glReadPixels(0, 0, width_, height_, GL_BGRA, GL_UNSIGNED_BYTE, bgra);
 }
 
 }  // namespace rfpt::render

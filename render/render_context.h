@@ -36,8 +36,9 @@ class RenderContext {
   // there. Text and plots gain nothing from four samples per pixel but would
   // cost four times the fill on llvmpipe.
   void BindOverlay(const std::vector<mjrRect>& scenes);
-  // Reads the bound framebuffer's width x height RGB pixels, rows bottom-up.
-  void ReadPixels(unsigned char* rgb) const;
+  // Reads the bound framebuffer's width x height pixels as BGRA
+  // (kBytesPerPixel), rows bottom-up.
+  void ReadPixels(unsigned char* bgra) const;
 
  private:
   // First member: made current before mjr_makeContext, destroyed last.

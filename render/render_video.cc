@@ -120,9 +120,9 @@ VideoStats RenderVideo(const PlantModel& plant,
   pipeline.height = options.height;
   pipeline.quality = options.quality;
   RenderFramesInOrder(
-      plant, tracks, pipeline, [&](std::size_t, const unsigned char* rgb) {
+      plant, tracks, pipeline, [&](std::size_t, const unsigned char* bgra) {
         ThrowIfStopRequested();  // the temporary file goes with `temp`
-        writer.WriteFrame(rgb);
+        writer.WriteFrame(bgra);
       });
   writer.Finish();
   temp.Commit();

@@ -10,6 +10,7 @@ extern "C" {
 }
 
 #include "render/render_error.h"
+#include "render/video_options.h"
 
 namespace rfpt::render {
 namespace {
@@ -99,9 +100,9 @@ VideoWriter::VideoWriter(const std::filesystem::path& file,
     // Same size in and out: the scaler only converts colours and averages each
     // 2x2 block into its chroma sample (bilinear; point sampling would fringe
     // the coloured text, for 1.4 ms less per 1920x720 frame).
-    sws_ = sws_getContext(w, h, AV_PIX_FMT_RGB24, w, h, AV_PIX_FMT_YUV420P,
+    sws_ = sws_getContext(w, h, AV_PIX_FMT_BGRA, w, h, AV_PIX_FMT_YUV420P,
                           SWS_BILINEAR, nullptr, nullptr, nullptr);
-    if (sws_ == nullptr) Fail("cannot create the RGB to YUV converter", 0);
+    if (sws_ == nullptr) Fail("cannot create the BGRA to YUV converter", 0);
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
     sws_setColorspaceDetails(sws_, bt709, /*srcRange=*/1, bt709, /*dstRange=*/0,
                              0, 1 << 16, 1 << 16);
@@ -126,12 +127,12 @@ void VideoWriter::Release() {
   }
 }
 
-void VideoWriter::WriteFrame(const unsigned char* rgb_bottom_up) {
+void VideoWriter::WriteFrame(const unsigned char* bgra_bottom_up) {
   int err = av_frame_make_writable(frame_);
   if (err < 0) Fail("cannot reuse the video frame", err);
-  const int stride = 3 * settings_.width;
+  const int stride = kBytesPerPixel * settings_.width;
   const uint8_t* last_row =
-      rgb_bottom_up + static_cast<long>(settings_.height - 1) * stride;
+      bgra_bottom_up + static_cast<long>(settings_.height - 1) * stride;
   const int negative_stride = -stride;
   sws_scale(sws_, &last_row, &negative_stride, 0, settings_.height,
             frame_->data, frame_->linesize);

@@ -36,10 +36,10 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // Appends one frame of width x height RGB24 pixels whose rows run bottom-up,
-  // as glReadPixels returns them (the flip is free: swscale reads with a
-  // negative stride).
-  void WriteFrame(const unsigned char* rgb_bottom_up);
+  // Appends one frame of width x height BGRA pixels (video_options.h) whose
+  // rows run bottom-up, as glReadPixels returns them (the flip is free:
+  // swscale reads with a negative stride).
+  void WriteFrame(const unsigned char* bgra_bottom_up);
 
   // Flushes the encoder and writes the trailer: the file is then complete.
   void Finish();

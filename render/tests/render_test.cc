@@ -120,15 +120,28 @@ TEST_F(RenderTest, DecodedFrameIsNotBlank) {
 // Which pixels of a scene band show a block's colour: oscillator 1's blue or
 // oscillator 2's orange (solid, or its translucent ghost over dark floor).
 enum class Block { kBlue, kOrange };
-std::vector<bool> ColourMask(const std::vector<unsigned char>& rgb, int width,
+// A frame as FrameRenderer reads it back (BGRA, rows bottom-up).
+using Frame = std::vector<unsigned char>;
+Frame BlankFrame(int width, int height) {
+  return Frame(FrameBytes(width, height));
+}
+struct Rgb {
+  int r, g, b;
+};
+// The pixel in column x, row y (0 = bottom).
+Rgb PixelAt(const Frame& frame, int width, int x, int y) {
+  const unsigned char* p =
+      &frame[kBytesPerPixel * (static_cast<std::size_t>(y) * width + x)];
+  return {p[2], p[1], p[0]};
+}
+
+std::vector<bool> ColourMask(const Frame& frame, int width,
                              const mjrRect& scene, Block block) {
   std::vector<bool> mask(static_cast<std::size_t>(scene.width) * scene.height);
   for (int y = 0; y < scene.height; ++y) {
     for (int x = 0; x < scene.width; ++x) {
-      const unsigned char* p =
-          &rgb[3 * (static_cast<std::size_t>(y + scene.bottom) * width + x +
-                    scene.left)];
-      const int r = p[0], g = p[1], b = p[2];
+      const auto [r, g, b] =
+          PixelAt(frame, width, x + scene.left, y + scene.bottom);
       mask[static_cast<std::size_t>(y) * scene.width + x] =
           block == Block::kBlue ? (b > 100 && r < 90 && b > r + 80 && g < b)
                                 : (r > 120 && b < 70 && r > b + 80 && g < r);
@@ -186,8 +199,8 @@ TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   constexpr int kWidth = 640;
   constexpr int kHeight = 480;
   FrameRenderer renderer(*plant_, tracks, kWidth, kHeight, Quality::kDraft);
-  std::vector<unsigned char> together(3 * kWidth * kHeight);
-  std::vector<unsigned char> apart(together.size());
+  Frame together = BlankFrame(kWidth, kHeight);
+  Frame apart = BlankFrame(kWidth, kHeight);
   renderer.Render(0, together.data());
   renderer.Render(1, apart.data());
 
@@ -220,6 +233,62 @@ TEST_F(RenderTest, BodyFarFromItsGhostMovesAwayFromTheGhostsPixels) {
   EXPECT_NEAR(origin.x, orange0.x, 3.0) << "at q = qN = 0 both sit at x = 0";
 }
 
+// The encoder gets the renderer's pixels in the order they are stored: in the
+// decoded video, oscillator 1's blue pixels carry blue chroma (Cb above grey,
+// Cr below) and oscillator 2's orange ones the opposite (a swap of the red and
+// blue channels would turn both around).
+TEST_F(RenderTest, TheVideoKeepsTheBlocksColours) {
+  PanelTrack track;
+  track.label = "still";
+  track.error_top = 1e-3;
+  track.frames.assign(3, PanelSample(2));
+  for (int k = 0; k < 3; ++k) track.frames[k].t = k / 30.0;
+  const std::vector<PanelTrack> tracks = {track, track};
+  constexpr VideoOptions kOptions{640, 480, 30, Quality::kDraft};
+  Frame rendered = BlankFrame(kOptions.width, kOptions.height);
+  mjrRect scene;
+  {
+    FrameRenderer renderer(*plant_, tracks, kOptions.width, kOptions.height,
+                           Quality::kDraft);
+    renderer.Render(0, rendered.data());
+    scene = renderer.layout(0).scene;
+  }
+  const fs::path out = ScratchDir("colours") / "still.mp4";
+  RenderVideo(*plant_, tracks, kOptions, out);
+  const testing::VideoProbe p = testing::ProbeVideo(out, 0);
+  ASSERT_EQ(p.cb.size(), 320u * 240u);
+
+  // Mean Cb and Cr of the decoded frame over the block's pixels.
+  auto chroma_of = [&](Block block) {
+    const std::vector<bool> mask =
+        ColourMask(rendered, kOptions.width, scene, block);
+    double cb = 0, cr = 0;
+    long n = 0;
+    for (int y = 0; y < scene.height; ++y) {
+      for (int x = 0; x < scene.width; ++x) {
+        if (!mask[static_cast<std::size_t>(y) * scene.width + x]) continue;
+        const int column = x + scene.left;
+        const int row = kOptions.height - 1 - (y + scene.bottom);  // top-down
+        const std::size_t i =
+            static_cast<std::size_t>(row / 2) * (kOptions.width / 2) +
+            column / 2;
+        cb += p.cb[i];
+        cr += p.cr[i];
+        ++n;
+      }
+    }
+    EXPECT_GT(n, 30) << "the block is visible";
+    const auto count = static_cast<double>(std::max(n, 1L));
+    return std::pair{cb / count, cr / count};
+  };
+  const auto [blue_cb, blue_cr] = chroma_of(Block::kBlue);
+  EXPECT_GT(blue_cb, 128 + 15);
+  EXPECT_LT(blue_cr, 128);
+  const auto [orange_cb, orange_cr] = chroma_of(Block::kOrange);
+  EXPECT_GT(orange_cr, 128 + 15);
+  EXPECT_LT(orange_cb, 128);
+}
+
 // Where in a scene band `pick(r, g, b)` holds: mean row (0 = bottom) as x,
 // mean column, the rows' span, and the count.
 struct Blob : Centroid {
@@ -227,15 +296,12 @@ struct Blob : Centroid {
   int row_min = 1 << 30, row_max = -1;
 };
 template <class Pick>
-Blob RowsWhere(const std::vector<unsigned char>& rgb, int width,
-               const mjrRect& scene, Pick pick) {
+Blob RowsWhere(const Frame& frame, int width, const mjrRect& scene, Pick pick) {
   Blob c;
   for (int y = 0; y < scene.height; ++y) {
     for (int x = 0; x < scene.width; ++x) {
-      const unsigned char* p =
-          &rgb[3 * (static_cast<std::size_t>(y + scene.bottom) * width + x +
-                    scene.left)];
-      if (pick(p[0], p[1], p[2])) {
+      const Rgb p = PixelAt(frame, width, x + scene.left, y + scene.bottom);
+      if (pick(p.r, p.g, p.b)) {
         c.x += y;
         c.column += x;
         c.row_min = std::min(c.row_min, y);
@@ -270,8 +336,7 @@ TEST(ArmRender, LinksGhostAndTorqueArrowFollowTheSamples) {
   constexpr int kWidth = 480, kHeight = 640;
   const std::vector<PanelTrack> tracks = {track};  // outlives the renderer
   FrameRenderer renderer(*arm, tracks, kWidth, kHeight, Quality::kDraft);
-  std::vector<std::vector<unsigned char>> frames(
-      4, std::vector<unsigned char>(3 * kWidth * kHeight));
+  std::vector<Frame> frames(4, BlankFrame(kWidth, kHeight));
   for (int k = 0; k < 4; ++k) renderer.Render(k, frames[k].data());
   const mjrRect scene = renderer.layout(0).scene;
   ASSERT_GT(scene.height, 40);
@@ -291,12 +356,12 @@ TEST(ArmRender, LinksGhostAndTorqueArrowFollowTheSamples) {
   Centroid changed;
   for (int y = 0; y < scene.height; ++y) {
     for (int x = 0; x < scene.width; ++x) {
-      const std::size_t i =
-          3 * (static_cast<std::size_t>(y + scene.bottom) * kWidth + x +
-               scene.left);
-      int diff = 0;
-      for (int c = 0; c < 3; ++c)
-        diff += std::abs(frames[1][i + c] - frames[0][i + c]);
+      const Rgb a =
+          PixelAt(frames[0], kWidth, x + scene.left, y + scene.bottom);
+      const Rgb b =
+          PixelAt(frames[1], kWidth, x + scene.left, y + scene.bottom);
+      const int diff =
+          std::abs(b.r - a.r) + std::abs(b.g - a.g) + std::abs(b.b - a.b);
       if (diff > 30) {
         changed.x += y;
         ++changed.count;
@@ -421,8 +486,7 @@ TEST_F(RenderTest, TheRenderThreadDeliversTheFramesInOrder) {
   const std::vector<PanelTrack> tracks = TwoTracks(6, 30);
   constexpr int kWidth = 320;
   constexpr int kHeight = 240;
-  std::vector<std::vector<unsigned char>> expected(
-      6, std::vector<unsigned char>(3 * kWidth * kHeight));
+  std::vector<Frame> expected(6, BlankFrame(kWidth, kHeight));
   {
     FrameRenderer renderer(*plant_, tracks, kWidth, kHeight, Quality::kDraft);
     for (std::size_t f = 0; f < expected.size(); ++f)
@@ -431,9 +495,9 @@ TEST_F(RenderTest, TheRenderThreadDeliversTheFramesInOrder) {
   const PipelineSettings settings{kWidth, kHeight, Quality::kDraft};
   std::vector<std::size_t> order;
   RenderFramesInOrder(
-      *plant_, tracks, settings, [&](std::size_t f, const unsigned char* rgb) {
+      *plant_, tracks, settings, [&](std::size_t f, const unsigned char* bgra) {
         order.push_back(f);
-        EXPECT_TRUE(std::equal(expected[f].begin(), expected[f].end(), rgb))
+        EXPECT_TRUE(std::equal(expected[f].begin(), expected[f].end(), bgra))
             << "frame " << f;
       });
   EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));

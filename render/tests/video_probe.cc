@@ -77,12 +77,20 @@ VideoProbe ProbeVideo(const std::filesystem::path& file, long luma_frame) {
   auto receive = [&] {
     while (avcodec_receive_frame(decoder, frame) == 0) {
       if (p.decoded_frames == luma_frame) {
-        p.luma.resize(static_cast<std::size_t>(frame->width) * frame->height);
-        for (int y = 0; y < frame->height; ++y) {
-          const std::uint8_t* row =
-              frame->data[0] + static_cast<long>(y) * frame->linesize[0];
-          std::copy(row, row + frame->width,
-                    p.luma.begin() + static_cast<long>(y) * frame->width);
+        auto keep = [&](int plane, int w, int h,
+                        std::vector<std::uint8_t>& to) {
+          to.resize(static_cast<std::size_t>(w) * h);
+          for (int y = 0; y < h; ++y) {
+            const std::uint8_t* row =
+                frame->data[plane] +
+                static_cast<long>(y) * frame->linesize[plane];
+            std::copy(row, row + w, to.begin() + static_cast<long>(y) * w);
+          }
+        };
+        keep(0, frame->width, frame->height, p.luma);
+        if (frame->format == AV_PIX_FMT_YUV420P) {
+          keep(1, frame->width / 2, frame->height / 2, p.cb);
+          keep(2, frame->width / 2, frame->height / 2, p.cr);
         }
       }
       ++p.decoded_frames;

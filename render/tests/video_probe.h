@@ -21,10 +21,13 @@ struct VideoProbe {
   bool moov_before_mdat = false;  // +faststart: index before the media data
   std::vector<std::uint8_t>
       luma;  // Y plane of frame `luma_frame`, width*height, top-down
+  // Its chroma planes (yuv420p: (width/2)*(height/2) each, top-down): Cb and
+  // Cr, 128 for grey.
+  std::vector<std::uint8_t> cb, cr;
 };
 
-// Decodes every frame of `file`; keeps the luma of frame `luma_frame`. Throws
-// std::runtime_error naming the file when it cannot be read.
+// Decodes every frame of `file`; keeps the planes of frame `luma_frame`.
+// Throws std::runtime_error naming the file when it cannot be read.
 VideoProbe ProbeVideo(const std::filesystem::path& file, long luma_frame = 0);
 
 }  // namespace rfpt::render::testing
