@@ -43,7 +43,7 @@ endif()
 target_compile_definitions(rfpt_io PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}"
                            PRIVATE RFPT_INSTALL_DATA_RELATIVE="${RFPT_INSTALL_DATA_RELATIVE}")
 
-rfpt_library(rfpt_experiment experiment/batch.cc)
+rfpt_library(rfpt_experiment experiment/batch.cc experiment/parallel.cc)
 target_link_libraries(rfpt_experiment PUBLIC rfpt_io rfpt_sim)
 
 rfpt_library(rfpt_paper paper/validate.cc)

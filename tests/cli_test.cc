@@ -11,6 +11,7 @@ namespace {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace tu = testing_util;
 
 // Every file under `dir`, recursively: a failed run must leave no temporary
@@ -273,6 +274,25 @@ TEST(Cli, RobustnessSetIsDeterministicAcrossJobs) {
             tu::ReadFile(dir / "j1" / ("." + noise)));
   EXPECT_THAT(tu::ReadFile(dir / "r1/summary.json"),
               HasSubstr("\"replicate\": 1"));
+}
+
+// render simulates its panels on threads of their own: a panel whose run
+// diverges is reported by name and stops there, the others run on, the video
+// is written, and the exit code says so.
+TEST(Cli, RenderReportsADivergedPanelAndStillWritesTheVideo) {
+  const auto dir = tu::ScratchDir("cli_render_diverge");
+  const auto video = dir / "v.mp4";
+  const tu::CliResult r = tu::RunCli(
+      "render -c pd,rfpt,aidcr -s nominal --duration 0.5 --width 192 "
+      "--height 64 --quality draft --jobs 2 --set gains.rfpt.rfpt_Kc=1e12 -o " +
+      video.string());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("rfpt on nominal diverged at t = "));
+  EXPECT_THAT(r.err, HasSubstr("its panel stops there"));
+  EXPECT_THAT(r.err, Not(HasSubstr("pd on nominal")));
+  EXPECT_THAT(r.err, Not(HasSubstr("aidcr on nominal")));
+  EXPECT_THAT(r.out, HasSubstr("15 frames"));
+  EXPECT_TRUE(std::filesystem::exists(video));
 }
 
 TEST(Cli, DivergedRunExitsThreeAndCompareStillFinishes) {

@@ -1,12 +1,14 @@
-// rfptbench render: several controllers on one scenario in lock-step, one panel
-// each, to MP4.
+// rfptbench render: several controllers on one scenario, one panel each, to
+// MP4.
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "cli/commands.h"
 #include "control/registry.h"
 #include "experiment/batch.h"
+#include "experiment/parallel.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "render/render_video.h"
@@ -26,9 +28,47 @@ struct RenderOptions {
   double speed = 1.0;
   render::VideoOptions video;
   std::vector<std::string> sets;
+  int jobs =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
 
 constexpr long kMaxFrames = 216000;
+
+// One panel: `controller`'s episode on `scenario` up to the last of `frames`
+// frames. Frame k shows simulated time k·speed/fps, i.e. the state at the
+// start of that cycle, and the Fd_n the episode's disturbance model made for
+// it (none once the episode has stopped: a diverged one stays where it
+// stopped).
+EpisodeResult SimulatePanel(const Scenario& scenario,
+                            const std::string& controller, long frames,
+                            double speed, int fps, render::PanelTrack& track) {
+  Episode episode(scenario, MakeController(scenario, controller));
+  const double h = episode.timestep();
+  const long total = episode.total_cycles();
+  track.frames.reserve(static_cast<size_t>(frames));
+  long frame = 0;
+  for (long n = 0; n < total && frame < frames; ++n) {
+    const bool sampled =
+        n == std::lround(static_cast<double>(frame) * speed / fps / h);
+    if (sampled) {
+      ThrowIfStopRequested();
+      const double t = static_cast<double>(n) * h;
+      render::PanelSample s(episode.plant().dof());
+      s.t = t;
+      s.q = episode.q();
+      s.q_nominal = scenario.nominal.At(t).q;
+      s.e = s.q_nominal - s.q;
+      track.frames.push_back(s);
+      ++frame;
+    }
+    const bool runs_cycle_n = episode.cycle() == n && !episode.done();
+    episode.Step();
+    if (sampled && runs_cycle_n) {
+      track.frames.back().fd = episode.last_disturbance();
+    }
+  }
+  return episode.Result();
+}
 
 bool IsMp4Name(const std::filesystem::path& out) {
   std::string ext = out.extension().string();
@@ -80,55 +120,20 @@ int Render(RenderOptions opt) {
     EnsureWritableDirectory(folder);  // like --out of compare
   render::CheckOutputWritable(opt.out);
 
-  const std::shared_ptr<const PlantModel> plant = scenario.plant;
-  const double h = plant->timestep();
-  std::vector<std::unique_ptr<Episode>> episodes;
-  std::vector<render::PanelTrack> tracks(controllers.size());
-  for (size_t i = 0; i < controllers.size(); ++i) {
-    episodes.push_back(std::make_unique<Episode>(
-        scenario, MakeController(scenario, controllers[i])));
-    tracks[i].label = controllers[i];
-  }
-
-  // Frame k shows simulated time k·speed/fps, i.e. the state at the start of
-  // that cycle.
-  const long total = episodes.front()->total_cycles();
+  // The panels' episodes are independent: each runs on a thread of its own
+  // (up to --jobs), builds and steps its episode there, and fills its track.
   const long frames = static_cast<long>(frames_wanted);
-  for (auto& t : tracks) t.frames.reserve(static_cast<size_t>(frames));
-  long frame = 0;
-  for (long n = 0; n < total && frame < frames; ++n) {
-    const double t = static_cast<double>(n) * h;
-    const long cycle_of_frame =
-        std::lround(static_cast<double>(frame) * opt.speed / opt.video.fps / h);
-    const bool sampled = n == cycle_of_frame;
-    if (sampled) {
-      ThrowIfStopRequested();
-      const NominalState nominal = scenario.nominal.At(t);
-      for (size_t i = 0; i < episodes.size(); ++i) {
-        render::PanelSample s(plant->dof());
-        s.t = t;
-        s.q = episodes[i]->q();
-        s.q_nominal = nominal.q;
-        s.e = nominal.q - s.q;
-        tracks[i].frames.push_back(s);
-      }
-      ++frame;
-    }
-    for (size_t i = 0; i < episodes.size(); ++i) {
-      Episode& e = *episodes[i];
-      const bool runs_cycle_n = e.cycle() == n && !e.done();
-      e.Step();  // a diverged episode stays where it stopped
-      // Fd_n as the episode's disturbance model made it (every term type);
-      // none once an episode has stopped.
-      if (sampled && runs_cycle_n) {
-        tracks[i].frames.back().fd = e.last_disturbance();
-      }
-    }
-  }
+  std::vector<render::PanelTrack> tracks(controllers.size());
+  std::vector<EpisodeResult> results(controllers.size());
+  ForEachOnThreads(controllers.size(), opt.jobs, [&](size_t i) {
+    tracks[i].label = controllers[i];
+    results[i] = SimulatePanel(scenario, controllers[i], frames, opt.speed,
+                               opt.video.fps, tracks[i]);
+  });
   render::ShareErrorScale(tracks);
 
   const render::VideoStats stats = render::RenderVideo(
-      *render::LoadScene(plant), tracks, opt.video, opt.out);
+      *render::LoadScene(scenario.plant), tracks, opt.video, opt.out);
   std::printf(
       "wrote %s: %ld frames, %dx%d at %d fps (%.1f s of video), %s quality; "
       "rendered and encoded at %.1f frames/s\n",
@@ -136,8 +141,7 @@ int Render(RenderOptions opt) {
       opt.video.fps, static_cast<double>(stats.frames) / opt.video.fps,
       opt.quality.c_str(), stats.encode_fps);
   int status = kOk;
-  for (const auto& e : episodes) {
-    const EpisodeResult r = e->Result();
+  for (const EpisodeResult& r : results) {
     if (r.diverged_at) {
       std::fprintf(stderr,
                    "rfptbench: %s on %s diverged at t = %.4f s (%s); its panel "
@@ -182,6 +186,10 @@ Command AddRenderCommand(CLI::App& app) {
                   "Render only the first T seconds")
       ->check(PositiveSeconds());
   sub->add_option("--set", opt->sets, "Override a scenario key (repeatable)");
+  sub->add_option("-j,--jobs", opt->jobs,
+                  "Panels simulated in parallel before rendering")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   return {sub, [opt] { return Render(*opt); }};
 }
 

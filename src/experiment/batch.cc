@@ -1,11 +1,9 @@
 #include "experiment/batch.h"
 
-#include <algorithm>
 #include <cmath>
-#include <exception>
 #include <mutex>
-#include <thread>
 
+#include "experiment/parallel.h"
 #include "io/atomic_file.h"
 #include "io/report.h"
 #include "io/trace.h"
@@ -55,43 +53,14 @@ std::vector<EpisodeResult> RunBatch(
   }
 
   std::vector<EpisodeResult> results(specs.size());
-  std::atomic<size_t> next{0};
-  std::mutex done_mutex;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    while (true) {
-      const size_t i = next.fetch_add(1);
-      if (i >= specs.size()) return;
-      try {
-        results[i] = RunOne(
-            specs[i], progress != nullptr ? &progress->cycles_done : nullptr);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(done_mutex);
-        if (!failure) failure = std::current_exception();
-        next = specs.size();  // stop handing out work
-        return;
-      }
-      std::lock_guard<std::mutex> lock(done_mutex);
-      if (progress != nullptr) ++progress->runs_done;
-      try {
-        if (on_done) on_done(i, results[i]);
-      } catch (...) {  // e.g. the store could not take the run
-        if (!failure) failure = std::current_exception();
-        next = specs.size();
-        return;
-      }
-    }
-  };
-  const int n =
-      std::clamp(jobs, 1, static_cast<int>(std::max<size_t>(specs.size(), 1)));
-  if (n == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int t = 0; t < n; ++t) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+  std::mutex done_mutex;  // serialises progress and on_done
+  ForEachOnThreads(specs.size(), jobs, [&](size_t i) {
+    results[i] = RunOne(specs[i],
+                        progress != nullptr ? &progress->cycles_done : nullptr);
+    const std::lock_guard lock(done_mutex);
+    if (progress != nullptr) ++progress->runs_done;
+    if (on_done) on_done(i, results[i]);  // e.g. the store takes the run
+  });
   return results;
 }
 
