@@ -72,8 +72,8 @@ void TraceWriter::Write(const CycleSample& row) {
     for (int i = 0; i < v.size(); ++i) put(v(i));
   };
   put(row.t);
-  put_all(row.nominal->q);
-  put_all(row.nominal->qd);
+  put_all(row.observed->q_nominal);
+  put_all(row.observed->qd_nominal);
   put_all(*row.q);
   put_all(*row.qd);
   put_all(*row.e);

@@ -97,19 +97,31 @@ MjDataPtr PlantModel::MakeData() const {
   return d;
 }
 
+void PlantModel::ReadPositions(const mjData* d, AxisVector& out) const {
+  out.resize(dof());
+  for (int i = 0; i < dof(); ++i) out(i) = d->qpos[qpos_adr_[i]];
+}
+void PlantModel::ReadVelocities(const mjData* d, AxisVector& out) const {
+  out.resize(dof());
+  for (int i = 0; i < dof(); ++i) out(i) = d->qvel[dof_adr_[i]];
+}
+void PlantModel::ReadAccelerations(const mjData* d, AxisVector& out) const {
+  out.resize(dof());
+  for (int i = 0; i < dof(); ++i) out(i) = d->qacc[dof_adr_[i]];
+}
 AxisVector PlantModel::Positions(const mjData* d) const {
-  AxisVector v(dof());
-  for (int i = 0; i < dof(); ++i) v(i) = d->qpos[qpos_adr_[i]];
+  AxisVector v;
+  ReadPositions(d, v);
   return v;
 }
 AxisVector PlantModel::Velocities(const mjData* d) const {
-  AxisVector v(dof());
-  for (int i = 0; i < dof(); ++i) v(i) = d->qvel[dof_adr_[i]];
+  AxisVector v;
+  ReadVelocities(d, v);
   return v;
 }
 AxisVector PlantModel::Accelerations(const mjData* d) const {
-  AxisVector v(dof());
-  for (int i = 0; i < dof(); ++i) v(i) = d->qacc[dof_adr_[i]];
+  AxisVector v;
+  ReadAccelerations(d, v);
   return v;
 }
 void PlantModel::SetState(mjData* d, const AxisVector& q,

@@ -122,10 +122,14 @@ class PlantModel {
   // The factors this plant carries relative to its model file (empty: none).
   const ParameterScale& scale() const { return scale_; }
 
-  // State accessors in axis order.
+  // State accessors in axis order; the Read… forms fill `out`, whose size
+  // they set to dof() (the control cycle's path: no temporary to copy).
   AxisVector Positions(const mjData* d) const;
   AxisVector Velocities(const mjData* d) const;
   AxisVector Accelerations(const mjData* d) const;
+  void ReadPositions(const mjData* d, AxisVector& out) const;
+  void ReadVelocities(const mjData* d, AxisVector& out) const;
+  void ReadAccelerations(const mjData* d, AxisVector& out) const;
   void SetState(mjData* d, const AxisVector& q, const AxisVector& qd) const;
   void SetControl(mjData* d, const AxisVector& force) const;
   void SetAppliedForce(mjData* d, const AxisVector& force) const;

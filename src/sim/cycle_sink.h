@@ -13,14 +13,14 @@ namespace rfpt {
 
 struct CycleSample {
   double t;
-  const NominalState* nominal;
   const AxisVector* q;  // the engine's true q_n, q̇_n
   const AxisVector* qd;
   const AxisVector* e;  // the true error qN(t_n) − q_n
   const AxisVector* qdd_realised;
   const CycleRecord* record;
   const AxisVector* disturbance;
-  const Observation* observed;  // what the sensor model gave the controller
+  const Observation* observed;  // what the sensor model gave the controller,
+                                // with the nominal state qN, q̇N, q̈N
   const AxisVector* applied;    // what the actuator model gave the engine
   std::span<const double> theta_hat;
 };

@@ -6,6 +6,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
+
 #include "plant/axes.h"
 
 namespace rfpt {
@@ -34,9 +36,12 @@ class DivergenceMonitor {
   void Reset() { *this = DivergenceMonitor(); }
 
  private:
+  // |v_i| ≤ kLimit for every i; a NaN fails the comparison too.
   static bool Bounded(const AxisVector& v) {
-    return v.allFinite() &&
-           (v.size() == 0 || v.cwiseAbs().maxCoeff() <= kLimit);
+    for (int i = 0; i < v.size(); ++i) {
+      if (!(std::abs(v(i)) <= kLimit)) return false;
+    }
+    return true;
   }
   bool Check(bool ok, double t, const char* reason) {
     if (!ok && !diverged_) {

@@ -42,14 +42,15 @@ Episode::Episode(const Scenario& scenario,
       qd_true_(AxisVector::Zero(plant_->dof())),
       e_true_(AxisVector::Zero(plant_->dof())),
       disturbance_(AxisVector::Zero(plant_->dof())),
-      commanded_force_(AxisVector::Zero(plant_->dof())),
       applied_force_(AxisVector::Zero(plant_->dof())),
       qdd_realised_(AxisVector::Zero(plant_->dof())),
       metrics_(scenario.windows, h_, total_cycles_) {
   controller_->Reset();
   const NominalState start = scenario_.nominal.At(0.0);
   plant_->SetState(data_.get(), start.q, start.qd);
-  nominal_ = start;  // sized once; Step evaluates into it
+  obs_.q_nominal = start.q;  // sized once; Step evaluates into them
+  obs_.qd_nominal = start.qd;
+  obs_.qdd_nominal = start.qdd;
   binding_ = std::make_unique<HookBinding>(data_.get(), this);
 }
 
@@ -64,8 +65,8 @@ void Episode::OnControl(const mjModel*, mjData* d) {
     // The first call of this step: the state is the step's start state q_n,
     // q̇_n.
     awaiting_control_ = false;
-    q_true_ = plant_->Positions(d);
-    qd_true_ = plant_->Velocities(d);
+    plant_->ReadPositions(d, q_true_);
+    plant_->ReadVelocities(d, qd_true_);
     if (sensor_) {
       sensor_->Measure(cycle_, q_true_, qd_true_, qdd_realised_, obs_);
     } else {
@@ -73,14 +74,15 @@ void Episode::OnControl(const mjModel*, mjData* d) {
       obs_.qd = qd_true_;
       obs_.qdd_prev = qdd_realised_;
     }
-    commanded_force_ = controller_->Compute(obs_).force;
+    // The controller's F_n (in its record, valid until its next Compute).
+    const AxisVector& commanded = controller_->Compute(obs_).force;
     ++computations_;
-    bool ok = divergence_.CheckForce(obs_.t, commanded_force_);
+    bool ok = divergence_.CheckForce(obs_.t, commanded);
     if (actuator_) {
-      saturated_ = actuator_->Apply(cycle_, commanded_force_, applied_force_);
+      saturated_ = actuator_->Apply(cycle_, commanded, applied_force_);
       ok = ok && divergence_.CheckForce(obs_.t, applied_force_);
     } else {
-      applied_force_ = commanded_force_;
+      applied_force_ = commanded;
     }
     if (!ok) applied_force_.setZero();
   } else {
@@ -95,7 +97,9 @@ bool Episode::Step() {
   mjData* d = data_.get();
   const double t = static_cast<double>(cycle_) * h_;
 
-  scenario_.nominal.EvalInto(t, nominal_);
+  // The nominal state goes straight into the controller's observation.
+  scenario_.nominal.EvalInto(t, obs_.q_nominal, obs_.qd_nominal,
+                             obs_.qdd_nominal);
   if (disturbance_model_) {
     disturbance_model_->Force(cycle_, t, disturbance_);
   } else {
@@ -104,9 +108,6 @@ bool Episode::Step() {
   plant_->SetAppliedForce(d, disturbance_);
   obs_.cycle = cycle_;
   obs_.t = t;
-  obs_.q_nominal = nominal_.q;
-  obs_.qd_nominal = nominal_.qd;
-  obs_.qdd_nominal = nominal_.qdd;
 
   const int bad_before = BadNumberWarnings(d);
   awaiting_control_ = true;
@@ -115,24 +116,26 @@ bool Episode::Step() {
   controller_->Advance();
   if (divergence_.diverged()) return false;
 
-  // The acceleration this step realised: MuJoCo's own under Euler, else the
-  // step's mean.
+  // The state the step ended in, and the acceleration it realised: MuJoCo's
+  // own under Euler, else the step's mean.
+  plant_->ReadPositions(d, q_after_);
+  plant_->ReadVelocities(d, qd_after_);
   if (m->opt.integrator == mjINT_EULER) {
-    qdd_realised_ = plant_->Accelerations(d);
+    plant_->ReadAccelerations(d, qdd_realised_);
   } else {
-    qdd_realised_ = (plant_->Velocities(d) - qd_true_) / h_;
+    qdd_realised_ = (qd_after_ - qd_true_) / h_;
   }
-  if (!divergence_.CheckState(t, q(), qd(), qdd_realised_,
+  if (!divergence_.CheckState(t, q_after_, qd_after_, qdd_realised_,
                               BadNumberWarnings(d) != bad_before)) {
     return false;  // MuJoCo reset the state on a bad number: the run ends here
   }
 
   const CycleRecord& rec = controller_->last();
-  e_true_ = nominal_.q - q_true_;
+  e_true_ = obs_.q_nominal - q_true_;
   metrics_.Add(cycle_, e_true_, rec, applied_force_, saturated_);
   if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
-    trace_->Write({t, &nominal_, &q_true_, &qd_true_, &e_true_, &qdd_realised_,
-                   &rec, &disturbance_, &obs_, &applied_force_,
+    trace_->Write({t, &q_true_, &qd_true_, &e_true_, &qdd_realised_, &rec,
+                   &disturbance_, &obs_, &applied_force_,
                    controller_->theta_hat()});
   }
   ++cycle_;

@@ -87,7 +87,9 @@ class Episode final : public StepHooks {
   AxisVector q() const { return plant_->Positions(data_.get()); }
   AxisVector qd() const { return plant_->Velocities(data_.get()); }
   // The cycle-n values of the last completed cycle.
-  const NominalState& last_nominal() const { return nominal_; }
+  NominalState last_nominal() const {
+    return {obs_.q_nominal, obs_.qd_nominal, obs_.qdd_nominal};
+  }
   const AxisVector& last_disturbance() const { return disturbance_; }
   // The force the engine got in the last cycle (the actuator model's output).
   const AxisVector& last_applied_force() const { return applied_force_; }
@@ -131,12 +133,12 @@ class Episode final : public StepHooks {
   AxisVector q_true_;  // q_n, q̇_n of the engine: metrics and trace
   AxisVector qd_true_;
   AxisVector e_true_;  // qN(t_n) − q_n: the metrics' error
-  NominalState nominal_{};
   AxisVector disturbance_;
-  AxisVector commanded_force_;  // the controller's F_n
-  bool saturated_ = false;      // the actuator model's verdict on it
-  AxisVector applied_force_;    // what the actuator model made of it, held
-                                // for every mjcb_control call of the step
+  bool saturated_ = false;    // the actuator model's verdict on F_n
+  AxisVector applied_force_;  // what the actuator model made of it, held
+                              // for every mjcb_control call of the step
+  AxisVector q_after_;        // q_{n+1}, q̇_{n+1}: the divergence check's
+  AxisVector qd_after_;
   AxisVector qdd_realised_;
   MetricsAccumulator metrics_;
   Timing timing_;

@@ -34,19 +34,34 @@ MetricsAccumulator::MetricsAccumulator(const MetricWindows& w, double h,
 void MetricsAccumulator::Add(long n, const AxisVector& e_true,
                              const CycleRecord& rec, const AxisVector& applied,
                              bool saturated) {
-  const double e_sq = e_true.squaredNorm();
-  const double e_l1 = e_true.cwiseAbs().sum();
+  // One pass over the axes for every sum (the cycle's hot path). Each sum runs
+  // over i = 0, 1, … in order: for up to three axes that is the order Eigen's
+  // reductions add in too, so no number moved when this loop replaced them.
+  const bool has_previous = e_.count > 0;  // previous_force_ holds F_{n−1}
+  double e_sq = 0, e_l1 = 0, e_max = 0, applied_sq = 0, force_sq = 0,
+         force_change = 0, def_sq = 0;
+  for (int i = 0; i < e_true.size(); ++i) {
+    const double e = e_true(i);
+    const double f = rec.force(i);
+    const double deformation = rec.r(i) - rec.r_desired(i);
+    e_sq += e * e;
+    e_l1 += std::abs(e);
+    e_max = std::max(e_max, std::abs(e));
+    applied_sq += applied(i) * applied(i);
+    force_sq += f * f;
+    if (has_previous) force_change += std::abs(f - previous_force_(i));
+    def_sq += deformation * deformation;
+  }
   e_.Add(e_sq);
-  max_e_ = std::max(max_e_, e_true.cwiseAbs().maxCoeff());
+  max_e_ = std::max(max_e_, e_max);
   iae_ += e_l1 * h_;
   ise_ += e_sq * h_;
   itae_ += static_cast<double>(n) * h_ * e_l1 * h_;
-  effort_ += applied.squaredNorm() * h_;
-  if (e_.count > 1) tv_ += (rec.force - previous_force_).cwiseAbs().sum();
+  effort_ += applied_sq * h_;
+  if (has_previous) tv_ += force_change;
   previous_force_ = rec.force;
   if (saturated) ++saturated_;
-  force_.Add(rec.force.squaredNorm());
-  const double def_sq = (rec.r - rec.r_desired).squaredNorm();
+  force_.Add(force_sq);
   if (early_.Contains(n)) {
     e_early_.Add(e_sq);
     def_early_.Add(def_sq);

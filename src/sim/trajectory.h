@@ -64,8 +64,12 @@ struct NominalTrajectory {
   // The same into `s`, whose vectors already have one entry per axis (the
   // control cycle's path: no temporary to copy).
   void EvalInto(double t, NominalState& s) const {
+    EvalInto(t, s.q, s.qd, s.qdd);
+  }
+  void EvalInto(double t, AxisVector& q, AxisVector& qd,
+                AxisVector& qdd) const {
     for (int i = 0; i < static_cast<int>(axis.size()); ++i)
-      axis[i].Eval(t, s.q(i), s.qd(i), s.qdd(i));
+      axis[i].Eval(t, q(i), qd(i), qdd(i));
   }
 };
 
