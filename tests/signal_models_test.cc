@@ -367,6 +367,55 @@ saturation = 20.0
   EXPECT_EQ(noisy, rows);
 }
 
+// Without a sensor or actuator model the trace's measured columns repeat the
+// truth and Fa repeats F, character for character; Θ̂ stays put for a
+// controller that does not adapt and moves for one that does.
+TEST(SignalModels, TraceWithoutModelsRepeatsTheTruthAndFollowsTheta) {
+  Scenario s = With("disturbed", "");
+  s.duration = 0.05;
+  s.trace_every = 1;
+  for (const std::string controller : {"pd", "rfpt-maidcr"}) {
+    const auto dir = tu::ScratchDir("models_trace_plain_" + controller);
+    RunOne({controller, &s, dir});
+    std::istringstream csv(tu::ReadFile(dir / "trace.csv"));
+    std::vector<std::vector<std::string>> table;
+    for (std::string line; std::getline(csv, line);) {
+      std::vector<std::string> fields;
+      for (std::istringstream r(line); std::getline(r, line, ',');) {
+        fields.push_back(line);
+      }
+      table.push_back(fields);
+    }
+    ASSERT_EQ(table.size(), 501u) << controller;
+    const std::vector<std::string>& header = table[0];
+    auto col = [&](const std::string& name) {
+      const auto it = std::find(header.begin(), header.end(), name);
+      EXPECT_NE(it, header.end()) << name;
+      return static_cast<size_t>(it - header.begin());
+    };
+    const std::pair<std::string, std::string> same[] = {
+        {"q1_m", "qm1_m"},       {"q2_m", "qm2_m"}, {"qd1_mps", "qdm1_mps"},
+        {"qd2_mps", "qdm2_mps"}, {"F1_N", "Fa1_N"}, {"F2_N", "Fa2_N"}};
+    const size_t theta = col("theta_m1");
+    int theta_changes = 0;
+    for (size_t row = 1; row < table.size(); ++row) {
+      for (const auto& [truth, copy] : same) {
+        EXPECT_EQ(table[row][col(copy)], table[row][col(truth)])
+            << controller << " row " << row << " " << copy;
+      }
+      if (row > 1 && table[row][theta] != table[row - 1][theta]) {
+        ++theta_changes;
+      }
+    }
+    if (controller == "pd") {
+      EXPECT_EQ(theta_changes, 0);
+      EXPECT_EQ(std::stod(table[1][theta]), 5.0);  // the initial model's m1
+    } else {
+      EXPECT_GT(theta_changes, 400) << "Θ̂ adapts every cycle";
+    }
+  }
+}
+
 TEST(SignalModels, BadValuesNameFileLineAndKey) {
   struct Case {
     std::string extra, message;

@@ -1,6 +1,12 @@
 #include "io/trace.h"
 
+#include <algorithm>
+#include <array>
+#include <bit>
 #include <charconv>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace rfpt {
 namespace {
@@ -59,6 +65,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& path,
   header += "\n";
   file_.Write(header);
   buffer_.resize(cols.size() * 32);  // shortest round-trip doubles, with commas
+  theta_text_.resize(plant.parameters().size());
 }
 
 void TraceWriter::Write(const CycleSample& row) {
@@ -71,22 +78,71 @@ void TraceWriter::Write(const CycleSample& row) {
   auto put_all = [&](const AxisVector& v) {
     for (int i = 0; i < v.size(); ++i) put(v(i));
   };
+  // Without a sensor or actuator model the measured q, q̇ and the applied
+  // force are the true q, q̇ and the commanded force, bit for bit: their text
+  // is copied instead of formatted again (the shortest round-trip text is
+  // most of a row's cost).
+  struct Text {
+    const char* begin;
+    const char* end;
+  };
+  auto put_kept = [&](const AxisVector& v, std::array<Text, kMaxAxes>& kept) {
+    for (int i = 0; i < v.size(); ++i) {
+      const char* comma = p;  // never the row's first column
+      put(v(i));
+      kept[i] = {comma + 1, p};
+    }
+  };
+  auto put_again = [&](const AxisVector& v, const AxisVector& like,
+                       const std::array<Text, kMaxAxes>& kept) {
+    for (int i = 0; i < v.size(); ++i) {
+      if (std::bit_cast<uint64_t>(v(i)) != std::bit_cast<uint64_t>(like(i))) {
+        put(v(i));
+        continue;
+      }
+      *p++ = ',';
+      p = std::copy(kept[i].begin, kept[i].end, p);
+    }
+  };
+  std::array<Text, kMaxAxes> q_text, qd_text, force_text;
   put(row.t);
   put_all(row.observed->q_nominal);
   put_all(row.observed->qd_nominal);
-  put_all(*row.q);
-  put_all(*row.qd);
+  put_kept(*row.q, q_text);
+  put_kept(*row.qd, qd_text);
   put_all(*row.e);
   put_all(row.record->r_desired);
   put_all(row.record->r);
   put_all(*row.qdd_realised);
-  put_all(row.record->force);
+  put_kept(row.record->force, force_text);
   put_all(*row.disturbance);
-  put_all(row.observed->q);
-  put_all(row.observed->qd);
+  put_again(row.observed->q, *row.q, q_text);
+  put_again(row.observed->qd, *row.qd, qd_text);
   put_all(row.observed->qdd_prev);
-  put_all(*row.applied);
-  for (double v : row.theta_hat) put(v);
+  put_again(*row.applied, row.record->force, force_text);
+  // Θ̂ of a controller that does not adapt repeats row after row: its text
+  // too is kept from the last row and copied while the bits stay the same.
+  if (row.theta_hat.size() != theta_text_.size()) {
+    throw std::logic_error("trace: the controller's Θ̂ has " +
+                           std::to_string(row.theta_hat.size()) +
+                           " entries, the plant's header " +
+                           std::to_string(theta_text_.size()));
+  }
+  for (size_t k = 0; k < row.theta_hat.size(); ++k) {
+    const auto bits = std::bit_cast<uint64_t>(row.theta_hat[k]);
+    PreviousText& previous = theta_text_[k];
+    *p++ = ',';
+    if (!(previous.length > 0 && previous.bits == bits)) {
+      const char* text_end =
+          std::to_chars(previous.text.data(),
+                        previous.text.data() + previous.text.size(),
+                        row.theta_hat[k])
+              .ptr;
+      previous.length = static_cast<int>(text_end - previous.text.data());
+      previous.bits = bits;
+    }
+    p = std::copy_n(previous.text.data(), previous.length, p);
+  }
   *p++ = '\n';
   file_.Write(std::string_view(buffer_.data(),
                                static_cast<size_t>(p - buffer_.data())));

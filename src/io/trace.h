@@ -2,6 +2,8 @@
 // column names, per plant (q1…qN, its Θ's symbols), then one row per sample.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -30,6 +32,13 @@ class TraceWriter final : public CycleSink {
  private:
   AtomicFile file_;
   std::vector<char> buffer_;  // one row, sized once
+  // Each Θ̂ entry's value and text in the last row (length 0: none yet).
+  struct PreviousText {
+    uint64_t bits = 0;
+    int length = 0;
+    std::array<char, 32> text{};
+  };
+  std::vector<PreviousText> theta_text_;  // sized once
 };
 
 }  // namespace rfpt
