@@ -8,8 +8,9 @@ results=${2:-results}
 shift $(( $# < 2 ? $# : 2 ))  # the rest goes to step_bench
 mkdir -p "$results"
 tmp="$results/bench.json.tmp"
-# Repetitions give a median that a second process on the machine disturbs less.
-"$build/bin/step_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=false \
+# Repetitions: the table shows the fastest of each benchmark's five, the one other work on
+# the machine disturbed least (tools/bench_table.py --statistic median for medians).
+"$build/bin/step_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=false \
   --benchmark_enable_random_interleaving=true \
   --benchmark_out="$tmp" --benchmark_out_format=json "$@"
 mv "$tmp" "$results/bench.json"

@@ -48,6 +48,10 @@ add_test(NAME coupled_vdp_regression
                  $<TARGET_FILE:rfptbench> ${CMAKE_CURRENT_BINARY_DIR}/tmp/regression)
 set_tests_properties(coupled_vdp_regression PROPERTIES TIMEOUT 120)
 
+# make bench's table: which repetition a row shows.
+add_test(NAME bench_table_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_table.py)
+
 if(RFPT_WITH_RENDER)  # the page shows videos
   # The figures and the results page, on a real short results folder.
   set(PAGE_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/tmp/page_results)

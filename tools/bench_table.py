@@ -5,7 +5,10 @@ Each closed-loop step is shown as a ratio to its plant's BM_BareStep/<plant> mea
 same run, so the table says what the plant's passive forces and the controller cost on top of
 MuJoCo's own step. Names are BM_<what>/<plant>[/<controller>]; the engine-free loop and the
 episodes are the paper's plant (coupled_vdp).
-Usage: tools/bench_table.py BENCH_JSON OUT_MD
+With repetitions, a benchmark's row is its fastest repetition by default: on a shared machine
+other work only ever adds time, so the fastest is the least disturbed (--statistic median
+gives Google Benchmark's medians instead).
+Usage: tools/bench_table.py BENCH_JSON OUT_MD [--statistic min|median] [--sweep SWEEP_JSON]
 """
 import argparse
 import json
@@ -18,14 +21,25 @@ def main() -> int:
     parser.add_argument("bench_json", help="Google Benchmark JSON output")
     parser.add_argument("out_md", help="Markdown table to write")
     parser.add_argument("--sweep", help="sweep_bench's JSON: adds the sweep table")
+    parser.add_argument("--statistic", choices=["min", "median"], default="min",
+                        help="which repetition a row shows: the fastest (default) or the median")
     args = parser.parse_args()
     try:
         with open(args.bench_json, encoding="utf-8") as f:
             data = json.load(f)
-        # With --benchmark_repetitions, the medians; otherwise the single runs.
-        runs = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
-        if not runs:
-            runs = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+        singles = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+        medians = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
+        repetitions = max((b.get("repetitions", 1) for b in singles), default=1)
+        if args.statistic == "median" and medians:
+            runs, how = medians, f"medians of {repetitions} repetitions"
+        else:
+            fastest = {}
+            for b in singles:
+                name = b.get("run_name", b["name"])
+                if name not in fastest or b["real_time"] < fastest[name]["real_time"]:
+                    fastest[name] = b
+            runs = list(fastest.values())
+            how = f"fastest of {repetitions} repetitions" if repetitions > 1 else "single runs"
         for b in runs:
             b["name"] = b.get("run_name", b["name"])
     except (OSError, ValueError, KeyError) as e:
@@ -55,8 +69,7 @@ def main() -> int:
     lines = [
         f"Measured on {ctx.get('host_name', '?')} ({ctx.get('num_cpus', '?')} CPUs, "
         f"{ctx.get('mhz_per_cpu', '?')} MHz), {ctx.get('date', '')}; ratios are to "
-        "the bare step of the same plant in the same run (BM_BareStep/<plant>)"
-        + (" (medians of repetitions)." if runs and "aggregate_name" in runs[0] else "."),
+        f"the bare step of the same plant in the same run (BM_BareStep/<plant>) ({how}).",
         "",
         "| benchmark | time per item | ratio to the plant's bare step | counters |",
         "|---|---:|---:|---|",
