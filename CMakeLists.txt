@@ -89,5 +89,7 @@ set(CPACK_PACKAGE_CONTACT "rfptbench maintainers <rfptbench@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "RFPT/AIDCR controllers against baselines on MuJoCo plants: benchmarks, sweeps, videos")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends: from the libraries the binary links
+# ... and what the installed tools (figures, page, sweep and tune figures) import.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 include(CPack)

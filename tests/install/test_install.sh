@@ -55,6 +55,8 @@ if command -v dpkg-shlibdeps > /dev/null; then
     fail "$deb has no sweeps"
   depends=$(dpkg-deb -f "$deb" Depends)
   case "$depends" in *libmujoco*) ;; *) fail "$deb Depends lacks MuJoCo: $depends" ;; esac
+  case "$depends" in *python3-matplotlib*) ;; *)
+    fail "$deb Depends lacks the tools' python3-matplotlib: $depends" ;; esac
   echo "test_install: $(basename "$deb"), Depends: $depends"
 fi
 echo "test_install: PASS (source tree hidden: $hidden)"
