@@ -61,6 +61,21 @@ TEST(Cli, DescribeExportsTheNamesAsJson) {
                               HasSubstr("rfpt-maidcr: lambda, rfpt_Kc")));
 }
 
+// A robustness key's unit is the plant's: metres and newtons on the
+// oscillators' slides, radians and newton metres on the arm's hinges.
+TEST(Cli, DescribeGivesTheRobustnessKeysEachPlantsUnits) {
+  const tu::CliResult r = tu::RunCli("describe --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, AllOf(HasSubstr("\"unit\": \"{q}/s\""),
+                           HasSubstr("\"coupled_vdp\": \"m/s\""),
+                           HasSubstr("\"planar_arm2\": \"rad/s\""),
+                           HasSubstr("\"planar_arm2\": \"N m s\"")));
+  const tu::CliResult text = tu::RunCli("describe");
+  EXPECT_THAT(text.out,
+              AllOf(HasSubstr("units on coupled_vdp, vdp_chain3 | planar_arm2"),
+                    HasSubstr("m/s | rad/s"), HasSubstr("N | N m ")));
+}
+
 TEST(Cli, CompareRunsOnTheChain) {
   const std::string out = tu::ScratchDir("cli_chain").string();
   const tu::CliResult r = tu::RunCli(

@@ -2,8 +2,12 @@
 // parameters with units, true Θ, default Θ̂_0), controllers with their gains
 // (unit, default, bounds, tuning interval), the metrics and each plant's trace
 // columns — as text or as JSON for tools/*.py.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/commands.h"
 #include "control/registry.h"
@@ -24,6 +28,17 @@ void Bound(JsonWriter& w, const char* key, double v) {
   } else {
     w.Null();
   }
+}
+
+// Each plant's name and the units of its axes (they share one unit per
+// plant), for the robustness keys' {q} and {F}.
+std::vector<std::pair<std::string, AxisInfo>> PlantUnits() {
+  std::vector<std::pair<std::string, AxisInfo>> units;
+  for (const PlantType& type : AllPlants()) {
+    const auto plant = LoadPlant(DataDir() / "models" / type.model_file);
+    units.emplace_back(std::string(type.name), plant->axes()[0]);
+  }
+  return units;
 }
 
 std::string DescribeJson() {
@@ -74,11 +89,17 @@ std::string DescribeJson() {
   for (const std::string& m : MetricNames()) w.Value(m);
   w.EndArray();
   w.Key("scenario_keys").BeginArray();  // method §9's tables
+  const auto plant_units = PlantUnits();
   for (const ScenarioKeyInfo& k : RobustnessKeys()) {
     w.BeginObject();
     w.Key("section").Value(k.section);
     w.Key("key").Value(k.key);
-    w.Key("unit").Value(k.unit);
+    w.Key("unit").Value(k.unit);  // {q}, {F}: the plant's axis units
+    w.Key("unit_by_plant").BeginObject();
+    for (const auto& [plant, axis] : plant_units) {
+      w.Key(plant).Value(UnitFor(k.unit, axis));
+    }
+    w.EndObject();
     w.Key("meaning").Value(k.meaning);
     w.EndObject();
   }
@@ -96,6 +117,16 @@ std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%g", v);
   return buf;
+}
+
+// `text` followed by spaces to `columns` characters (counting UTF-8 code
+// points, so "f1 … fN" lines up too).
+std::string Padded(const std::string& text, size_t columns) {
+  size_t width = 0;
+  for (const char c : text) {
+    if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++width;
+  }
+  return text + std::string(width < columns ? columns - width : 0, ' ');
 }
 
 std::string DescribeText() {
@@ -155,15 +186,39 @@ std::string DescribeText() {
     metrics += (metrics.empty() ? "" : ", ") + m;
   }
   out += "metrics: " + metrics + "\n";
-  out += "robustness keys (method §9; all off unless given):\n";
+  // The units per group of plants whose axes share them, e.g. "m | rad".
+  std::vector<std::pair<std::string, AxisInfo>> groups;
+  for (const auto& [plant, axis] : PlantUnits()) {
+    auto same = [&axis](const std::pair<std::string, AxisInfo>& g) {
+      return g.second.unit == axis.unit &&
+             g.second.force_unit == axis.force_unit;
+    };
+    const auto it = std::find_if(groups.begin(), groups.end(), same);
+    if (it == groups.end()) {
+      groups.emplace_back(plant, axis);
+    } else {
+      it->first += ", " + plant;
+    }
+  }
+  std::string legend;
+  for (const auto& g : groups)
+    legend += (legend.empty() ? "" : " | ") + g.first;
+  out += "robustness keys (method §9; all off unless given; units on " +
+         legend + "):\n";
   for (const ScenarioKeyInfo& k : RobustnessKeys()) {
-    char line[256];
-    std::snprintf(line, sizeof(line), "  [%.*s] %-14.*s %-7.*s %.*s\n",
-                  static_cast<int>(k.section.size()), k.section.data(),
-                  static_cast<int>(k.key.size()), k.key.data(),
-                  static_cast<int>(k.unit.size()), k.unit.data(),
-                  static_cast<int>(k.meaning.size()), k.meaning.data());
-    out += line;
+    std::vector<std::string> units;  // one per group, the same ones once
+    for (const auto& g : groups) {
+      const std::string u = UnitFor(k.unit, g.second);
+      if (std::find(units.begin(), units.end(), u) == units.end()) {
+        units.push_back(u);
+      }
+    }
+    std::string unit;
+    for (const std::string& u : units) unit += (unit.empty() ? "" : " | ") + u;
+    out +=
+        "  " +
+        Padded("[" + std::string(k.section) + "] " + std::string(k.key), 36) +
+        " " + Padded(unit, 13) + " " + std::string(k.meaning) + "\n";
   }
   return out;
 }

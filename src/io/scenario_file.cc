@@ -375,33 +375,34 @@ constexpr ScenarioKeyInfo kRobustnessKeys[] = {
     {"disturbance", "start", "s",
      "window start (optional; required: enveloped)"},
     {"disturbance", "end", "s", "window end, start < end ≤ duration"},
-    {"disturbance.enveloped", "f1 … fN", "N",
+    {"disturbance.enveloped", "f1 … fN", "{F}",
      "sums of sines, times sin(π (t − start)/(end − start))"},
-    {"disturbance.step", "f", "N", "constant force (per axis or one value)"},
-    {"disturbance.impulse", "J", "N s", "impulse (per axis or one value)"},
+    {"disturbance.step", "f", "{F}", "constant force (per axis or one value)"},
+    {"disturbance.impulse", "J", "{F} s", "impulse (per axis or one value)"},
     {"disturbance.impulse", "t0", "s", "pulse start"},
     {"disturbance.impulse", "width", "s", "pulse width ≥ h: f = J/width"},
-    {"disturbance.sine", "a", "N", "amplitude of a sin(ω t + φ)"},
+    {"disturbance.sine", "a", "{F}", "amplitude of a sin(ω t + φ)"},
     {"disturbance.sine", "omega", "rad/s", "ω"},
     {"disturbance.sine", "phase", "rad", "φ (default 0)"},
-    {"disturbance.white", "sigma", "N", "σ of the held Gaussian samples"},
+    {"disturbance.white", "sigma", "{F}", "σ of the held Gaussian samples"},
     {"disturbance.white", "hold", "s",
      "a new sample every hold ≥ h (default h)"},
-    {"disturbance.ou", "sigma", "N",
+    {"disturbance.ou", "sigma", "{F}",
      "stationary σ of the Ornstein–Uhlenbeck force"},
     {"disturbance.ou", "tau", "s", "correlation time τ > 0"},
-    {"sensor", "noise_q", "m", "σ of white noise on q (per axis or one value)"},
-    {"sensor", "noise_qd", "m/s", "σ of white noise on q̇"},
-    {"sensor", "quantum_q", "m", "q rounded to a multiple (0: off)"},
+    {"sensor", "noise_q", "{q}",
+     "σ of white noise on q (per axis or one value)"},
+    {"sensor", "noise_qd", "{q}/s", "σ of white noise on q̇"},
+    {"sensor", "quantum_q", "{q}", "q rounded to a multiple (0: off)"},
     {"sensor", "delay", "cycles",
      "the controller sees cycle n − k's measurement"},
     {"sensor", "qdd", "", "\"engine\" (realised q̈) or \"difference\" (of q̇ᵐ)"},
     {"sensor", "qdd_cutoff_hz", "Hz",
      "first-order low-pass of the difference (0: none)"},
     {"actuator", "lag", "s", "first-order lag τ_a (0: off)"},
-    {"actuator", "rate_limit", "N/s",
+    {"actuator", "rate_limit", "{F}/s",
      "|F_a,n − F_a,n−1| ≤ R h (per axis or one value; inf: off)"},
-    {"actuator", "saturation", "N",
+    {"actuator", "saturation", "{F}",
      "|F_a| ≤ F_max (per axis or one value; inf: off)"},
     {"plant", "scale", "",
      "factors > 0 on the true physical parameters: { k = 1.2 } on every axis, "
@@ -915,6 +916,22 @@ std::filesystem::path DataDir() {
 }
 
 std::span<const ScenarioKeyInfo> RobustnessKeys() { return kRobustnessKeys; }
+
+std::string UnitFor(std::string_view unit, const AxisInfo& axis) {
+  std::string out;
+  for (size_t i = 0; i < unit.size();) {
+    if (unit.substr(i, 3) == "{q}") {
+      out += axis.unit;
+      i += 3;
+    } else if (unit.substr(i, 3) == "{F}") {
+      out += axis.force_unit;
+      i += 3;
+    } else {
+      out += unit[i++];
+    }
+  }
+  return out;
+}
 
 std::vector<std::string> ScenarioSet(const std::string& name) {
   if (name == "robustness") {

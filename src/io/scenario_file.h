@@ -66,7 +66,9 @@ std::filesystem::path ResolveScenario(const std::string& name_or_path);
 // One key of method §9's scenario tables: where it goes ("sensor",
 // "actuator", "disturbance" for every term, "disturbance.<type>" for one
 // type), its unit and meaning. The parser allows exactly these keys there;
-// `rfptbench describe` lists them.
+// `rfptbench describe` lists them. Units that depend on the plant name its
+// axes' units: "{q}" the position unit (m on a slide, rad on a hinge) and
+// "{F}" the force unit (N or N m).
 struct ScenarioKeyInfo {
   std::string_view section;
   std::string_view key;
@@ -74,6 +76,8 @@ struct ScenarioKeyInfo {
   std::string_view meaning;
 };
 std::span<const ScenarioKeyInfo> RobustnessKeys();
+// `unit` of a ScenarioKeyInfo with {q} and {F} replaced by `axis`'s units.
+std::string UnitFor(std::string_view unit, const AxisInfo& axis);
 
 // A named set of shipped scenarios for -s, or empty: "robustness" (method §9's
 // variations of `disturbed`; the one list of them, which --help and the tests
