@@ -12,7 +12,7 @@ enum class Quality { kDraft, kHigh };
 // A frame passes from the renderer to the encoder as 8-bit B, G, R, A per
 // pixel, rows bottom-up: llvmpipe's own framebuffer layout, so glReadPixels is
 // a plain copy (RGB would cost a conversion per pixel; BGRA took a draft
-// video's CPU time down by 7 %, and swscale reads either).
+// video's CPU time down by about 8 %, and swscale reads either).
 inline constexpr int kBytesPerPixel = 4;
 inline std::size_t FrameBytes(int width, int height) {
   return static_cast<std::size_t>(kBytesPerPixel) *
