@@ -31,22 +31,18 @@ void Bound(JsonWriter& w, const char* key, double v) {
 }
 
 // Each plant's name and the units of its axes (they share one unit per
-// plant), for the robustness keys' {q} and {F}.
-std::vector<std::pair<std::string, AxisInfo>> PlantUnits() {
-  std::vector<std::pair<std::string, AxisInfo>> units;
-  for (const PlantType& type : AllPlants()) {
-    const auto plant = LoadPlant(DataDir() / "models" / type.model_file);
-    units.emplace_back(std::string(type.name), plant->axes()[0]);
-  }
-  return units;
-}
+// plant), for the robustness keys' {q} and {F}: gathered while the plants are
+// loaded for their own section.
+using PlantUnits = std::vector<std::pair<std::string, AxisInfo>>;
 
 std::string DescribeJson() {
   JsonWriter w;
   w.BeginObject();
   w.Key("plants").BeginArray();
+  PlantUnits plant_units;
   for (const PlantType& type : AllPlants()) {
     const auto plant = LoadPlant(DataDir() / "models" / type.model_file);
+    plant_units.emplace_back(std::string(type.name), plant->axes()[0]);
     w.BeginObject();
     WritePlantFields(w, *plant);
     w.Key("description").Value(type.description);
@@ -89,7 +85,6 @@ std::string DescribeJson() {
   for (const std::string& m : MetricNames()) w.Value(m);
   w.EndArray();
   w.Key("scenario_keys").BeginArray();  // method §9's tables
-  const auto plant_units = PlantUnits();
   for (const ScenarioKeyInfo& k : RobustnessKeys()) {
     w.BeginObject();
     w.Key("section").Value(k.section);
@@ -131,8 +126,10 @@ std::string Padded(const std::string& text, size_t columns) {
 
 std::string DescribeText() {
   std::string out;
+  PlantUnits plant_units;
   for (const PlantType& type : AllPlants()) {
     const auto plant = LoadPlant(DataDir() / "models" / type.model_file);
+    plant_units.emplace_back(std::string(type.name), plant->axes()[0]);
     out += "plant " + std::string(type.name) + ": " +
            std::string(type.description) + " (method " +
            std::string(type.method) + ", models/" +
@@ -188,7 +185,7 @@ std::string DescribeText() {
   out += "metrics: " + metrics + "\n";
   // The units per group of plants whose axes share them, e.g. "m | rad".
   std::vector<std::pair<std::string, AxisInfo>> groups;
-  for (const auto& [plant, axis] : PlantUnits()) {
+  for (const auto& [plant, axis] : plant_units) {
     auto same = [&axis](const std::pair<std::string, AxisInfo>& g) {
       return g.second.unit == axis.unit &&
              g.second.force_unit == axis.force_unit;
