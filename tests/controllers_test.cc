@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "control/registry.h"
@@ -125,6 +126,53 @@ std::vector<AxisVector> Drive(Controller& c, const Stream& st) {
   std::vector<AxisVector> forces;
   for (const Observation& o : st.obs) forces.push_back(c.Step(o).force);
   return forces;
+}
+
+// Method §5: the mass clamp applies only where M̂ is inverted. With an
+// estimate gone negative, the modified AIDCR's b = M̂(r − q̈) and pd's
+// diag(m̂_0)(K1 e + K2 ė) use it as it is; computed here from §2 and §5 by
+// hand, not through the controllers' code.
+TEST(MassClamp, OnlyWhereTheInertiaIsInverted) {
+  const Scenario s = tu::ShippedScenario("nominal");
+  const Stream st = MakeStream(s, 2);
+  ParamVector theta0(12);
+  theta0 << -2, 2, 7, 110, 0.9, 1.5, 5, 2, 7, 110, 3, 4;  // m̂1 < 0
+  const ControllerConfig config{1e-4, GainValues(), theta0};
+  const double lambda = 10, k1 = lambda * lambda, k2 = 2 * lambda;
+
+  auto pd = MakeControllerFor<VdpModel<2>>("pd", config);
+  const Observation& o0 = st.obs[0];
+  const AxisVector e0 = o0.q_nominal - o0.q, ed0 = o0.qd_nominal - o0.qd;
+  const AxisVector f = pd->Compute(o0).force;
+  EXPECT_DOUBLE_EQ(f[0], -2 * (k1 * e0[0] + k2 * ed0[0]));
+  EXPECT_DOUBLE_EQ(f[1], 5 * (k1 * e0[1] + k2 * ed0[1]));
+
+  auto maidcr = MakeControllerFor<VdpModel<2>>("maidcr", config);
+  maidcr->Step(o0);
+  const Observation& o1 = st.obs[1];
+  maidcr->Step(o1);
+  // Cycle 1 tunes from cycle 0's record: r_0 = r_d,0, q̈_0 = o1.qdd_prev.
+  const double alpha = 5, eps = 1e-6, h = 1e-4;
+  const AxisVector r0 = o0.qdd_nominal + k1 * e0 + k2 * ed0;
+  const AxisVector& q = o0.q;
+  const AxisVector& qd = o0.qd;
+  const AxisVector& qdd = o1.qdd_prev;
+  const double sq = q[0] * q[0] + q[1] * q[1];
+  const double m_hat[2] = {-2, 5};
+  for (int i = 0; i < 2; ++i) {
+    const double y[6] = {qdd[i], qd[i] * sq,         -qd[i],
+                         q[i],   q[i] * q[i] * q[i], std::pow(q[i], 5)};
+    double norm2 = 0;
+    for (const double v : y) norm2 += v * v;
+    const double b = m_hat[i] * (r0[i] - qdd[i]);  // no clamp at 1e-6
+    for (int k = 0; k < 6; ++k) {
+      const double expected =
+          theta0[6 * i + k] + h * alpha * y[k] * b / (norm2 + eps);
+      EXPECT_NEAR(maidcr->theta_hat()[6 * i + k], expected,
+                  1e-12 * std::max(1.0, std::abs(expected)))
+          << "axis " << i << ", entry " << k;
+    }
+  }
 }
 
 struct ControllerOnPlant {

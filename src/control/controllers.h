@@ -165,16 +165,16 @@ class InverseDynamicsController final
     // 3. Tuning from cycle n−1's record (Θ̂ unchanged at n = 0).
     if (prev.has_previous && tuner_ != ParameterTuner::kNone) {
       const Regressor y = Model::Y(prev.q, prev.qd, prev.qd, qdd_prev);
-      const ClampedInertia<Model::kAxes> m_hat(
-          InertiaFromRegressor<Model>(prev.q, prev.theta_hat));
+      const auto m_hat = InertiaFromRegressor<Model>(prev.q, prev.theta_hat);
       if (tuner_ == ParameterTuner::kModifiedAidcr) {  // eqs. 5 and 7
-        const Vec b = m_hat.Apply(prev.r - qdd_prev);
+        // b = M̂(r − q̈) with M̂ as Θ̂ gives it (no clamp: nothing inverted).
+        const Vec b = ApplyInertia<Model::kAxes>(m_hat, prev.r - qdd_prev);
         GramSchmidtUpdate(y, b, this->h_ * this->gains_[Gain::kMaidcrAlpha],
                           this->gains_[Gain::kMaidcrEpsilon], next.theta_hat);
-      } else {  // original AIDCR: Φ = M̂⁻¹ Y
+      } else {  // original AIDCR: Φ = M̂⁻¹ Y, M̂ clamped where inverted
         const Vec s =
             LyapunovSliding<Model::kAxes>(prev.e, prev.ed, p12_, p22_);
-        LyapunovUpdate(y, m_hat.Solve(s),
+        LyapunovUpdate(y, ClampedInertia<Model::kAxes>(m_hat).Solve(s),
                        this->h_ * this->gains_[Gain::kAidcrGamma],
                        next.theta_hat);
       }
@@ -216,10 +216,9 @@ class PdController final
     Vec e, ed, r_desired;
     this->KinematicRule(obs, e, ed, r_desired);
     const Vec q(obs.q);
-    const ClampedInertia<Model::kAxes> m_hat(
-        InertiaFromRegressor<Model>(q, this->initial_.theta_hat));
-    const Vec force =
-        m_hat.Apply(this->gains_.K1() * e + this->gains_.K2() * ed);
+    const Vec force = ApplyInertia<Model::kAxes>(
+        InertiaFromRegressor<Model>(q, this->initial_.theta_hat),
+        this->gains_.K1() * e + this->gains_.K2() * ed);
     this->Record(e, ed, r_desired, r_desired, force);
     return this->last();
   }

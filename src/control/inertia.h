@@ -38,7 +38,22 @@ typename Model::Mat InertiaFromRegressor(const typename Model::Vec& q,
   }
 }
 
-// A symmetric positive definite M̂, ready to multiply and to solve with. For a
+// M̂ v with M̂ exactly as Θ̂ gives it, even with an entry gone negative: the
+// mass clamp applies only where M̂ is inverted (method §5 and §8), not in the
+// modified AIDCR's b = M̂(r − q̈) or pd's M̂(q; Θ̂_0)(K1 e + K2 ė). A diagonal
+// M̂ is applied element-wise, as ClampedInertia::Apply does.
+template <int N>
+Eigen::Matrix<double, N, 1> ApplyInertia(const Eigen::Matrix<double, N, N>& m,
+                                         const Eigen::Matrix<double, N, 1>& v) {
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) {
+      if (i != j && m(i, j) != 0.0) return m * v;
+    }
+  }
+  return m.diagonal().cwiseProduct(v);
+}
+
+// A symmetric positive definite M̂, ready to solve with (and to multiply). For a
 // diagonal M̂ (the van der Pol plants, where the entries of the difference
 // above are exact zeros and ones) the eigenvalue clamp is exactly the
 // per-mass clamp max(m_i, 1e-6), and both operations are element-wise.
