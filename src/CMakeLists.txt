@@ -32,6 +32,7 @@ rfpt_library(rfpt_sim sim/scenario.cc sim/metrics.cc sim/episode.cc sim/stop.cc
 target_link_libraries(rfpt_sim PUBLIC rfpt_plant rfpt_control)
 
 rfpt_library(rfpt_io io/atomic_file.cc io/trace.cc io/scenario_file.cc io/report.cc
+  io/json_check.cc
   io/metadata.cc io/toml_parse.cc)
 if(RFPT_FUZZ)
   # toml++ compiled into this library, instrumented, instead of Debian's shared one.

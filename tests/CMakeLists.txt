@@ -41,6 +41,10 @@ add_dependencies(cli_test rfptbench)
 rfpt_test(reliability_test reliability_test.cc)
 target_compile_definitions(reliability_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
 add_dependencies(reliability_test rfptbench)
+rfpt_test(reliability_stores_test reliability_stores_test.cc)
+target_link_libraries(reliability_stores_test PRIVATE rfpt_sweep)
+target_compile_definitions(reliability_stores_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
+add_dependencies(reliability_stores_test rfptbench)
 
 # The paper's numbers on the coupled_vdp plant, unchanged since the plant-generic redesign.
 add_test(NAME coupled_vdp_regression

@@ -23,6 +23,10 @@ enum ExitCode : int {
 struct Command {
   CLI::App* app;
   std::function<int()> run;
+  // Whether the command's loops poll for a stop signal (sim/stop.h), so that
+  // a signal unwinds it and removes its temporary files; a command that does
+  // not (it writes nothing) ends at once on the first signal.
+  bool polls_for_stop = true;
 };
 
 Command AddListCommand(CLI::App& app);

@@ -232,11 +232,13 @@ Command AddDescribeCommand(CLI::App& app) {
       "the trace columns");
   sub->add_flag("--json", *json,
                 "As JSON (what tools/*.py read instead of retyping names)");
-  return {sub, [json] {
+  return {sub,
+          [json] {
             std::fputs((*json ? DescribeJson() : DescribeText()).c_str(),
                        stdout);
             return static_cast<int>(kOk);
-          }};
+          },
+          /*polls_for_stop=*/false};
 }
 
 }  // namespace rfpt::cli

@@ -12,7 +12,8 @@ namespace rfpt::cli {
 Command AddListCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "list", "List the plants, controllers and shipped scenarios");
-  return {sub, [] {
+  return {sub,
+          [] {
             std::printf("plants:\n");
             for (const PlantType& p : AllPlants()) {
               std::printf(
@@ -49,7 +50,8 @@ Command AddListCommand(CLI::App& app) {
               std::printf("  %-17s %s\n", name.c_str(), what.c_str());
             }
             return static_cast<int>(kOk);
-          }};
+          },
+          /*polls_for_stop=*/false};
 }
 
 }  // namespace rfpt::cli

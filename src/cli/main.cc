@@ -83,7 +83,14 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Command& c : commands) {
-      if (c.app->parsed()) return c.run();
+      if (!c.app->parsed()) continue;
+      if (!c.polls_for_stop) return c.run();
+      const rfpt::StopPolling polling;
+      const int status = c.run();
+      // A signal that came after the last poll still ends the command as
+      // interrupted: scripts must be able to trust 128 + signal.
+      if (const int s = rfpt::StopSignal(); s != 0) throw rfpt::Interrupted(s);
+      return status;
     }
   } catch (const rfpt::Interrupted& e) {
     std::fprintf(stderr, "rfptbench: %s; temporary files removed%s%s\n",

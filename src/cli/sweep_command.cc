@@ -84,9 +84,14 @@ int Sweep(const SweepOptions& opt) {
 int Merge(const std::string& out, const std::vector<std::string>& inputs) {
   std::vector<std::unique_ptr<SweepStore>> stores;
   for (const std::string& in : inputs) {
-    if (std::filesystem::weakly_canonical(in) ==
-        std::filesystem::weakly_canonical(out)) {
-      throw std::invalid_argument(in + " is the output store itself");
+    // By path, then by device and inode: a hard link is the output too.
+    std::error_code ec;
+    const bool same_path = std::filesystem::weakly_canonical(in, ec) ==
+                           std::filesystem::weakly_canonical(out, ec);
+    if (same_path || std::filesystem::equivalent(in, out, ec)) {
+      throw std::invalid_argument(
+          in + " is the output store itself" +
+          (same_path ? "" : " (a hard link to " + out + ")"));
     }
     stores.push_back(std::make_unique<SweepStore>(in));
     if (stores.back()->header().hash != stores.front()->header().hash) {
@@ -135,9 +140,13 @@ int Report(const std::string& db, std::string out,
   const SweepStore store(db);
   const SweepReport report = MakeSweepReport(store, options);
   const std::filesystem::path db_path(db);
-  const std::filesystem::path dir = out.empty()
-                                        ? db_path.parent_path() / db_path.stem()
-                                        : std::filesystem::path(out);
+  // Beside the store, named as it without its extension (a store named with
+  // none gets "<name>-report", not itself).
+  const std::filesystem::path dir =
+      !out.empty() ? std::filesystem::path(out)
+      : db_path.has_extension()
+          ? db_path.parent_path() / db_path.stem()
+          : db_path.parent_path() / (db_path.filename().string() + "-report");
   EnsureWritableDirectory(dir);
   std::vector<std::unique_ptr<AtomicFile>> files;
   for (const auto& [name, text] :
@@ -214,11 +223,14 @@ Command AddSweepReportCommand(CLI::App& app) {
   sub->add_option("--baseline", options->baseline,
                   "The controller the others are compared with")
       ->capture_default_str();
-  sub->add_option("--metrics", *metrics,
-                  "Comma-separated metrics (default " + defaults + ")");
-  return {sub, [db, out, metrics, options] {
+  CLI::Option* metrics_option =
+      sub->add_option("--metrics", *metrics,
+                      "Comma-separated metrics (default " + defaults + ")");
+  return {sub, [db, out, metrics, options, metrics_option] {
             SweepReportOptions o = *options;
-            if (!metrics->empty()) o.metrics = SplitList(*metrics, "metric");
+            // Given, even empty: the list as written (empty is refused).
+            if (metrics_option->count() > 0)
+              o.metrics = SplitList(*metrics, "metric");
             return Report(*db, *out, o);
           }};
 }

@@ -382,7 +382,15 @@ int TuneAll(const TuneOptions& opt) {
                     [&n](const Scenario& s) { return s.name == n; });
     if (trained) continue;
     Scenario s = load(n);
-    if (s.plant->type_name() == plant) evaluate.push_back(std::move(s));
+    if (s.plant->type_name() != plant) {
+      // The shipped set spans every plant; a listed scenario must fit.
+      if (opt.evaluate == "shipped") continue;
+      throw std::invalid_argument("--evaluate: scenario \"" + n +
+                                  "\" is for plant " + s.plant->type_name() +
+                                  ", the training scenarios for " + plant +
+                                  "; tune one plant at a time");
+    }
+    evaluate.push_back(std::move(s));
   }
   std::vector<const Scenario*> train_ptrs, eval_ptrs;
   for (const Scenario& s : train) train_ptrs.push_back(&s);

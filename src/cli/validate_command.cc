@@ -184,7 +184,8 @@ Command AddPlantCheckCommand(CLI::App& app) {
   sub->add_option("--duration", *duration, "Simulated seconds")
       ->capture_default_str()
       ->check(PositiveSeconds());
-  return {sub, [model, duration] {
+  return {sub,
+          [model, duration] {
             const auto plant = LoadPlant(*model);
             const std::vector<PlantCheckResult> parts =
                 plant->SelfCheck(*duration);
@@ -202,7 +203,8 @@ Command AddPlantCheckCommand(CLI::App& app) {
             }
             const bool pass = AllPass(parts);
             return static_cast<int>(pass ? kOk : kFailed);
-          }};
+          },
+          /*polls_for_stop=*/false};
 }
 
 }  // namespace rfpt::cli

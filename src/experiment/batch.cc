@@ -7,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "io/report.h"
 #include "io/trace.h"
+#include "sim/stop.h"
 
 namespace rfpt {
 
@@ -55,6 +56,7 @@ std::vector<EpisodeResult> RunBatch(
   std::vector<EpisodeResult> results(specs.size());
   std::mutex done_mutex;  // serialises progress and on_done
   ForEachOnThreads(specs.size(), jobs, [&](size_t i) {
+    ThrowIfStopRequested();  // between runs, however short they are
     results[i] = RunOne(specs[i],
                         progress != nullptr ? &progress->cycles_done : nullptr);
     const std::lock_guard lock(done_mutex);

@@ -1000,8 +1000,15 @@ TunedGains LoadTunedGainsPath(const std::filesystem::path& path) {
   std::vector<std::filesystem::path> files;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    for (const auto& e : std::filesystem::directory_iterator(path)) {
-      if (e.path().extension() == ".toml") files.push_back(e.path());
+    std::filesystem::directory_iterator it(path, ec);
+    for (; !ec && it != std::filesystem::directory_iterator();
+         it.increment(ec)) {
+      if (it->path().extension() == ".toml") files.push_back(it->path());
+    }
+    if (ec) {
+      throw ScenarioError(
+          path.string() +
+          ": cannot read the tuned-gains folder: " + ec.message());
     }
     std::sort(files.begin(), files.end());
     if (files.empty()) {
@@ -1012,9 +1019,22 @@ TunedGains LoadTunedGainsPath(const std::filesystem::path& path) {
     files.push_back(path);
   }
   TunedGains all;
+  // Which file set each (controller, gain): two files that both set one are a
+  // conflict, not "the later file wins".
+  std::map<std::pair<std::string, std::string>, std::filesystem::path> from;
   for (const auto& f : files) {
     for (const auto& [controller, gains] : LoadGainsFile(f)) {
-      for (const auto& [name, value] : gains) all[controller][name] = value;
+      for (const auto& [name, value] : gains) {
+        const auto [where, fresh] =
+            from.emplace(std::pair(controller, name), f);
+        if (!fresh) {
+          throw ScenarioError(f.string() + ": gains." + controller + "." +
+                              name + " is also set by " +
+                              where->second.string() +
+                              " (one tuned value per gain: remove one)");
+        }
+        all[controller][name] = value;
+      }
     }
   }
   return all;

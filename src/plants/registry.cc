@@ -1,11 +1,13 @@
 #include "plants/registry.h"
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "plant/mujoco_errors.h"
 #include "plants/planar_arm2/arm_plant.h"
@@ -56,6 +58,71 @@ std::string OneLine(std::string s) {
   throw ModelError(path.string() + ": " + problem);
 }
 
+// The value of each `name="…"` (or '…') attribute in `xml`, comments removed.
+std::vector<std::string> AttributeValues(std::string xml,
+                                         const std::string& name) {
+  for (size_t a = xml.find("<!--"); a != std::string::npos;
+       a = xml.find("<!--", a)) {
+    const size_t b = xml.find("-->", a + 4);
+    xml.erase(a, b == std::string::npos ? std::string::npos : b + 3 - a);
+  }
+  std::vector<std::string> values;
+  for (size_t at = xml.find(name); at != std::string::npos;
+       at = xml.find(name, at + 1)) {
+    const bool starts_word =
+        at > 0 && std::isspace(static_cast<unsigned char>(xml[at - 1]));
+    size_t i = at + name.size();
+    while (i < xml.size() && std::isspace(static_cast<unsigned char>(xml[i])))
+      ++i;
+    if (!starts_word || i >= xml.size() || xml[i] != '=') continue;
+    ++i;
+    while (i < xml.size() && std::isspace(static_cast<unsigned char>(xml[i])))
+      ++i;
+    if (i >= xml.size() || (xml[i] != '"' && xml[i] != '\'')) continue;
+    const size_t end = xml.find(xml[i], i + 1);
+    if (end == std::string::npos) continue;
+    values.push_back(xml.substr(i + 1, end - i - 1));
+  }
+  return values;
+}
+
+// MuJoCo opens every file a model names (includes, meshes, textures) with a
+// plain blocking open(): a FIFO or a device there would hang the load for
+// ever. Refuse any that is not a regular file, through nested includes.
+void RefuseIrregularFiles(const std::filesystem::path& model,
+                          const std::filesystem::path& file, int depth) {
+  std::error_code ec;
+  std::string text;
+  {
+    std::FILE* f = std::fopen(file.c_str(), "rb");
+    if (f == nullptr) return;  // MuJoCo says what is wrong with it
+    char buf[65536];
+    for (size_t n; (n = std::fread(buf, 1, sizeof(buf), f)) > 0;)
+      text.append(buf, n);
+    std::fclose(f);
+  }
+  const std::filesystem::path dir = model.parent_path();
+  std::vector<std::filesystem::path> bases = {dir, file.parent_path()};
+  for (const char* key : {"meshdir", "texturedir", "assetdir"}) {
+    for (const std::string& d : AttributeValues(text, key))
+      bases.push_back(dir / d);
+  }
+  for (const std::string& name : AttributeValues(text, "file")) {
+    for (const std::filesystem::path& base : bases) {
+      const std::filesystem::path p = base / name;
+      if (!std::filesystem::exists(p, ec)) continue;
+      if (!std::filesystem::is_regular_file(p, ec)) {
+        FailModel(model, "file=\"" + name + "\" (in " + file.string() +
+                             ") is not a regular file (" + p.string() +
+                             "); the loader would block on it");
+      }
+      if (depth < 8 && p.extension() == ".xml")
+        RefuseIrregularFiles(model, p, depth + 1);
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 std::span<const PlantType> AllPlants() { return kPlants; }
@@ -80,6 +147,7 @@ std::shared_ptr<const PlantModel> LoadPlant(const std::filesystem::path& path) {
     fail(std::filesystem::exists(path, ec) ? "not a regular file"
                                            : "no such file");
   }
+  RefuseIrregularFiles(path, path, 0);
   char error[1024] = "";
   MjModelPtr model;
   {

@@ -144,11 +144,15 @@ bool Episode::Step() {
 
 EpisodeResult Episode::Run(std::atomic<long>* cycles_done) {
   constexpr long kProgressEvery = 4096;
+  // A stop signal is seen within 512 cycles (0.05 s simulated at h = 1e-4 s),
+  // and before the first: a run shorter than that still stops.
+  constexpr long kStopCheckEvery = 512;
+  ThrowIfStopRequested();
   const auto start = std::chrono::steady_clock::now();
   const long first = cycle_;
   long reported = cycle_;
   while (Step()) {
-    if ((cycle_ & (kProgressEvery - 1)) == 0) ThrowIfStopRequested();
+    if ((cycle_ & (kStopCheckEvery - 1)) == 0) ThrowIfStopRequested();
     if (cycles_done != nullptr && cycle_ - reported >= kProgressEvery) {
       cycles_done->fetch_add(cycle_ - reported, std::memory_order_relaxed);
       reported = cycle_;

@@ -2,6 +2,7 @@
 
 #include <signal.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <string>
@@ -11,9 +12,21 @@ namespace rfpt {
 namespace {
 
 std::atomic<int> g_stop_signal{0};
+std::atomic<int> g_polling_scopes{0};
 static_assert(std::atomic<int>::is_always_lock_free);
 
+// Only async-signal-safe calls here.
 extern "C" void OnStopSignal(int signal) {
+  if (g_polling_scopes.load(std::memory_order_relaxed) == 0) {
+    const char* name = signal == SIGINT    ? "SIGINT"
+                       : signal == SIGTERM ? "SIGTERM"
+                                           : "SIGHUP";
+    const char head[] = "rfptbench: interrupted by ";
+    (void)!::write(STDERR_FILENO, head, sizeof(head) - 1);
+    (void)!::write(STDERR_FILENO, name, strlen(name));
+    (void)!::write(STDERR_FILENO, "\n", 1);
+    _exit(128 + signal);
+  }
   g_stop_signal.store(signal, std::memory_order_relaxed);
   ::signal(signal, SIG_DFL);  // the next one ends the process
 }
@@ -35,6 +48,9 @@ void InstallStopHandlers() {
   action.sa_flags = SA_RESTART;
   for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &action, nullptr);
 }
+
+StopPolling::StopPolling() { g_polling_scopes.fetch_add(1); }
+StopPolling::~StopPolling() { g_polling_scopes.fetch_sub(1); }
 
 int StopSignal() { return g_stop_signal.load(std::memory_order_relaxed); }
 

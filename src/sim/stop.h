@@ -1,8 +1,12 @@
 // Stopping on SIGINT, SIGTERM and SIGHUP (Ctrl-C, `kill`, Slurm's scancel or
-// a closed terminal) without leaving temporary files: the handler only records
-// the signal; long loops (Episode::Run, the renderer's frame loop) call
-// ThrowIfStopRequested(), and the Interrupted exception unwinds through the
-// destructors that remove every temporary file.
+// a closed terminal) without leaving temporary files. While a StopPolling
+// scope is alive the handler only records the signal; long loops
+// (Episode::Run, the batch and sweep loops, the store's readers, the
+// renderer's frame loop) call ThrowIfStopRequested(), and the Interrupted
+// exception unwinds through the destructors that remove every temporary
+// file. Outside such a scope (a command that writes nothing, or one blocked in
+// a system call) the first signal ends the process at once with status
+// 128 + signal.
 #pragma once
 
 #include <stdexcept>
@@ -25,6 +29,15 @@ class Interrupted : public std::runtime_error {
 // Installs the handlers (a second signal of the same kind then ends the
 // process at once, as without them).
 void InstallStopHandlers();
+// While alive, a signal is recorded for ThrowIfStopRequested() instead of
+// ending the process (scopes nest).
+class StopPolling {
+ public:
+  StopPolling();
+  ~StopPolling();
+  StopPolling(const StopPolling&) = delete;
+  StopPolling& operator=(const StopPolling&) = delete;
+};
 // The signal received, or 0.
 int StopSignal();
 inline void ThrowIfStopRequested() {

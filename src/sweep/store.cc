@@ -1,12 +1,20 @@
 #include "sweep/store.h"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <sstream>
 
+#include "io/json_check.h"
 #include "io/report.h"
+#include "sim/stop.h"
 
 namespace rfpt {
 namespace {
@@ -21,6 +29,21 @@ std::string Quoted(const std::string& identifier) {
 }
 
 std::string AxisColumn(const std::string& key) { return "axis:" + key; }
+
+// `path` for an SQLite URI: absolute, with '%', '?' and '#' escaped.
+std::string UriPath(const std::filesystem::path& path) {
+  std::string out;
+  for (const char c : std::filesystem::absolute(path).string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char hex[4];
+      std::snprintf(hex, sizeof(hex), "%%%02X", static_cast<unsigned char>(c));
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 std::string UtcNow() {
   const std::time_t now = std::time(nullptr);
@@ -126,6 +149,8 @@ SweepStore::SweepStore(const std::filesystem::path& file,
                      ": no such store to resume (run the sweep without "
                      "--resume to start it)");
   }
+  if (exists && !std::filesystem::is_regular_file(file, ec))
+    throw StoreError(file.string() + ": not a regular file");
   if (sqlite3_open_v2(file.c_str(), &db_,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
                       nullptr) != SQLITE_OK) {
@@ -136,6 +161,10 @@ SweepStore::SweepStore(const std::filesystem::path& file,
   }
   sqlite3_busy_timeout(db_, 30000);
   try {
+    LockForWriting();
+    writer_ = true;
+    // Continuing a store: the id index alone may hide damage elsewhere.
+    if (exists) CheckIntegrity();
     Exec("PRAGMA journal_mode=WAL");
     Exec("PRAGMA synchronous=NORMAL");
     ReadHeader();
@@ -148,8 +177,7 @@ SweepStore::SweepStore(const std::filesystem::path& file,
            "); give another --db, or delete the file to start over");
     }
   } catch (...) {
-    sqlite3_close(db_);
-    db_ = nullptr;
+    Close();
     throw;
   }
 }
@@ -158,26 +186,110 @@ SweepStore::SweepStore(const std::filesystem::path& file) : file_(file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw StoreError(file.string() + ": no such sweep store");
-  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) !=
-      SQLITE_OK) {
-    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw StoreError(file.string() + ": cannot open the store: " + why);
-  }
-  sqlite3_busy_timeout(db_, 30000);
-  try {
-    ReadHeader();
-    if (header_.hash.empty()) Fail("is an empty store (no sweep in it)");
-  } catch (...) {
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw;
+  // Read-only: a store in a read-only folder (or of mode 444) can be read,
+  // and reading creates nothing. A store left in WAL mode by a killed writer
+  // needs its -shm file; where that cannot be made (a read-only folder),
+  // the file is read as immutable, which is what it is there.
+  for (const bool immutable : {false, true}) {
+    const std::string uri = "file:" + UriPath(file) + "?mode=ro" +
+                            (immutable ? "&immutable=1" : "");
+    if (sqlite3_open_v2(uri.c_str(), &db_,
+                        SQLITE_OPEN_READONLY | SQLITE_OPEN_URI,
+                        nullptr) != SQLITE_OK) {
+      const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+      Close();
+      throw StoreError(file.string() + ": cannot open the store: " + why);
+    }
+    sqlite3_busy_timeout(db_, 30000);
+    try {
+      ReadHeader();
+      if (header_.hash.empty()) Fail("is an empty store (no sweep in it)");
+      return;
+    } catch (const StoreError&) {
+      // WAL mode without a -shm that can be made: "unable to open" or
+      // "attempt to write a readonly database".
+      const int code = sqlite3_errcode(db_) & 0xff;
+      const bool wal_blocked =
+          code == SQLITE_CANTOPEN || code == SQLITE_READONLY;
+      Close();
+      if (immutable || !wal_blocked) throw;
+    }
   }
 }
 
-SweepStore::~SweepStore() {
-  if (db_ != nullptr) sqlite3_close(db_);
+SweepStore::~SweepStore() { Close(); }
+
+void SweepStore::Close() {
+  if (db_ != nullptr) {
+    if (writer_) {
+      // Back to a rollback journal when the last writer leaves: the file then
+      // stands alone (no -wal or -shm beside it), and readers in a read-only
+      // folder need nothing else. Best effort: a reader still attached keeps
+      // WAL mode, which is as correct.
+      sqlite3_exec(db_, "PRAGMA journal_mode=DELETE", nullptr, nullptr,
+                   nullptr);
+    }
+    sqlite3_close(db_);
+    db_ = nullptr;
+  }
+  if (lock_fd_ >= 0) {
+    ::close(lock_fd_);  // after SQLite's own descriptors are gone
+    lock_fd_ = -1;
+  }
+}
+
+void SweepStore::LockForWriting() {
+  // flock is independent of SQLite's POSIX record locks on Linux; the
+  // descriptor stays open until Close, after SQLite has closed its own.
+  lock_fd_ = ::open(file_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (lock_fd_ < 0)
+    Fail(std::string("cannot lock the store: ") + std::strerror(errno));
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const bool busy = errno == EWOULDBLOCK;
+    const std::string why = std::strerror(errno);
+    Fail(busy ? "is being written by another rfptbench (a sweep, merge or "
+                "tune); wait for it, or give another --db"
+              : "cannot lock the store: " + why);
+  }
+}
+
+void SweepStore::CheckIntegrity() const {
+  std::string first;
+  long problems = 0;
+  sqlite3_stmt* q = nullptr;
+  if (sqlite3_prepare_v2(db_, "PRAGMA quick_check", -1, &q, nullptr) ==
+      SQLITE_OK) {
+    int rc;
+    while ((rc = sqlite3_step(q)) == SQLITE_ROW) {
+      const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(q, 0));
+      const std::string line = t != nullptr ? t : "";
+      if (line != "ok" && problems++ == 0) first = line;
+    }
+    if (rc != SQLITE_DONE && problems++ == 0) first = sqlite3_errmsg(db_);
+  } else {
+    first = sqlite3_errmsg(db_);  // not even its schema can be read
+    problems = 1;
+  }
+  sqlite3_finalize(q);
+  // SQLite's report can span lines ("*** in database main ***\nPage 3: …").
+  const std::string banner = "*** in database main ***";
+  if (first.starts_with(banner)) first.erase(0, banner.size());
+  for (char& c : first) {
+    if (c == '\n' || c == '\r') c = ';';
+  }
+  while (!first.empty() && (first.front() == ';' || first.front() == ' '))
+    first.erase(0, 1);
+  if (first.size() > 200) first = first.substr(0, 200) + "…";
+  if (problems > 0 &&
+      first.find("file is not a database") != std::string::npos) {
+    Fail("not an SQLite file (" + first + ")");
+  }
+  if (problems > 0) {
+    Fail("is damaged (SQLite's quick_check: " + first +
+         (problems > 1 ? "; and " + std::to_string(problems - 1) + " more"
+                       : std::string()) +
+         "); merge its shards again or delete it to start over");
+  }
 }
 
 void SweepStore::Fail(const std::string& what) const {
@@ -219,6 +331,12 @@ void SweepStore::ReadHeader() {
   header_.name = q.Text(0);
   header_.hash = q.Text(1);
   header_.spec_json = q.Text(2);
+  // Reports embed the spec as it is: it must be JSON (a hand edit may break
+  // it).
+  if (const std::string why = JsonSyntaxError(header_.spec_json);
+      !why.empty()) {
+    Fail("its sweep table's spec is not valid JSON (" + why + ")");
+  }
   header_.sweep_file = q.Text(3);
   header_.tool_version = q.Text(4);
   std::istringstream keys(q.Text(5));
@@ -267,7 +385,10 @@ void SweepStore::CreateTables(const StoreHeader& h) {
 std::set<std::string> SweepStore::RunIds() const {
   std::set<std::string> ids;
   Statement q(db_, "SELECT run_id FROM runs", *this);
-  while (q.Step(*this)) ids.insert(q.Text(0));
+  for (long row = 0; q.Step(*this); ++row) {
+    if ((row & 4095) == 4095) ThrowIfStopRequested();
+    ids.insert(q.Text(0));
+  }
   return ids;
 }
 
@@ -316,7 +437,10 @@ std::optional<StoreRun> SweepStore::Find(const std::string& run_id) const {
 std::vector<StoreRun> SweepStore::Runs() const {
   std::vector<StoreRun> runs;
   Statement q(db_, SelectRuns(header_) + " ORDER BY run_index", *this);
-  while (q.Step(*this)) runs.push_back(ReadRun(q, header_));
+  for (long row = 0; q.Step(*this); ++row) {
+    if ((row & 4095) == 4095) ThrowIfStopRequested();
+    runs.push_back(ReadRun(q, header_));
+  }
   return runs;
 }
 
@@ -364,7 +488,10 @@ long SweepStore::InsertAll(const std::vector<StoreRun>& runs) {
   Exec("BEGIN IMMEDIATE");
   try {
     long added = 0;
-    for (const StoreRun& r : runs) added += InsertInTransaction(r) ? 1 : 0;
+    for (const StoreRun& r : runs) {
+      if ((added & 1023) == 1023) ThrowIfStopRequested();  // rolls back
+      added += InsertInTransaction(r) ? 1 : 0;
+    }
     Exec("COMMIT");
     return added;
   } catch (...) {

@@ -11,8 +11,10 @@
 //                    metric named as in summary.json, wall_s, ns_per_step,
 //                    finished_utc
 //
-// WAL journal; every run is inserted in its own transaction, so a process
-// killed at any moment leaves every committed run whole and no other.
+// WAL journal while a writer has it open (a writer leaving it switches it
+// back to a rollback journal, so a closed store is one file); every run is
+// inserted in its own transaction, so a process killed at any moment leaves
+// every committed run whole and no other.
 #pragma once
 
 #include <filesystem>
@@ -72,7 +74,11 @@ class SweepStore {
   // not an rfptbench store is refused. `must_exist`: refuse to create.
   SweepStore(const std::filesystem::path& file, const StoreHeader& header,
              bool must_exist = false);
-  // Opens an existing store as it is (merge, report).
+  // The writer holds an exclusive lock on the file (a second writer of the
+  // same store is refused) and checks an existing store's integrity.
+  //
+  // Opens an existing store as it is, read-only (merge's inputs, report):
+  // nothing is written or created beside it.
   explicit SweepStore(const std::filesystem::path& file);
   ~SweepStore();
   SweepStore(const SweepStore&) = delete;
@@ -99,9 +105,14 @@ class SweepStore {
   [[noreturn]] void Fail(const std::string& what) const;
   void ReadHeader();
   void CreateTables(const StoreHeader& header);
+  void LockForWriting();
+  void CheckIntegrity() const;
+  void Close();
 
   std::filesystem::path file_;
   sqlite3* db_ = nullptr;
+  bool writer_ = false;
+  int lock_fd_ = -1;  // the writer's flock
   StoreHeader header_;
 };
 

@@ -11,6 +11,7 @@
 #include "io/json.h"
 #include "io/report.h"
 #include "io/text.h"
+#include "sim/stop.h"
 #include "sweep/stats.h"
 
 namespace rfpt {
@@ -91,7 +92,10 @@ SweepReport MakeSweepReport(const SweepStore& store,
       throw std::invalid_argument("unknown metric \"" + m +
                                   "\" (known: " + known + ")");
     }
-    chosen.push_back(static_cast<size_t>(it - names.begin()));
+    const auto index = static_cast<size_t>(it - names.begin());
+    if (std::find(chosen.begin(), chosen.end(), index) != chosen.end())
+      throw std::invalid_argument("metric \"" + m + "\" is chosen twice");
+    chosen.push_back(index);
   }
   if (chosen.empty()) throw std::invalid_argument("no metrics chosen");
 
@@ -134,6 +138,7 @@ SweepReport MakeSweepReport(const SweepStore& store,
   }
 
   for (auto& [key, g] : groups) {
+    ThrowIfStopRequested();  // the bootstraps take time on a large store
     for (const size_t m : chosen) {
       std::vector<double> sample;
       for (const StoreRun* r : g.runs) {
