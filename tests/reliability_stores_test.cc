@@ -361,7 +361,7 @@ TEST(Models, AnIncludeThatIsNotARegularFileIsRefused) {
                          model.substr(at));
   // `timeout`: without the check the loader blocks, and the test must end.
   ExpectBadInput(
-      tu::RunCli("plant-check -m " + Arg(file), "timeout 20"),
+      tu::RunCli("plant-check -m " + Arg(file), "timeout -s KILL 20"),
       "file=\"part.xml\" (in " + file.string() + ") is not a regular file",
       "FIFO include");
 }
