@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <limits>
 #include <set>
 
 #include "io/report.h"
+#include "sim/stop.h"
 #include "sweep/hash.h"
 #include "sweep/stats.h"
 #include "sweep/store.h"
@@ -255,6 +257,80 @@ values = [5.0]
 )");
   EXPECT_THROW(ResolvedSweep(LoadSweepFile(bad), kDefaultMaxCycles),
                ScenarioError);
+}
+
+// The message of the ScenarioError that parsing `text` as bad.toml throws.
+std::string ParseError(const std::string& text) {
+  try {
+    LoadSweepFile(WriteSweep("bad", text));
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(parsed)";
+}
+
+std::string RangeAxis(const std::string& key, long count) {
+  return "[[axis]]\nkey = \"" + key +
+         "\"\nrange = { from = 1.0, to = 2.0, count = " +
+         std::to_string(count) + " }\n";
+}
+
+// Issue 24, bug 3: the product of the axes overflowed a long (3.1e20 cells
+// read as 2, 65536⁴ as 0); the size is refused, named, before anything runs.
+TEST(Sweep, SizeBeyondTheCapsIsRefusedWithoutOverflow) {
+  const std::string head = "scenario = \"nominal\"\ncontrollers = [\"pd\"]\n";
+  std::string five = head;
+  for (const long n : {28174, 12301, 10223, 6709, 13193})
+    five += RangeAxis("sensor.noise_q" + std::to_string(n), n);
+  EXPECT_THAT(ParseError(five),
+              AllOf(HasSubstr("bad.toml"), HasSubstr(": 3.1e+20 runs ("),
+                    HasSubstr("3.1e+20 cells × 1 replicates × 1 controllers"),
+                    HasSubstr("more than the 10000000")));
+  std::string four = head;
+  for (int a = 0; a < 4; ++a)
+    four += RangeAxis("sensor.noise_q" + std::to_string(a), 65536);
+  EXPECT_THAT(ParseError(four), HasSubstr(": 1.8e+19 runs ("));
+  // Within a long, beyond the runs' cap: 7 controllers × 2 · 10⁶ cells.
+  const std::string all = "scenario = \"nominal\"\ncontrollers = \"all\"\n";
+  EXPECT_THAT(ParseError(all + RangeAxis("a", 2000) + RangeAxis("b", 1000)),
+              HasSubstr(": 14000000 runs (2000000 cells × 1 replicates × 7 "
+                        "controllers), more than"));
+  // Within it, beyond what is resolved before the first run.
+  EXPECT_THAT(ParseError(head + RangeAxis("a", 20001)),
+              HasSubstr(": 20001 cells, each loaded and checked before the "
+                        "first run, more than the 20000"));
+  EXPECT_THAT(ParseError(all + "replicates = 6\n" + RangeAxis("a", 20000)),
+              HasSubstr(": 120000 scenarios (20000 cells × 6 replicates × 7 "
+                        "controllers) held in memory from the start, more "
+                        "than the 100000"));
+  EXPECT_EQ(ParseError(all + "replicates = 5\n" + RangeAxis("a", 20000)),
+            "(parsed)");
+  // By hand, beyond a long: saturated, not wrapped.
+  SweepSpec spec;
+  spec.controllers = {"pd", "ct"};
+  for (int a = 0; a < 4; ++a)
+    spec.axes.push_back({"k", std::vector<SweepValue>(65536), false, 0});
+  EXPECT_EQ(spec.cells(), std::numeric_limits<long>::max());
+  EXPECT_EQ(spec.runs(), std::numeric_limits<long>::max());
+  spec.axes.resize(3);
+  EXPECT_EQ(spec.cells(), 65536L * 65536 * 65536);
+  EXPECT_EQ(spec.runs(), 65536L * 65536 * 65536 * 2);
+  spec.replicates = 1 << 20;  // 2⁴⁸ · 2²⁰ · 2 = 2⁶⁹
+  EXPECT_EQ(spec.runs(), std::numeric_limits<long>::max());
+}
+
+// Issue 24: resolving many cells takes a while; a signal stops it.
+TEST(Sweep, ResolvingStopsOnASignal) {
+  const SweepSpec spec = LoadSweepFile(WriteSweep("stop", kSmallSweep));
+  RequestStopForTest(SIGTERM);
+  try {
+    ResolvedSweep sweep(spec, kDefaultMaxCycles);
+    ADD_FAILURE() << "resolved " << sweep.runs().size() << " runs";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal(), SIGTERM);
+  }
+  RequestStopForTest(0);
+  EXPECT_EQ(ResolvedSweep(spec, kDefaultMaxCycles).runs().size(), 36u);
 }
 
 // gains = "…" puts tuned gains into every cell, and into the run ids.

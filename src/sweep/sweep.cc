@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "control/registry.h"
 #include "io/json.h"
 #include "io/scenario_file.h"
 #include "io/toml_parse.h"
+#include "sim/stop.h"
 #include "sweep/hash.h"
 
 namespace rfpt {
@@ -104,6 +107,14 @@ SweepValue ValueOf(const SweepReader& r, const toml::node& n,
     r.Fail(&n, key, "expected a number, a string or a boolean");
   }
   return v;
+}
+
+// Digits, or "3.1e+20" for a count too long to read (or to fit a long).
+std::string Count(double n) {
+  if (n < 1e9) return std::to_string(static_cast<long>(n));
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2g", n);
+  return buf;
 }
 
 SweepAxis ReadAxis(const SweepReader& r, const toml::node& node,
@@ -204,9 +215,59 @@ std::filesystem::path ResolveSweepFile(const std::string& name_or_path) {
 
 long SweepSpec::cells() const {
   long n = 1;
-  for (const SweepAxis& a : axes) n *= static_cast<long>(a.values.size());
+  for (const SweepAxis& a : axes) {
+    if (__builtin_mul_overflow(n, static_cast<long>(a.values.size()), &n))
+      return std::numeric_limits<long>::max();
+  }
   return n;
 }
+
+long SweepSpec::runs() const {
+  long n = cells();
+  if (__builtin_mul_overflow(n, static_cast<long>(replicates), &n) ||
+      __builtin_mul_overflow(n, static_cast<long>(controllers.size()), &n)) {
+    return std::numeric_limits<long>::max();
+  }
+  return n;
+}
+
+namespace {
+
+// Refuses a sweep too large to enumerate or to resolve before its first run,
+// naming its size (as a double: the exact count may not fit a long).
+void CheckSize(const SweepReader& r, const toml::table& root,
+               const SweepSpec& s) {
+  double cells = 1;
+  for (const SweepAxis& a : s.axes)
+    cells *= static_cast<double>(a.values.size());
+  const double runs =
+      cells * s.replicates * static_cast<double>(s.controllers.size());
+  const std::string size =
+      Count(cells) + " cells × " + std::to_string(s.replicates) +
+      " replicates × " + std::to_string(s.controllers.size()) + " controllers";
+  if (s.runs() > kMaxSweepRuns) {
+    r.Fail(&root, "",
+           Count(runs) + " runs (" + size + "), more than the " +
+               Count(kMaxSweepRuns) + " a sweep may have; split it");
+  }
+  if (cells > kMaxSweepCells) {
+    r.Fail(&root, "",
+           Count(cells) +
+               " cells, each loaded and checked before the first run, more "
+               "than the " +
+               Count(kMaxSweepCells) + " a sweep may have; split it");
+  }
+  const double scenarios = cells * s.replicates;
+  if (scenarios > kMaxSweepScenarios) {
+    r.Fail(&root, "",
+           Count(scenarios) + " scenarios (" + size +
+               ") held in memory from the start, more than the " +
+               Count(kMaxSweepScenarios) +
+               " a sweep may have; split it or use fewer replicates");
+  }
+}
+
+}  // namespace
 
 SweepSpec LoadSweepFile(const std::filesystem::path& file) {
   return ParseSweepText(ReadTextFile(file, "sweep"), file);
@@ -304,11 +365,7 @@ SweepSpec ParseSweepText(std::string_view text,
       }
     }
   }
-  if (static_cast<double>(s.cells()) * s.replicates *
-          static_cast<double>(s.controllers.size()) >
-      1e7) {
-    r.Fail(&root, "", "more than 1e7 runs; split the sweep");
-  }
+  CheckSize(r, root, s);
   return s;
 }
 
@@ -330,7 +387,10 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
   runs_.reserve(static_cast<size_t>(spec_.runs()));
   Fnv128 sweep_hash;
   sweep_hash.Add("rfptbench sweep v1");
+  // Read once: the cells of most sweeps share one model file.
+  std::map<std::filesystem::path, std::string> models;
   for (long cell = 0; cell < cells; ++cell) {
+    ThrowIfStopRequested();  // resolving many cells takes a while
     const std::vector<int> values = CellValues(cell);
     std::vector<ScenarioOverride> overrides = spec_.gain_overrides;
     std::string where;
@@ -341,7 +401,8 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
       where += (where.empty() ? "" : ", ") + spec_.axes[a].key + " = " + v.toml;
     }
     Scenario base;
-    std::string resolved_text, model_bytes;
+    std::string resolved_text;
+    const std::string* model_bytes = nullptr;
     try {
       base = LoadScenarioFile(spec_.scenario_file, overrides);
       resolved_text = ResolvedScenarioText(spec_.scenario_file, overrides);
@@ -354,19 +415,32 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
         base.duration = spec_.duration;
       }
       CheckRunLength(base, max_cycles);
-      model_bytes = ReadTextFile(base.plant->path(), "model");
+      auto model = models.find(base.plant->path());
+      if (model == models.end()) {
+        model = models
+                    .emplace(base.plant->path(),
+                             ReadTextFile(base.plant->path(), "model"))
+                    .first;
+      }
+      model_bytes = &model->second;
       for (const std::string& c : spec_.controllers) base.GainsFor(c);
+    } catch (const Interrupted&) {
+      throw;
     } catch (const std::exception& e) {
       throw ScenarioError(
           spec_.file.string() + ": cell " + std::to_string(cell) +
           (where.empty() ? "" : " (" + where + ")") + ": " + e.what());
     }
     const uint64_t base_seed = spec_.seed.value_or(base.seed);
+    Fnv128 cell_id;
+    cell_id.Add("rfptbench run v1").Add(resolved_text).Add(*model_bytes);
     for (int r = 0; r < replicates; ++r) {
+      ThrowIfStopRequested();
       Scenario& s = scenarios_.emplace_back(base);
       s.seed = base_seed + static_cast<uint64_t>(r);
       s.replicate = static_cast<uint64_t>(r);
       for (const std::string& c : spec_.controllers) {
+        ThrowIfStopRequested();
         SweepRun run;
         run.index = static_cast<long>(runs_.size());
         run.cell = cell;
@@ -375,11 +449,8 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
         run.seed = s.seed;
         run.scenario = &s;
         // Method §10: the id hashes what determines the run's numbers.
-        Fnv128 id;
-        id.Add("rfptbench run v1")
-            .Add(resolved_text)
-            .Add(model_bytes)
-            .Add(FloatToml(s.duration))
+        Fnv128 id = cell_id;  // the same stream as hashing it all per run
+        id.Add(FloatToml(s.duration))
             .Add(c)
             .Add(std::to_string(s.seed))
             .Add(std::to_string(s.replicate));

@@ -17,6 +17,10 @@
 //
 // Cells are the Cartesian product of the axes (the first axis varies
 // slowest); run index = (cell · R + r) · C + c for controller c of C.
+//
+// Refused when parsed (ScenarioError naming the file): more than
+// kMaxSweepRuns runs, kMaxSweepCells cells or kMaxSweepScenarios
+// cells × replicates (the count in the message, e.g. "3.1e+20 runs").
 #pragma once
 
 #include <cstdint>
@@ -30,6 +34,14 @@
 #include "sim/scenario.h"
 
 namespace rfpt {
+
+// A sweep's size limits. Every cell is loaded before the first run (0.5–0.9
+// ms each on 2 cores) and every (cell, replicate) kept with its runs (about
+// 3 kB): the caps bound that to about 20 s and 300 MB, in every shard (each
+// resolves the whole sweep). Beyond them, split the sweep into files.
+inline constexpr long kMaxSweepRuns = 10'000'000;
+inline constexpr long kMaxSweepCells = 20'000;
+inline constexpr long kMaxSweepScenarios = 100'000;
 
 // One value of an axis: the TOML text given to the scenario as an override,
 // and the number it is when it is one (for the store and the figures).
@@ -63,10 +75,10 @@ struct SweepSpec {
   std::string gains;
   std::vector<ScenarioOverride> gain_overrides;
 
+  // Saturate at LONG_MAX instead of overflowing (a parsed spec is within
+  // kMaxSweepRuns).
   long cells() const;
-  long runs() const {
-    return cells() * replicates * static_cast<long>(controllers.size());
-  }
+  long runs() const;
 };
 
 // The shipped sweeps' names (sorted), from DataDir()/sweeps/*.toml.
