@@ -319,6 +319,52 @@ TEST(Sweep, SizeBeyondTheCapsIsRefusedWithoutOverflow) {
   EXPECT_EQ(spec.runs(), std::numeric_limits<long>::max());
 }
 
+// Issue 24, bug 4: two cells of one scenario gave one run id twice (a sweep
+// that never completes); refused when parsed, naming the values or the keys.
+TEST(Sweep, RepeatedValuesAndOneKeyTwiceAreRefused) {
+  const std::string head =
+      "scenario = \"impulse\"\ncontrollers = [\"pd\"]\n[[axis]]\n";
+  EXPECT_THAT(ParseError(head + "key = \"sensor.noise_q\"\n"
+                                "values = [5.0, 5.0]\n"),
+              HasSubstr("bad.toml:5: axis[0].values: 5.0 is there twice "
+                        "(values[0] and values[1])"));
+  // 5 and 5.0 are one number; the earliest repeat is named.
+  EXPECT_THAT(ParseError(head + "key = \"sensor.noise_q\"\n"
+                                "values = [1.0, 7.0, 5, 7.0, 5.0]\n"),
+              HasSubstr("7.0 is there twice (values[1] and values[3])"));
+  EXPECT_THAT(ParseError(head + "key = \"sensor.qdd\"\n"
+                                "values = [\"difference\", \"x\", "
+                                "\"difference\"]\n"),
+              HasSubstr("is there twice (values[0] and values[2])"));
+  EXPECT_THAT(ParseError(head + "key = \"sensor.noise_q\"\n"
+                                "range = { from = 5, to = 5, count = 3 }\n"),
+              HasSubstr("bad.toml:5: axis[0].range: gives 5.0 twice (values 0 "
+                        "and 1 of 3)"));
+  // The override code reads 01 as element 1.
+  const std::string aliased = head +
+                              "key = \"disturbance.1.t0\"\n"
+                              "values = [0.01]\n"
+                              "[[axis]]\n"
+                              "key = \"disturbance.01.t0\"\n"
+                              "values = [0.03]\n";
+  EXPECT_THAT(ParseError(aliased),
+              HasSubstr("bad.toml:6: axis[1].key: \"disturbance.01.t0\" is "
+                        "already an axis (axis[0], spelled "
+                        "\"disturbance.1.t0\")"));
+  EXPECT_THAT(ParseError(head + "key = \"sensor.noise_q\"\nvalues = [1.0]\n"
+                                "[[axis]]\nkey = \"sensor.noise_q\"\n"
+                                "values = [2.0]\n"),
+              HasSubstr("axis[1].key: \"sensor.noise_q\" is already an axis "
+                        "(axis[0])"));
+  // Distinct elements, and a last part of digits (a table key), stay apart.
+  EXPECT_EQ(ParseError(head + "key = \"disturbance.0.t0\"\nvalues = [1.0]\n" +
+                       "[[axis]]\nkey = \"disturbance.10.t0\"\n" +
+                       "values = [2.0]\n[[axis]]\nkey = \"x.1\"\n" +
+                       "values = [2.0]\n[[axis]]\nkey = \"x.01\"\n" +
+                       "values = [2.0]\n"),
+            "(parsed)");
+}
+
 // Issue 24: resolving many cells takes a while; a signal stops it.
 TEST(Sweep, ResolvingStopsOnASignal) {
   const SweepSpec spec = LoadSweepFile(WriteSweep("stop", kSmallSweep));

@@ -109,6 +109,61 @@ SweepValue ValueOf(const SweepReader& r, const toml::node& n,
   return v;
 }
 
+// Two values that give the same scenario: equal numbers (5 and 5.0 too),
+// else the same TOML text. The pair of indices whose second comes first.
+std::optional<std::pair<size_t, size_t>> RepeatedValue(
+    const std::vector<SweepValue>& values) {
+  const auto less = [&](size_t a, size_t b) {
+    const SweepValue& x = values[a];
+    const SweepValue& y = values[b];
+    if (x.number.has_value() != y.number.has_value())
+      return x.number < y.number;
+    if (x.number) return *x.number < *y.number;
+    return x.toml < y.toml;
+  };
+  std::vector<size_t> order(values.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), less);
+  std::optional<std::pair<size_t, size_t>> first;
+  for (size_t i = 1; i < order.size(); ++i) {
+    if (less(order[i - 1], order[i])) continue;
+    // Stable: the run of equal values is in file order, so its first two
+    // members are the earliest repeat of it.
+    if (i >= 2 && !less(order[i - 2], order[i - 1])) continue;
+    if (!first || order[i] < first->second) first = {order[i - 1], order[i]};
+  }
+  return first;
+}
+
+std::vector<std::string> SplitDotted(const std::string& key) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+// A key as the override code (ApplyOverride, io/scenario_file.cc) reads it: a
+// part of digits before the last picks an array element by its number, so
+// disturbance.01.t0 is disturbance.1.t0.
+std::string CanonicalKey(const std::string& key) {
+  std::vector<std::string> parts = SplitDotted(key);
+  std::string out;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    std::string& p = parts[i];
+    if (i + 1 < parts.size() && !p.empty() &&
+        p.find_first_not_of("0123456789") == std::string::npos) {
+      p.erase(0, std::min(p.find_first_not_of('0'), p.size() - 1));
+    }
+    out += (i == 0 ? "" : ".") + p;
+  }
+  return out;
+}
+
 // Digits, or "3.1e+20" for a count too long to read (or to fit a long).
 std::string Count(double n) {
   if (n < 1e9) return std::to_string(static_cast<long>(n));
@@ -145,6 +200,13 @@ SweepAxis ReadAxis(const SweepReader& r, const toml::node& node,
       axis.values.push_back(
           ValueOf(r, *a.get(i), path + ".values[" + std::to_string(i) + "]"));
     }
+    if (const auto twice = RepeatedValue(axis.values)) {
+      r.Fail(values, path + ".values",
+             axis.values[twice->first].toml + " is there twice (values[" +
+                 std::to_string(twice->first) + "] and values[" +
+                 std::to_string(twice->second) +
+                 "]): two cells would be one run under one id");
+    }
     return axis;
   }
   if (!range->is_table()) r.Fail(range, path + ".range", "expected a table");
@@ -178,6 +240,14 @@ SweepAxis ReadAxis(const SweepReader& r, const toml::node& node,
     if (i == 0) v = from;  // the ends exactly as written
     if (i == count - 1 && count > 1) v = to;
     axis.values.push_back({FloatToml(v), v});
+  }
+  if (const auto twice = RepeatedValue(axis.values)) {
+    r.Fail(range, rp,
+           "gives " + axis.values[twice->first].toml + " twice (values " +
+               std::to_string(twice->first) + " and " +
+               std::to_string(twice->second) + " of " + std::to_string(count) +
+               "): two cells would be one run under one id; widen the range "
+               "or lower count");
   }
   return axis;
 }
@@ -358,10 +428,16 @@ SweepSpec ParseSweepText(std::string_view text,
     for (size_t i = 0; i < a.size(); ++i) {
       s.axes.push_back(
           ReadAxis(r, *a.get(i), "axis[" + std::to_string(i) + "]"));
+      const std::string key = CanonicalKey(s.axes.back().key);
       for (size_t j = 0; j + 1 < s.axes.size(); ++j) {
-        if (s.axes[j].key == s.axes.back().key)
-          r.Fail(a.get(i), "axis[" + std::to_string(i) + "].key",
-                 "\"" + s.axes[j].key + "\" is already an axis");
+        if (CanonicalKey(s.axes[j].key) != key) continue;
+        r.Fail(a.get(i), "axis[" + std::to_string(i) + "].key",
+               "\"" + s.axes.back().key + "\" is already an axis (axis[" +
+                   std::to_string(j) + "]" +
+                   (s.axes[j].key == s.axes.back().key
+                        ? ""
+                        : ", spelled \"" + s.axes[j].key + "\"") +
+                   ")");
       }
     }
   }

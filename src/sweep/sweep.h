@@ -20,7 +20,9 @@
 //
 // Refused when parsed (ScenarioError naming the file): more than
 // kMaxSweepRuns runs, kMaxSweepCells cells or kMaxSweepScenarios
-// cells × replicates (the count in the message, e.g. "3.1e+20 runs").
+// cells × replicates (the count in the message, e.g. "3.1e+20 runs"); a value
+// twice in an axis; one key as two axes (also spelled differently:
+// disturbance.1.t0 and disturbance.01.t0).
 #pragma once
 
 #include <cstdint>
