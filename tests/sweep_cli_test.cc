@@ -262,5 +262,56 @@ TEST(SweepCli, BadInputIsOneLineAndExitTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir / "m.sqlite"));
 }
 
+// Issue 24: a sweep too large (its size once overflowed to 2 or 0 cells), with
+// a cell twice or an axis that changes nothing is refused before any store is
+// made; an axis idle for some controllers is a warning and the sweep runs.
+TEST(SweepCli, OversizedRepeatedOrIdleAxesAreRefusedBeforeTheStore) {
+  const auto dir = tu::ScratchDir("sweep_refused");
+  const std::string head = "scenario = \"noise\"\ncontrollers = [\"pd\"]\n";
+  std::string five = head;
+  for (const long n : {28174, 12301, 10223, 6709, 13193}) {
+    five += "[[axis]]\nkey = \"sensor.noise_q" + std::to_string(n) +
+            "\"\nrange = { from = 0.0, to = 1.0, count = " + std::to_string(n) +
+            " }\n";
+  }
+  struct Case {
+    std::string text, message;
+  } cases[] = {
+      {five, "3.1e+20 runs"},
+      {head + "[[axis]]\nkey = \"sensor.noise_q\"\nvalues = [1e-4, 1e-4]\n",
+       "1e-04 is there twice"},
+      {head + "[[axis]]\nkey = \"sensor.noise_q\"\nvalues = [1e-4]\n" +
+           "[[axis]]\nkey = \"sensor.noise_q\"\nvalues = [1e-3]\n",
+       "\"sensor.noise_q\" is already an axis"},
+      {head + "seed = 3\n[[axis]]\nkey = \"seed\"\nvalues = [1, 2]\n",
+       "\"seed\" changes no run"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const auto file =
+        tu::WriteFile(dir / ("s" + std::to_string(k) + ".toml"), c.text);
+    const auto db = dir / ("s" + std::to_string(k++) + ".sqlite");
+    const tu::CliResult r =
+        tu::RunCli("sweep " + Arg(file) + " --db " + Arg(db));
+    EXPECT_EQ(r.exit_code, 2) << c.message << ": " << r.out << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.message));
+    EXPECT_TRUE(tu::OneLine(r.err)) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(std::filesystem::exists(db)) << c.message;
+  }
+  const auto idle = tu::WriteFile(
+      dir / "idle.toml",
+      "scenario = \"noise\"\ncontrollers = [\"pd\", \"aidcr\"]\nduration = "
+      "0.1\n[[axis]]\nkey = \"gains.aidcr_gamma\"\nvalues = [50.0, 100.0]\n");
+  const tu::CliResult r =
+      tu::RunCli("sweep " + Arg(idle) + " --db " + Arg(dir / "idle.sqlite"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("rfptbench: warning: " + idle.string() +
+                               ":4: axis[0].key: \"gains.aidcr_gamma\" changes "
+                               "nothing for some controllers (pd: it has no "
+                               "aidcr_gamma)"));
+  EXPECT_THAT(r.out, HasSubstr("4 runs"));
+}
+
 }  // namespace
 }  // namespace rfpt

@@ -365,6 +365,78 @@ TEST(Sweep, RepeatedValuesAndOneKeyTwiceAreRefused) {
             "(parsed)");
 }
 
+// Issue 24: an axis that changes no run gave every cell the same numbers
+// under another id; one that changes nothing for some controllers warns.
+TEST(Sweep, AxesThatChangeNoRunAreRefusedOrWarned) {
+  const auto dir = tu::ScratchDir("sweep_idle");
+  tu::WriteFile(dir / "tuned" / "pd.toml", "[gains.pd]\nlambda = 42.5\n");
+  tu::WriteFile(
+      dir / "own.toml",
+      "model = \"m.xml\"\nduration = 1.0\n[gains.pd]\nlambda = 3.0\n");
+  const auto parse = [&](const std::string& text) {
+    return LoadSweepFile(tu::WriteFile(dir / "idle.toml", text));
+  };
+  const auto error = [&](const std::string& text) -> std::string {
+    try {
+      parse(text);
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "(parsed)";
+  };
+  const std::string lambda =
+      "[[axis]]\nkey = \"gains.lambda\"\nvalues = [8.0, 12.0]\n";
+  EXPECT_THAT(error("scenario = \"nominal\"\ncontrollers = [\"pd\"]\nseed = "
+                    "5\n[[axis]]\nkey = \"seed\"\nvalues = [1, 2]\n"),
+              HasSubstr("idle.toml:4: axis[0].key: \"seed\" changes no run: "
+                        "the sweep's seed = 5 sets every run's seed"));
+  EXPECT_THAT(error("scenario = \"nominal\"\ncontrollers = [\"pd\"]\nduration "
+                    "= 1.0\n[[axis]]\nkey = \"duration\"\nvalues = [2, 3]\n"),
+              HasSubstr("axis[0].key: \"duration\" changes no run: the "
+                        "sweep's duration = 1.0"));
+  EXPECT_THAT(
+      error("scenario = \"nominal\"\ncontrollers = [\"pd\"]\ngains = "
+            "\"tuned\"\n" +
+            lambda),
+      HasSubstr("idle.toml:4: axis[0].key: \"gains.lambda\" changes no run "
+                "(pd: the tuned gains set gains.pd.lambda)"));
+  EXPECT_THAT(
+      error("scenario = \"nominal\"\ncontrollers = [\"pd\", \"ct\"]\n" +
+            lambda + "[[axis]]\nkey = \"gains.pd.lambda\"\nvalues = [1.0]\n" +
+            "[[axis]]\nkey = \"gains.ct.lambda\"\nvalues = [1.0]\n"),
+      HasSubstr("\"gains.lambda\" changes no run (pd: axis[1] sets "
+                "gains.pd.lambda; ct: axis[2] sets gains.ct.lambda)"));
+  EXPECT_THAT(error("scenario = \"nominal\"\ncontrollers = [\"pd\", \"ct\"]\n"
+                    "[[axis]]\nkey = \"gains.aidcr_gamma\"\nvalues = [50.0, "
+                    "100.0]\n"),
+              HasSubstr("\"gains.aidcr_gamma\" changes no run (pd: it has no "
+                        "aidcr_gamma; ct: it has no aidcr_gamma)"));
+  EXPECT_THAT(
+      error("scenario = \"own.toml\"\ncontrollers = [\"pd\"]\n" + lambda),
+      HasSubstr("(pd: the scenario sets gains.pd.lambda)"));
+  EXPECT_THAT(error("scenario = \"nominal\"\ncontrollers = [\"ct\"]\n[[axis]]\n"
+                    "key = \"gains.pd.lambda\"\nvalues = [1.0, 2.0]\n"),
+              HasSubstr("\"gains.pd.lambda\" changes no run: pd is not one of "
+                        "the sweep's controllers"));
+  // Some controllers still vary: a warning, one line naming the others.
+  const SweepSpec some = parse(
+      "scenario = \"nominal\"\ncontrollers = [\"pd\", \"rfpt\"]\n"
+      "gains = \"tuned\"\n" +
+      lambda);
+  ASSERT_EQ(some.warnings.size(), 1u);
+  EXPECT_THAT(some.warnings[0],
+              AllOf(HasSubstr("idle.toml:4: axis[0].key: \"gains.lambda\" "
+                              "changes nothing for some controllers (pd: the "
+                              "tuned gains set gains.pd.lambda)"),
+                    ::testing::Not(HasSubstr("rfpt"))));
+  EXPECT_TRUE(parse("scenario = \"nominal\"\ncontrollers = [\"pd\"]\n" + lambda)
+                  .warnings.empty());
+  // The seed as an axis without the sweep's own seed is a fair axis.
+  EXPECT_TRUE(parse("scenario = \"nominal\"\ncontrollers = [\"pd\"]\n[[axis]]\n"
+                    "key = \"seed\"\nvalues = [1, 2]\n")
+                  .warnings.empty());
+}
+
 // Issue 24: resolving many cells takes a while; a signal stops it.
 TEST(Sweep, ResolvingStopsOnASignal) {
   const SweepSpec spec = LoadSweepFile(WriteSweep("stop", kSmallSweep));

@@ -33,8 +33,10 @@ struct SweepOptions {
 
 int Sweep(const SweepOptions& opt) {
   const auto [shard, shards] = ParseShard(opt.shard);
-  const ResolvedSweep sweep(LoadSweepFile(ResolveSweepFile(opt.sweep)),
-                            opt.max_cycles);
+  SweepSpec parsed = LoadSweepFile(ResolveSweepFile(opt.sweep));
+  for (const std::string& w : parsed.warnings)
+    std::fprintf(stderr, "rfptbench: warning: %s\n", w.c_str());
+  const ResolvedSweep sweep(std::move(parsed), opt.max_cycles);
   const SweepSpec& spec = sweep.spec();
   const std::filesystem::path db = opt.db.empty()
                                        ? std::filesystem::path("results") /

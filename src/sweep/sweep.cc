@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "control/registry.h"
@@ -25,11 +26,19 @@ class SweepReader {
 
   [[noreturn]] void Fail(const toml::node* node, const std::string& key,
                          const std::string& problem) const {
+    FailAt(node != nullptr ? static_cast<int>(node->source().begin.line) : 0,
+           key, problem);
+  }
+  [[noreturn]] void FailAt(int line, const std::string& key,
+                           const std::string& problem) const {
+    throw ScenarioError(Where(line, key) + ": " + problem);
+  }
+  // "file:line: key" (line 0: none).
+  std::string Where(int line, const std::string& key) const {
     std::string where = file_.string();
-    if (node != nullptr && node->source().begin.line > 0)
-      where += ":" + std::to_string(node->source().begin.line);
+    if (line > 0) where += ":" + std::to_string(line);
     if (!key.empty()) where += ": " + key;
-    throw ScenarioError(where + ": " + problem);
+    return where;
   }
 
   void OnlyKeys(const toml::table& t, const std::string& path,
@@ -337,6 +346,103 @@ void CheckSize(const SweepReader& r, const toml::table& root,
   }
 }
 
+// The [gains.<controller>] gains the scenario file sets itself, as
+// "gains.<controller>.<gain>" (empty when it does not parse: resolving the
+// cells names that problem).
+std::set<std::string> OwnControllerGains(const std::filesystem::path& file) {
+  std::set<std::string> keys;
+  try {
+    const toml::table root = ParseToml(ReadTextFile(file, "scenario"), file);
+    if (const toml::table* gains = root["gains"].as_table()) {
+      for (auto&& [c, table] : *gains) {
+        if (!table.is_table()) continue;
+        for (auto&& [g, v] : *table.as_table())
+          keys.insert("gains." + std::string(c.str()) + "." +
+                      std::string(g.str()));
+      }
+    }
+  } catch (const ScenarioError&) {
+  }
+  return keys;
+}
+
+// Refuses an axis that changes no run (every cell would repeat the same
+// numbers under another id); warns of one that changes nothing for some of
+// the controllers only (the others' cells are a fair sweep, and splitting it
+// would lose the paired replicates of one store).
+void CheckAxesChangeRuns(const SweepReader& r, SweepSpec& s) {
+  std::vector<std::string> keys;
+  for (const SweepAxis& a : s.axes) keys.push_back(CanonicalKey(a.key));
+  std::set<std::string> tuned;
+  for (const ScenarioOverride& o : s.gain_overrides) tuned.insert(o.key);
+  std::optional<std::set<std::string>> own;  // read when needed
+  for (size_t i = 0; i < s.axes.size(); ++i) {
+    const std::string& key = keys[i];
+    const std::string where = "axis[" + std::to_string(i) + "].key";
+    const int line = s.axes[i].line;
+    const std::string quoted = "\"" + s.axes[i].key + "\"";
+    if (key == "seed" && s.seed) {
+      r.FailAt(line, where,
+               quoted + " changes no run: the sweep's seed = " +
+                   std::to_string(*s.seed) +
+                   " sets every run's seed; remove one of them");
+    }
+    if (key == "duration" && s.duration > 0) {
+      r.FailAt(line, where,
+               quoted + " changes no run: the sweep's duration = " +
+                   FloatToml(s.duration) +
+                   " sets every run's; remove one of them");
+    }
+    if (key == "description") {
+      r.FailAt(line, where, quoted + " changes no run");
+    }
+    const std::vector<std::string> parts = SplitDotted(key);
+    if (parts.size() == 3 && parts[0] == "gains" &&
+        FindController(parts[1]) != nullptr &&
+        std::find(s.controllers.begin(), s.controllers.end(), parts[1]) ==
+            s.controllers.end()) {
+      r.FailAt(line, where,
+               quoted + " changes no run: " + parts[1] +
+                   " is not one of the sweep's controllers");
+    }
+    if (parts.size() != 2 || parts[0] != "gains") continue;
+    const GainSpec* gain = FindGain(parts[1]);
+    if (gain == nullptr) continue;  // resolving the cells names it
+    // A controller's own value of the gain wins over the shared one.
+    std::string unchanged;
+    size_t changed = 0;
+    for (const std::string& c : s.controllers) {
+      const std::string per = "gains." + c + "." + parts[1];
+      std::string why;
+      if (!FindController(c)->Has(gain->id)) {
+        why = "it has no " + parts[1];
+      } else if (tuned.count(per) != 0) {
+        why = "the tuned gains set " + per;
+      } else if (const auto it = std::find(keys.begin(), keys.end(), per);
+                 it != keys.end()) {
+        why = "axis[" + std::to_string(it - keys.begin()) + "] sets " + per;
+      } else {
+        if (!own) own = OwnControllerGains(s.scenario_file);
+        if (own->count(per) != 0) why = "the scenario sets " + per;
+      }
+      if (why.empty()) {
+        ++changed;
+      } else {
+        unchanged += (unchanged.empty() ? "" : "; ") + c + ": " + why;
+      }
+    }
+    if (changed == 0) {
+      r.FailAt(line, where, quoted + " changes no run (" + unchanged + ")");
+    }
+    if (!unchanged.empty()) {
+      s.warnings.push_back(r.Where(line, where) + ": " + quoted +
+                           " changes nothing for some controllers (" +
+                           unchanged +
+                           "): their cells repeat one run under other ids");
+    }
+  }
+}
+
 }  // namespace
 
 SweepSpec LoadSweepFile(const std::filesystem::path& file) {
@@ -442,6 +548,7 @@ SweepSpec ParseSweepText(std::string_view text,
     }
   }
   CheckSize(r, root, s);
+  CheckAxesChangeRuns(r, s);
   return s;
 }
 

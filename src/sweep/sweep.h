@@ -22,7 +22,11 @@
 // kMaxSweepRuns runs, kMaxSweepCells cells or kMaxSweepScenarios
 // cells × replicates (the count in the message, e.g. "3.1e+20 runs"); a value
 // twice in an axis; one key as two axes (also spelled differently:
-// disturbance.1.t0 and disturbance.01.t0).
+// disturbance.1.t0 and disturbance.01.t0); an axis that changes no run (seed
+// or duration when the sweep sets them, gains.<g> that every controller of the
+// sweep ignores or sets per controller, gains.<c>.<g> of a controller not in
+// the sweep). An axis that changes nothing for some of the controllers only is
+// a warning (SweepSpec::warnings).
 #pragma once
 
 #include <cstdint>
@@ -76,6 +80,8 @@ struct SweepSpec {
   // gains.<controller>.<gain> overrides, so they are part of each run's id.
   std::string gains;
   std::vector<ScenarioOverride> gain_overrides;
+  // One line each ("file:line: axis[0].key: …"), for stderr.
+  std::vector<std::string> warnings;
 
   // Saturate at LONG_MAX instead of overflowing (a parsed spec is within
   // kMaxSweepRuns).
