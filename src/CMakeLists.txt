@@ -6,7 +6,8 @@
 #   rfpt_io          scenario TOML, trace CSV, summaries (JSON/CSV/Markdown), atomic files
 #   rfpt_experiment  run specs and batches
 #   rfpt_paper       the paper's claims (validate)
-#   rfpt_sweep       sweeps: specs, the SQLite store, statistics, reports (method §10)
+#   rfpt_sweep_spec  the sweep file and its resolved runs (no SQLite: the fuzz build has it)
+#   rfpt_sweep       sweeps: the SQLite store, statistics, reports (method §10)
 #   rfpt_tune        the fair tuner's search (NLopt, method §11)
 # A compute node needs none of render/ (RFPT_WITH_RENDER=OFF leaves OSMesa and FFmpeg out).
 set(RFPT_SRC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -54,15 +55,22 @@ add_library(rfpt_core INTERFACE)
 target_link_libraries(rfpt_core INTERFACE rfpt_paper rfpt_experiment rfpt_io rfpt_sim
                       rfpt_plants rfpt_plant rfpt_control)
 
+rfpt_library(rfpt_sweep_spec sweep/sweep.cc)
+if(RFPT_FUZZ)
+  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_io rfpt_sim)
+  target_compile_definitions(rfpt_sweep_spec PRIVATE TOML_HEADER_ONLY=1)
+else()
+  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_io rfpt_sim PRIVATE PkgConfig::TOMLPP)
+endif()
+
 if(RFPT_FUZZ)
   return()
 endif()
 
 # Sweeps (method §10): specs, the SQLite store, statistics, reports.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
-rfpt_library(rfpt_sweep sweep/sweep.cc sweep/store.cc sweep/stats.cc sweep/sweep_report.cc
-  sweep/run_sweep.cc)
-target_link_libraries(rfpt_sweep PUBLIC rfpt_experiment rfpt_io rfpt_sim PRIVATE
+rfpt_library(rfpt_sweep sweep/store.cc sweep/stats.cc sweep/sweep_report.cc sweep/run_sweep.cc)
+target_link_libraries(rfpt_sweep PUBLIC rfpt_sweep_spec rfpt_experiment rfpt_io rfpt_sim PRIVATE
                       PkgConfig::TOMLPP PkgConfig::SQLITE3)
 target_compile_definitions(rfpt_sweep PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
 
