@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <limits>
 #include <set>
 
 #include "io/report.h"
+#include "sim/stop.h"
 #include "sweep/hash.h"
 #include "sweep/stats.h"
 #include "sweep/store.h"
@@ -255,6 +257,198 @@ values = [5.0]
 )");
   EXPECT_THROW(ResolvedSweep(LoadSweepFile(bad), kDefaultMaxCycles),
                ScenarioError);
+}
+
+// The message of the ScenarioError that parsing `text` as bad.toml throws.
+std::string ParseError(const std::string& text) {
+  try {
+    LoadSweepFile(WriteSweep("bad", text));
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(parsed)";
+}
+
+std::string RangeAxis(const std::string& key, long count) {
+  return "[[axis]]\nkey = \"" + key +
+         "\"\nrange = { from = 1.0, to = 2.0, count = " +
+         std::to_string(count) + " }\n";
+}
+
+// Issue 24, bug 3: the product of the axes overflowed a long (3.1e20 cells
+// read as 2, 65536⁴ as 0); the size is refused, named, before anything runs.
+TEST(Sweep, SizeBeyondTheCapsIsRefusedWithoutOverflow) {
+  const std::string head = "scenario = \"nominal\"\ncontrollers = [\"pd\"]\n";
+  std::string five = head;
+  for (const long n : {28174, 12301, 10223, 6709, 13193})
+    five += RangeAxis("sensor.noise_q" + std::to_string(n), n);
+  EXPECT_THAT(ParseError(five),
+              AllOf(HasSubstr("bad.toml"), HasSubstr(": 3.1e+20 runs ("),
+                    HasSubstr("3.1e+20 cells × 1 replicates × 1 controllers"),
+                    HasSubstr("more than the 10000000")));
+  std::string four = head;
+  for (int a = 0; a < 4; ++a)
+    four += RangeAxis("sensor.noise_q" + std::to_string(a), 65536);
+  EXPECT_THAT(ParseError(four), HasSubstr(": 1.8e+19 runs ("));
+  // Within a long, beyond the runs' cap: 7 controllers × 2 · 10⁶ cells.
+  const std::string all = "scenario = \"nominal\"\ncontrollers = \"all\"\n";
+  EXPECT_THAT(ParseError(all + RangeAxis("a", 2000) + RangeAxis("b", 1000)),
+              HasSubstr(": 14000000 runs (2000000 cells × 1 replicates × 7 "
+                        "controllers), more than"));
+  // Within it, beyond what is resolved before the first run.
+  EXPECT_THAT(ParseError(head + RangeAxis("a", 20001)),
+              HasSubstr(": 20001 cells, each loaded and checked before the "
+                        "first run, more than the 20000"));
+  EXPECT_THAT(ParseError(all + "replicates = 6\n" + RangeAxis("a", 20000)),
+              HasSubstr(": 120000 scenarios (20000 cells × 6 replicates × 7 "
+                        "controllers) held in memory from the start, more "
+                        "than the 100000"));
+  EXPECT_EQ(ParseError(all + "replicates = 5\n" + RangeAxis("a", 20000)),
+            "(parsed)");
+  // By hand, beyond a long: saturated, not wrapped.
+  SweepSpec spec;
+  spec.controllers = {"pd", "ct"};
+  for (int a = 0; a < 4; ++a)
+    spec.axes.push_back({"k", std::vector<SweepValue>(65536), false, 0});
+  EXPECT_EQ(spec.cells(), std::numeric_limits<long>::max());
+  EXPECT_EQ(spec.runs(), std::numeric_limits<long>::max());
+  spec.axes.resize(3);
+  EXPECT_EQ(spec.cells(), 65536L * 65536 * 65536);
+  EXPECT_EQ(spec.runs(), 65536L * 65536 * 65536 * 2);
+  spec.replicates = 1 << 20;  // 2⁴⁸ · 2²⁰ · 2 = 2⁶⁹
+  EXPECT_EQ(spec.runs(), std::numeric_limits<long>::max());
+}
+
+// Issue 24, bug 4: two cells of one scenario gave one run id twice (a sweep
+// that never completes); refused when parsed, naming the values or the keys.
+TEST(Sweep, RepeatedValuesAndOneKeyTwiceAreRefused) {
+  const std::string head =
+      "scenario = \"impulse\"\ncontrollers = [\"pd\"]\n[[axis]]\n";
+  EXPECT_THAT(ParseError(head + "key = \"sensor.noise_q\"\n"
+                                "values = [5.0, 5.0]\n"),
+              HasSubstr("bad.toml:5: axis[0].values: 5.0 is there twice "
+                        "(values[0] and values[1])"));
+  // 5 and 5.0 are one number; the earliest repeat is named.
+  EXPECT_THAT(ParseError(head + "key = \"sensor.noise_q\"\n"
+                                "values = [1.0, 7.0, 5, 7.0, 5.0]\n"),
+              HasSubstr("7.0 is there twice (values[1] and values[3])"));
+  EXPECT_THAT(ParseError(head + "key = \"sensor.qdd\"\n"
+                                "values = [\"difference\", \"x\", "
+                                "\"difference\"]\n"),
+              HasSubstr("is there twice (values[0] and values[2])"));
+  EXPECT_THAT(ParseError(head + "key = \"sensor.noise_q\"\n"
+                                "range = { from = 5, to = 5, count = 3 }\n"),
+              HasSubstr("bad.toml:5: axis[0].range: gives 5.0 twice (values 0 "
+                        "and 1 of 3)"));
+  // The override code reads 01 as element 1.
+  const std::string aliased = head +
+                              "key = \"disturbance.1.t0\"\n"
+                              "values = [0.01]\n"
+                              "[[axis]]\n"
+                              "key = \"disturbance.01.t0\"\n"
+                              "values = [0.03]\n";
+  EXPECT_THAT(ParseError(aliased),
+              HasSubstr("bad.toml:6: axis[1].key: \"disturbance.01.t0\" is "
+                        "already an axis (axis[0], spelled "
+                        "\"disturbance.1.t0\")"));
+  EXPECT_THAT(ParseError(head + "key = \"sensor.noise_q\"\nvalues = [1.0]\n"
+                                "[[axis]]\nkey = \"sensor.noise_q\"\n"
+                                "values = [2.0]\n"),
+              HasSubstr("axis[1].key: \"sensor.noise_q\" is already an axis "
+                        "(axis[0])"));
+  // Distinct elements, and a last part of digits (a table key), stay apart.
+  EXPECT_EQ(ParseError(head + "key = \"disturbance.0.t0\"\nvalues = [1.0]\n" +
+                       "[[axis]]\nkey = \"disturbance.10.t0\"\n" +
+                       "values = [2.0]\n[[axis]]\nkey = \"x.1\"\n" +
+                       "values = [2.0]\n[[axis]]\nkey = \"x.01\"\n" +
+                       "values = [2.0]\n"),
+            "(parsed)");
+}
+
+// Issue 24: an axis that changes no run gave every cell the same numbers
+// under another id; one that changes nothing for some controllers warns.
+TEST(Sweep, AxesThatChangeNoRunAreRefusedOrWarned) {
+  const auto dir = tu::ScratchDir("sweep_idle");
+  tu::WriteFile(dir / "tuned" / "pd.toml", "[gains.pd]\nlambda = 42.5\n");
+  tu::WriteFile(
+      dir / "own.toml",
+      "model = \"m.xml\"\nduration = 1.0\n[gains.pd]\nlambda = 3.0\n");
+  const auto parse = [&](const std::string& text) {
+    return LoadSweepFile(tu::WriteFile(dir / "idle.toml", text));
+  };
+  const auto error = [&](const std::string& text) -> std::string {
+    try {
+      parse(text);
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "(parsed)";
+  };
+  const std::string lambda =
+      "[[axis]]\nkey = \"gains.lambda\"\nvalues = [8.0, 12.0]\n";
+  EXPECT_THAT(error("scenario = \"nominal\"\ncontrollers = [\"pd\"]\nseed = "
+                    "5\n[[axis]]\nkey = \"seed\"\nvalues = [1, 2]\n"),
+              HasSubstr("idle.toml:4: axis[0].key: \"seed\" changes no run: "
+                        "the sweep's seed = 5 sets every run's seed"));
+  EXPECT_THAT(error("scenario = \"nominal\"\ncontrollers = [\"pd\"]\nduration "
+                    "= 1.0\n[[axis]]\nkey = \"duration\"\nvalues = [2, 3]\n"),
+              HasSubstr("axis[0].key: \"duration\" changes no run: the "
+                        "sweep's duration = 1.0"));
+  EXPECT_THAT(
+      error("scenario = \"nominal\"\ncontrollers = [\"pd\"]\ngains = "
+            "\"tuned\"\n" +
+            lambda),
+      HasSubstr("idle.toml:4: axis[0].key: \"gains.lambda\" changes no run "
+                "(pd: the tuned gains set gains.pd.lambda)"));
+  EXPECT_THAT(
+      error("scenario = \"nominal\"\ncontrollers = [\"pd\", \"ct\"]\n" +
+            lambda + "[[axis]]\nkey = \"gains.pd.lambda\"\nvalues = [1.0]\n" +
+            "[[axis]]\nkey = \"gains.ct.lambda\"\nvalues = [1.0]\n"),
+      HasSubstr("\"gains.lambda\" changes no run (pd: axis[1] sets "
+                "gains.pd.lambda; ct: axis[2] sets gains.ct.lambda)"));
+  EXPECT_THAT(error("scenario = \"nominal\"\ncontrollers = [\"pd\", \"ct\"]\n"
+                    "[[axis]]\nkey = \"gains.aidcr_gamma\"\nvalues = [50.0, "
+                    "100.0]\n"),
+              HasSubstr("\"gains.aidcr_gamma\" changes no run (pd: it has no "
+                        "aidcr_gamma; ct: it has no aidcr_gamma)"));
+  EXPECT_THAT(
+      error("scenario = \"own.toml\"\ncontrollers = [\"pd\"]\n" + lambda),
+      HasSubstr("(pd: the scenario sets gains.pd.lambda)"));
+  EXPECT_THAT(error("scenario = \"nominal\"\ncontrollers = [\"ct\"]\n[[axis]]\n"
+                    "key = \"gains.pd.lambda\"\nvalues = [1.0, 2.0]\n"),
+              HasSubstr("\"gains.pd.lambda\" changes no run: pd is not one of "
+                        "the sweep's controllers"));
+  // Some controllers still vary: a warning, one line naming the others.
+  const SweepSpec some = parse(
+      "scenario = \"nominal\"\ncontrollers = [\"pd\", \"rfpt\"]\n"
+      "gains = \"tuned\"\n" +
+      lambda);
+  ASSERT_EQ(some.warnings.size(), 1u);
+  EXPECT_THAT(some.warnings[0],
+              AllOf(HasSubstr("idle.toml:4: axis[0].key: \"gains.lambda\" "
+                              "changes nothing for some controllers (pd: the "
+                              "tuned gains set gains.pd.lambda)"),
+                    ::testing::Not(HasSubstr("rfpt"))));
+  EXPECT_TRUE(parse("scenario = \"nominal\"\ncontrollers = [\"pd\"]\n" + lambda)
+                  .warnings.empty());
+  // The seed as an axis without the sweep's own seed is a fair axis.
+  EXPECT_TRUE(parse("scenario = \"nominal\"\ncontrollers = [\"pd\"]\n[[axis]]\n"
+                    "key = \"seed\"\nvalues = [1, 2]\n")
+                  .warnings.empty());
+}
+
+// Issue 24: resolving many cells takes a while; a signal stops it.
+TEST(Sweep, ResolvingStopsOnASignal) {
+  const SweepSpec spec = LoadSweepFile(WriteSweep("stop", kSmallSweep));
+  RequestStopForTest(SIGTERM);
+  try {
+    ResolvedSweep sweep(spec, kDefaultMaxCycles);
+    ADD_FAILURE() << "resolved " << sweep.runs().size() << " runs";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal(), SIGTERM);
+  }
+  RequestStopForTest(0);
+  EXPECT_EQ(ResolvedSweep(spec, kDefaultMaxCycles).runs().size(), 36u);
 }
 
 // gains = "…" puts tuned gains into every cell, and into the run ids.

@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "control/registry.h"
 #include "io/json.h"
 #include "io/scenario_file.h"
 #include "io/toml_parse.h"
+#include "sim/stop.h"
 #include "sweep/hash.h"
 
 namespace rfpt {
@@ -22,11 +26,19 @@ class SweepReader {
 
   [[noreturn]] void Fail(const toml::node* node, const std::string& key,
                          const std::string& problem) const {
+    FailAt(node != nullptr ? static_cast<int>(node->source().begin.line) : 0,
+           key, problem);
+  }
+  [[noreturn]] void FailAt(int line, const std::string& key,
+                           const std::string& problem) const {
+    throw ScenarioError(Where(line, key) + ": " + problem);
+  }
+  // "file:line: key" (line 0: none).
+  std::string Where(int line, const std::string& key) const {
     std::string where = file_.string();
-    if (node != nullptr && node->source().begin.line > 0)
-      where += ":" + std::to_string(node->source().begin.line);
+    if (line > 0) where += ":" + std::to_string(line);
     if (!key.empty()) where += ": " + key;
-    throw ScenarioError(where + ": " + problem);
+    return where;
   }
 
   void OnlyKeys(const toml::table& t, const std::string& path,
@@ -106,6 +118,69 @@ SweepValue ValueOf(const SweepReader& r, const toml::node& n,
   return v;
 }
 
+// Two values that give the same scenario: equal numbers (5 and 5.0 too),
+// else the same TOML text. The pair of indices whose second comes first.
+std::optional<std::pair<size_t, size_t>> RepeatedValue(
+    const std::vector<SweepValue>& values) {
+  const auto less = [&](size_t a, size_t b) {
+    const SweepValue& x = values[a];
+    const SweepValue& y = values[b];
+    if (x.number.has_value() != y.number.has_value())
+      return x.number < y.number;
+    if (x.number) return *x.number < *y.number;
+    return x.toml < y.toml;
+  };
+  std::vector<size_t> order(values.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), less);
+  std::optional<std::pair<size_t, size_t>> first;
+  for (size_t i = 1; i < order.size(); ++i) {
+    if (less(order[i - 1], order[i])) continue;
+    // Stable: the run of equal values is in file order, so its first two
+    // members are the earliest repeat of it.
+    if (i >= 2 && !less(order[i - 2], order[i - 1])) continue;
+    if (!first || order[i] < first->second) first = {order[i - 1], order[i]};
+  }
+  return first;
+}
+
+std::vector<std::string> SplitDotted(const std::string& key) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+// A key as the override code (ApplyOverride, io/scenario_file.cc) reads it: a
+// part of digits before the last picks an array element by its number, so
+// disturbance.01.t0 is disturbance.1.t0.
+std::string CanonicalKey(const std::string& key) {
+  std::vector<std::string> parts = SplitDotted(key);
+  std::string out;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    std::string& p = parts[i];
+    if (i + 1 < parts.size() && !p.empty() &&
+        p.find_first_not_of("0123456789") == std::string::npos) {
+      p.erase(0, std::min(p.find_first_not_of('0'), p.size() - 1));
+    }
+    out += (i == 0 ? "" : ".") + p;
+  }
+  return out;
+}
+
+// Digits, or "3.1e+20" for a count too long to read (or to fit a long).
+std::string Count(double n) {
+  if (n < 1e9) return std::to_string(static_cast<long>(n));
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2g", n);
+  return buf;
+}
+
 SweepAxis ReadAxis(const SweepReader& r, const toml::node& node,
                    const std::string& path) {
   if (!node.is_table()) r.Fail(&node, path, "expected a table");
@@ -133,6 +208,13 @@ SweepAxis ReadAxis(const SweepReader& r, const toml::node& node,
     for (size_t i = 0; i < a.size(); ++i) {
       axis.values.push_back(
           ValueOf(r, *a.get(i), path + ".values[" + std::to_string(i) + "]"));
+    }
+    if (const auto twice = RepeatedValue(axis.values)) {
+      r.Fail(values, path + ".values",
+             axis.values[twice->first].toml + " is there twice (values[" +
+                 std::to_string(twice->first) + "] and values[" +
+                 std::to_string(twice->second) +
+                 "]): two cells would be one run under one id");
     }
     return axis;
   }
@@ -167,6 +249,14 @@ SweepAxis ReadAxis(const SweepReader& r, const toml::node& node,
     if (i == 0) v = from;  // the ends exactly as written
     if (i == count - 1 && count > 1) v = to;
     axis.values.push_back({FloatToml(v), v});
+  }
+  if (const auto twice = RepeatedValue(axis.values)) {
+    r.Fail(range, rp,
+           "gives " + axis.values[twice->first].toml + " twice (values " +
+               std::to_string(twice->first) + " and " +
+               std::to_string(twice->second) + " of " + std::to_string(count) +
+               "): two cells would be one run under one id; widen the range "
+               "or lower count");
   }
   return axis;
 }
@@ -204,9 +294,156 @@ std::filesystem::path ResolveSweepFile(const std::string& name_or_path) {
 
 long SweepSpec::cells() const {
   long n = 1;
-  for (const SweepAxis& a : axes) n *= static_cast<long>(a.values.size());
+  for (const SweepAxis& a : axes) {
+    if (__builtin_mul_overflow(n, static_cast<long>(a.values.size()), &n))
+      return std::numeric_limits<long>::max();
+  }
   return n;
 }
+
+long SweepSpec::runs() const {
+  long n = cells();
+  if (__builtin_mul_overflow(n, static_cast<long>(replicates), &n) ||
+      __builtin_mul_overflow(n, static_cast<long>(controllers.size()), &n)) {
+    return std::numeric_limits<long>::max();
+  }
+  return n;
+}
+
+namespace {
+
+// Refuses a sweep too large to enumerate or to resolve before its first run,
+// naming its size (as a double: the exact count may not fit a long).
+void CheckSize(const SweepReader& r, const toml::table& root,
+               const SweepSpec& s) {
+  double cells = 1;
+  for (const SweepAxis& a : s.axes)
+    cells *= static_cast<double>(a.values.size());
+  const double runs =
+      cells * s.replicates * static_cast<double>(s.controllers.size());
+  const std::string size =
+      Count(cells) + " cells × " + std::to_string(s.replicates) +
+      " replicates × " + std::to_string(s.controllers.size()) + " controllers";
+  if (s.runs() > kMaxSweepRuns) {
+    r.Fail(&root, "",
+           Count(runs) + " runs (" + size + "), more than the " +
+               Count(kMaxSweepRuns) + " a sweep may have; split it");
+  }
+  if (cells > kMaxSweepCells) {
+    r.Fail(&root, "",
+           Count(cells) +
+               " cells, each loaded and checked before the first run, more "
+               "than the " +
+               Count(kMaxSweepCells) + " a sweep may have; split it");
+  }
+  const double scenarios = cells * s.replicates;
+  if (scenarios > kMaxSweepScenarios) {
+    r.Fail(&root, "",
+           Count(scenarios) + " scenarios (" + size +
+               ") held in memory from the start, more than the " +
+               Count(kMaxSweepScenarios) +
+               " a sweep may have; split it or use fewer replicates");
+  }
+}
+
+// The [gains.<controller>] gains the scenario file sets itself, as
+// "gains.<controller>.<gain>" (empty when it does not parse: resolving the
+// cells names that problem).
+std::set<std::string> OwnControllerGains(const std::filesystem::path& file) {
+  std::set<std::string> keys;
+  try {
+    const toml::table root = ParseToml(ReadTextFile(file, "scenario"), file);
+    if (const toml::table* gains = root["gains"].as_table()) {
+      for (auto&& [c, table] : *gains) {
+        if (!table.is_table()) continue;
+        for (auto&& [g, v] : *table.as_table())
+          keys.insert("gains." + std::string(c.str()) + "." +
+                      std::string(g.str()));
+      }
+    }
+  } catch (const ScenarioError&) {
+  }
+  return keys;
+}
+
+// Refuses an axis that changes no run (every cell would repeat the same
+// numbers under another id); warns of one that changes nothing for some of
+// the controllers only (the others' cells are a fair sweep, and splitting it
+// would lose the paired replicates of one store).
+void CheckAxesChangeRuns(const SweepReader& r, SweepSpec& s) {
+  std::vector<std::string> keys;
+  for (const SweepAxis& a : s.axes) keys.push_back(CanonicalKey(a.key));
+  std::set<std::string> tuned;
+  for (const ScenarioOverride& o : s.gain_overrides) tuned.insert(o.key);
+  std::optional<std::set<std::string>> own;  // read when needed
+  for (size_t i = 0; i < s.axes.size(); ++i) {
+    const std::string& key = keys[i];
+    const std::string where = "axis[" + std::to_string(i) + "].key";
+    const int line = s.axes[i].line;
+    const std::string quoted = "\"" + s.axes[i].key + "\"";
+    if (key == "seed" && s.seed) {
+      r.FailAt(line, where,
+               quoted + " changes no run: the sweep's seed = " +
+                   std::to_string(*s.seed) +
+                   " sets every run's seed; remove one of them");
+    }
+    if (key == "duration" && s.duration > 0) {
+      r.FailAt(line, where,
+               quoted + " changes no run: the sweep's duration = " +
+                   FloatToml(s.duration) +
+                   " sets every run's; remove one of them");
+    }
+    if (key == "description") {
+      r.FailAt(line, where, quoted + " changes no run");
+    }
+    const std::vector<std::string> parts = SplitDotted(key);
+    if (parts.size() == 3 && parts[0] == "gains" &&
+        FindController(parts[1]) != nullptr &&
+        std::find(s.controllers.begin(), s.controllers.end(), parts[1]) ==
+            s.controllers.end()) {
+      r.FailAt(line, where,
+               quoted + " changes no run: " + parts[1] +
+                   " is not one of the sweep's controllers");
+    }
+    if (parts.size() != 2 || parts[0] != "gains") continue;
+    const GainSpec* gain = FindGain(parts[1]);
+    if (gain == nullptr) continue;  // resolving the cells names it
+    // A controller's own value of the gain wins over the shared one.
+    std::string unchanged;
+    size_t changed = 0;
+    for (const std::string& c : s.controllers) {
+      const std::string per = "gains." + c + "." + parts[1];
+      std::string why;
+      if (!FindController(c)->Has(gain->id)) {
+        why = "it has no " + parts[1];
+      } else if (tuned.count(per) != 0) {
+        why = "the tuned gains set " + per;
+      } else if (const auto it = std::find(keys.begin(), keys.end(), per);
+                 it != keys.end()) {
+        why = "axis[" + std::to_string(it - keys.begin()) + "] sets " + per;
+      } else {
+        if (!own) own = OwnControllerGains(s.scenario_file);
+        if (own->count(per) != 0) why = "the scenario sets " + per;
+      }
+      if (why.empty()) {
+        ++changed;
+      } else {
+        unchanged += (unchanged.empty() ? "" : "; ") + c + ": " + why;
+      }
+    }
+    if (changed == 0) {
+      r.FailAt(line, where, quoted + " changes no run (" + unchanged + ")");
+    }
+    if (!unchanged.empty()) {
+      s.warnings.push_back(r.Where(line, where) + ": " + quoted +
+                           " changes nothing for some controllers (" +
+                           unchanged +
+                           "): their cells repeat one run under other ids");
+    }
+  }
+}
+
+}  // namespace
 
 SweepSpec LoadSweepFile(const std::filesystem::path& file) {
   return ParseSweepText(ReadTextFile(file, "sweep"), file);
@@ -297,18 +534,21 @@ SweepSpec ParseSweepText(std::string_view text,
     for (size_t i = 0; i < a.size(); ++i) {
       s.axes.push_back(
           ReadAxis(r, *a.get(i), "axis[" + std::to_string(i) + "]"));
+      const std::string key = CanonicalKey(s.axes.back().key);
       for (size_t j = 0; j + 1 < s.axes.size(); ++j) {
-        if (s.axes[j].key == s.axes.back().key)
-          r.Fail(a.get(i), "axis[" + std::to_string(i) + "].key",
-                 "\"" + s.axes[j].key + "\" is already an axis");
+        if (CanonicalKey(s.axes[j].key) != key) continue;
+        r.Fail(a.get(i), "axis[" + std::to_string(i) + "].key",
+               "\"" + s.axes.back().key + "\" is already an axis (axis[" +
+                   std::to_string(j) + "]" +
+                   (s.axes[j].key == s.axes.back().key
+                        ? ""
+                        : ", spelled \"" + s.axes[j].key + "\"") +
+                   ")");
       }
     }
   }
-  if (static_cast<double>(s.cells()) * s.replicates *
-          static_cast<double>(s.controllers.size()) >
-      1e7) {
-    r.Fail(&root, "", "more than 1e7 runs; split the sweep");
-  }
+  CheckSize(r, root, s);
+  CheckAxesChangeRuns(r, s);
   return s;
 }
 
@@ -330,7 +570,10 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
   runs_.reserve(static_cast<size_t>(spec_.runs()));
   Fnv128 sweep_hash;
   sweep_hash.Add("rfptbench sweep v1");
+  // Read once: the cells of most sweeps share one model file.
+  std::map<std::filesystem::path, std::string> models;
   for (long cell = 0; cell < cells; ++cell) {
+    ThrowIfStopRequested();  // resolving many cells takes a while
     const std::vector<int> values = CellValues(cell);
     std::vector<ScenarioOverride> overrides = spec_.gain_overrides;
     std::string where;
@@ -341,7 +584,8 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
       where += (where.empty() ? "" : ", ") + spec_.axes[a].key + " = " + v.toml;
     }
     Scenario base;
-    std::string resolved_text, model_bytes;
+    std::string resolved_text;
+    const std::string* model_bytes = nullptr;
     try {
       base = LoadScenarioFile(spec_.scenario_file, overrides);
       resolved_text = ResolvedScenarioText(spec_.scenario_file, overrides);
@@ -354,19 +598,32 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
         base.duration = spec_.duration;
       }
       CheckRunLength(base, max_cycles);
-      model_bytes = ReadTextFile(base.plant->path(), "model");
+      auto model = models.find(base.plant->path());
+      if (model == models.end()) {
+        model = models
+                    .emplace(base.plant->path(),
+                             ReadTextFile(base.plant->path(), "model"))
+                    .first;
+      }
+      model_bytes = &model->second;
       for (const std::string& c : spec_.controllers) base.GainsFor(c);
+    } catch (const Interrupted&) {
+      throw;
     } catch (const std::exception& e) {
       throw ScenarioError(
           spec_.file.string() + ": cell " + std::to_string(cell) +
           (where.empty() ? "" : " (" + where + ")") + ": " + e.what());
     }
     const uint64_t base_seed = spec_.seed.value_or(base.seed);
+    Fnv128 cell_id;
+    cell_id.Add("rfptbench run v1").Add(resolved_text).Add(*model_bytes);
     for (int r = 0; r < replicates; ++r) {
+      ThrowIfStopRequested();
       Scenario& s = scenarios_.emplace_back(base);
       s.seed = base_seed + static_cast<uint64_t>(r);
       s.replicate = static_cast<uint64_t>(r);
       for (const std::string& c : spec_.controllers) {
+        ThrowIfStopRequested();
         SweepRun run;
         run.index = static_cast<long>(runs_.size());
         run.cell = cell;
@@ -375,11 +632,8 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
         run.seed = s.seed;
         run.scenario = &s;
         // Method §10: the id hashes what determines the run's numbers.
-        Fnv128 id;
-        id.Add("rfptbench run v1")
-            .Add(resolved_text)
-            .Add(model_bytes)
-            .Add(FloatToml(s.duration))
+        Fnv128 id = cell_id;  // the same stream as hashing it all per run
+        id.Add(FloatToml(s.duration))
             .Add(c)
             .Add(std::to_string(s.seed))
             .Add(std::to_string(s.replicate));

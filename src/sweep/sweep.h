@@ -17,6 +17,16 @@
 //
 // Cells are the Cartesian product of the axes (the first axis varies
 // slowest); run index = (cell · R + r) · C + c for controller c of C.
+//
+// Refused when parsed (ScenarioError naming the file): more than
+// kMaxSweepRuns runs, kMaxSweepCells cells or kMaxSweepScenarios
+// cells × replicates (the count in the message, e.g. "3.1e+20 runs"); a value
+// twice in an axis; one key as two axes (also spelled differently:
+// disturbance.1.t0 and disturbance.01.t0); an axis that changes no run (seed
+// or duration when the sweep sets them, gains.<g> that every controller of the
+// sweep ignores or sets per controller, gains.<c>.<g> of a controller not in
+// the sweep). An axis that changes nothing for some of the controllers only is
+// a warning (SweepSpec::warnings).
 #pragma once
 
 #include <cstdint>
@@ -30,6 +40,14 @@
 #include "sim/scenario.h"
 
 namespace rfpt {
+
+// A sweep's size limits. Every cell is loaded before the first run (0.5–0.9
+// ms each on 2 cores) and every (cell, replicate) kept with its runs (about
+// 3 kB): the caps bound that to about 20 s and 300 MB, in every shard (each
+// resolves the whole sweep). Beyond them, split the sweep into files.
+inline constexpr long kMaxSweepRuns = 10'000'000;
+inline constexpr long kMaxSweepCells = 20'000;
+inline constexpr long kMaxSweepScenarios = 100'000;
 
 // One value of an axis: the TOML text given to the scenario as an override,
 // and the number it is when it is one (for the store and the figures).
@@ -62,11 +80,13 @@ struct SweepSpec {
   // gains.<controller>.<gain> overrides, so they are part of each run's id.
   std::string gains;
   std::vector<ScenarioOverride> gain_overrides;
+  // One line each ("file:line: axis[0].key: …"), for stderr.
+  std::vector<std::string> warnings;
 
+  // Saturate at LONG_MAX instead of overflowing (a parsed spec is within
+  // kMaxSweepRuns).
   long cells() const;
-  long runs() const {
-    return cells() * replicates * static_cast<long>(controllers.size());
-  }
+  long runs() const;
 };
 
 // The shipped sweeps' names (sorted), from DataDir()/sweeps/*.toml.
