@@ -4,6 +4,7 @@
 // whole sweep, and overhead = wall · threads / Σ episodes' own wall − 1 (what
 // the store, the scheduling and the waiting add to the episodes).
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -28,13 +29,14 @@ void BM_Sweep(benchmark::State& state) {
   InstallMujocoErrorHandlers();
   const int jobs = static_cast<int>(state.range(0));
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "rfptbench_sweep_bench";
+      std::filesystem::temp_directory_path() /
+      ("rfptbench_sweep_bench." + std::to_string(::getpid()));  // its own
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / "bench.toml";
   const ResolvedSweep sweep(ParseSweepText(kSweep, file), kDefaultMaxCycles);
   std::vector<const SweepRun*> all;
   for (const SweepRun& r : sweep.runs()) all.push_back(&r);
-  SweepRunStats total;
+  EvaluationStats total;
   for (auto _ : state) {
     state.PauseTiming();
     const std::filesystem::path db = dir / "bench.sqlite";
@@ -42,7 +44,7 @@ void BM_Sweep(benchmark::State& state) {
       std::filesystem::remove(db.string() + suffix);
     state.ResumeTiming();
     SweepStore store(db, StoreHeaderOf(sweep));
-    const SweepRunStats s = RunSweepRuns(sweep, all, store, jobs);
+    const EvaluationStats s = RunSweepRuns(sweep, all, store, jobs);
     total.runs += s.runs;
     total.cycles += s.cycles;
     total.wall_s += s.wall_s;

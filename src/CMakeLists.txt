@@ -4,11 +4,11 @@
 #   rfpt_plants      the plants (src/plants/<family>/) and the plant registry
 #   rfpt_sim         scenarios, the Episode loop, metrics
 #   rfpt_io          scenario TOML, trace CSV, summaries (JSON/CSV/Markdown), atomic files
-#   rfpt_experiment  run specs and batches
+#   rfpt_experiment  run specs, run ids, the one resumable evaluator, batches
 #   rfpt_paper       the paper's claims (validate)
 #   rfpt_sweep_spec  the sweep file and its resolved runs (no SQLite: the fuzz build has it)
 #   rfpt_sweep       sweeps: the SQLite store, statistics, reports (method §10)
-#   rfpt_tune        the fair tuner's search (NLopt, method §11)
+#   rfpt_tune        fair tuning: the search (NLopt), the experiment, its reports (method §11)
 # A compute node needs none of render/ (RFPT_WITH_RENDER=OFF leaves OSMesa and FFmpeg out).
 set(RFPT_SRC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -45,7 +45,8 @@ endif()
 target_compile_definitions(rfpt_io PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}"
                            PRIVATE RFPT_INSTALL_DATA_RELATIVE="${RFPT_INSTALL_DATA_RELATIVE}")
 
-rfpt_library(rfpt_experiment experiment/batch.cc experiment/parallel.cc)
+rfpt_library(rfpt_experiment experiment/batch.cc experiment/parallel.cc experiment/run_id.cc
+  experiment/evaluate.cc)
 target_link_libraries(rfpt_experiment PUBLIC rfpt_io rfpt_sim)
 
 rfpt_library(rfpt_paper paper/validate.cc)
@@ -77,8 +78,8 @@ target_compile_definitions(rfpt_sweep PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
 
 # Fair tuning (method §11): NLopt's derivative-free search over a controller's gains.
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
-rfpt_library(rfpt_tune tune/tuner.cc)
-target_link_libraries(rfpt_tune PRIVATE PkgConfig::NLOPT)
+rfpt_library(rfpt_tune tune/tuner.cc tune/tuning.cc tune/tune_report.cc)
+target_link_libraries(rfpt_tune PUBLIC rfpt_sweep rfpt_experiment PRIVATE PkgConfig::NLOPT)
 
 add_executable(rfptbench
   cli/main.cc

@@ -12,7 +12,7 @@
 
 #include "io/report.h"
 #include "sim/stop.h"
-#include "sweep/hash.h"
+#include "experiment/hash.h"
 #include "sweep/stats.h"
 #include "sweep/store.h"
 #include "sweep/sweep_report.h"

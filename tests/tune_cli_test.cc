@@ -105,6 +105,8 @@ TEST(TuneCli, BadInputIsRefused) {
            Arg(dir),
        "tune one plant at a time"},
       {"tune -s nosuch --out " + Arg(dir), "nosuch"},
+      {"tune -s disturbed,disturbed --budget 2 --out " + Arg(dir),
+       "-s: scenario \"disturbed\" is given twice"},
   };
   for (const auto& [args, message] : cases) {
     const tu::CliResult r = tu::RunCli(args);
@@ -116,6 +118,58 @@ TEST(TuneCli, BadInputIsRefused) {
                  Arg(dir / "none.toml") + " --out " + Arg(dir / "cmp"));
   EXPECT_EQ(g.exit_code, 2);
   EXPECT_THAT(g.err, HasSubstr("no such gains file"));
+}
+
+// N of the last line's "(N runs read back", or -1.
+long RunsReadBack(const std::string& out) {
+  const size_t at = out.rfind("(");
+  return at == std::string::npos ? -1 : std::stol(out.substr(at + 1));
+}
+
+// Issue 23: a scenario given by path is that file, always. A copy named as a
+// shipped scenario used to be hashed as the shipped file (its stale runs read
+// back after an edit), and one under another name could not be tuned at all.
+TEST(TuneCli, AScenarioGivenByPathIsThatFile) {
+  const auto dir = tu::ScratchDir("tune_cli_path");
+  const std::string shipped =
+      tu::ReadFile(tu::DataDir() / "scenarios/nominal.toml");
+  // The copy's relative model path must still find the model.
+  const std::string model = (tu::DataDir() / "models").string() + "/";
+  std::string text = shipped;
+  for (size_t at = text.find("../models/"); at != std::string::npos;
+       at = text.find("../models/", at + model.size()))
+    text.replace(at, 10, model);
+  ASSERT_NE(text, shipped) << "nominal.toml names its model differently";
+  const auto copy = tu::WriteFile(dir / "other" / "nominal.toml", text);
+  const auto renamed = tu::WriteFile(dir / "x.toml", text);
+  const std::string args = "tune -c pd -s " + Arg(copy) +
+                           " --budget 3 --replicates 1 --held-out 1 "
+                           "--duration 0.2 --evaluate none --jobs 2 --out " +
+                           Arg(dir / "out");
+  const tu::CliResult first = tu::RunCli(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  // Within one tuning the held-out runs of default and tuned gains are one
+  // run when the search's best is its start: read back once.
+  const long within = RunsReadBack(first.out);
+  EXPECT_GE(within, 0);
+  EXPECT_LE(within, 1);
+  // The same command again: every run read back.
+  const tu::CliResult again = tu::RunCli(args);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(RunsReadBack(again.out), 5) << again.out;  // 3 + 1 + 1
+  // The copy edited (another trajectory): nothing stale is read back.
+  tu::WriteFile(copy, tu::ReplaceOnce(text, "{ sin = 1.0, omega = 1.0 }",
+                                      "{ sin = 0.9, omega = 1.0 }"));
+  const tu::CliResult edited = tu::RunCli(args);
+  ASSERT_EQ(edited.exit_code, 0) << edited.err;
+  EXPECT_EQ(RunsReadBack(edited.out), within) << edited.out;
+  // A path under a name no shipped scenario has.
+  const tu::CliResult x = tu::RunCli(
+      "tune -c pd -s " + Arg(renamed) +
+      " --budget 2 --replicates 1 --held-out 1 --duration 0.2 --evaluate none "
+      "--out " +
+      Arg(dir / "x"));
+  EXPECT_EQ(x.exit_code, 0) << x.err;
 }
 
 }  // namespace

@@ -2,11 +2,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <set>
-#include <thread>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "experiment/batch.h"
+#include "experiment/parallel.h"
 #include "io/atomic_file.h"
 #include "io/report.h"
 #include "io/scenario_file.h"
@@ -19,8 +19,7 @@ struct CompareOptions {
   std::string controllers = "all";
   std::string scenarios = "nominal,disturbed";
   double duration = 0;
-  int jobs =
-      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = DefaultJobs();
   std::string out = "results";
   std::vector<std::string> sets;
   long max_cycles = kDefaultMaxCycles;

@@ -3,7 +3,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <thread>
 
 #include "cli/commands.h"
 #include "control/registry.h"
@@ -28,8 +27,7 @@ struct RenderOptions {
   double speed = 1.0;
   render::VideoOptions video;
   std::vector<std::string> sets;
-  int jobs =
-      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = DefaultJobs();
 };
 
 constexpr long kMaxFrames = 216000;

@@ -1,14 +1,15 @@
 // rfptbench sweep, sweep-merge, sweep-report (method §10): runs of a sweep
 // into a resumable SQLite store, shards merged by run id, and the statistics.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <set>
-#include <thread>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "experiment/batch.h"
+#include "experiment/parallel.h"
 #include "io/atomic_file.h"
 #include "io/report.h"
 #include "io/scenario_file.h"
@@ -23,8 +24,7 @@ namespace {
 
 struct SweepOptions {
   std::string sweep;
-  int jobs =
-      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = DefaultJobs();
   std::string db;
   std::string shard = "0/1";
   bool resume = false;
@@ -45,26 +45,26 @@ int Sweep(const SweepOptions& opt) {
   if (!db.parent_path().empty()) EnsureWritableDirectory(db.parent_path());
   SweepStore store(db, StoreHeaderOf(sweep), opt.resume);
 
+  // The evaluator skips the runs already stored; counted here to be said.
   const std::set<std::string> stored = store.RunIds();
   const std::vector<const SweepRun*> mine = sweep.Shard(shard, shards);
-  std::vector<const SweepRun*> todo;
-  for (const SweepRun* r : mine) {
-    if (stored.count(r->id) == 0) todo.push_back(r);
-  }
+  const size_t todo = static_cast<size_t>(std::count_if(
+      mine.begin(), mine.end(),
+      [&](const SweepRun* r) { return stored.count(r->id) == 0; }));
   std::printf(
       "sweep %s: %ld cells × %zu controllers × %d replicates = %zu runs; "
       "shard %d/%d: %zu runs, %zu already in %s, %zu to run on %d threads\n",
       spec.name.c_str(), spec.cells(), spec.controllers.size(), spec.replicates,
-      sweep.runs().size(), shard, shards, mine.size(),
-      mine.size() - todo.size(), db.string().c_str(), todo.size(),
-      std::max(1, std::min<int>(opt.jobs, static_cast<int>(todo.size()))));
+      sweep.runs().size(), shard, shards, mine.size(), mine.size() - todo,
+      db.string().c_str(), todo,
+      std::max(1, std::min<int>(opt.jobs, static_cast<int>(todo))));
   std::fflush(stdout);
 
   BatchProgress progress;
-  SweepRunStats stats;
+  EvaluationStats stats;
   try {
     Progress bar("sweep", progress, false);
-    stats = RunSweepRuns(sweep, todo, store, opt.jobs, &progress,
+    stats = RunSweepRuns(sweep, mine, store, opt.jobs, &progress,
                          [&](const EpisodeResult& r) { bar.RunDone(r); });
   } catch (const Interrupted& e) {
     throw Interrupted(e.signal(), std::to_string(progress.runs_done.load()) +

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "experiment/parallel.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "paper/validate.h"
@@ -21,8 +22,7 @@ struct ValidateOptions {
   std::string plant = "coupled_vdp";
   std::string nominal;    // default: the plant's <prefix>nominal
   std::string disturbed;  // default: the plant's <prefix>disturbed
-  int jobs =
-      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = DefaultJobs();
   std::string out = "results";
   // Tuned gains for the information-only second reading of the claims
   // (method §11): a file or folder, "none", or "" for the shipped

@@ -40,4 +40,8 @@ void ForEachOnThreads(std::size_t count, int jobs,
   if (failure) std::rethrow_exception(failure);
 }
 
+int DefaultJobs() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 }  // namespace rfpt

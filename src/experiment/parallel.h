@@ -14,4 +14,7 @@ namespace rfpt {
 void ForEachOnThreads(std::size_t count, int jobs,
                       const std::function<void(std::size_t)>& task);
 
+// The default of every --jobs: one thread per core (at least one).
+int DefaultJobs();
+
 }  // namespace rfpt

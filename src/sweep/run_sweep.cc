@@ -1,10 +1,32 @@
 #include "sweep/run_sweep.h"
 
-#include <chrono>
-
 #include "io/report.h"
 
 namespace rfpt {
+
+RunOutcome StoreLedger::Stored(const std::string& id) const {
+  RunOutcome o;
+  if (const std::optional<StoreRun> row = store_.Find(id)) {
+    o.diverged = row->status == "diverged";
+    o.metrics = row->metrics;
+  }
+  return o;
+}
+
+StoreRun StoreRowOf(const std::string& run_id, const std::string& controller,
+                    const Scenario& scenario, const EpisodeResult& r) {
+  StoreRun row;
+  row.run_id = run_id;
+  row.controller = controller;
+  row.replicate = static_cast<long>(scenario.replicate);
+  row.seed = static_cast<long>(scenario.seed);
+  row.status = r.diverged_at ? "diverged" : "finished";
+  row.diverged_at = r.diverged_at;
+  row.metrics = MetricValues(r.metrics);
+  row.wall_s = r.timing.wall_s;
+  row.ns_per_step = r.timing.ns_per_step;
+  return row;
+}
 
 StoreHeader StoreHeaderOf(const ResolvedSweep& sweep) {
   StoreHeader h;
@@ -20,11 +42,9 @@ StoreHeader StoreHeaderOf(const ResolvedSweep& sweep) {
 
 StoreRun StoreRowOf(const ResolvedSweep& sweep, const SweepRun& run,
                     const EpisodeResult& r) {
-  StoreRun row;
-  row.run_id = run.id;
+  StoreRun row = StoreRowOf(run.id, run.controller, *run.scenario, r);
   row.run_index = run.index;
   row.cell = run.cell;
-  row.controller = run.controller;
   row.replicate = run.replicate;
   row.seed = static_cast<long>(run.seed);
   const std::vector<int> values = sweep.CellValues(run.cell);
@@ -37,36 +57,26 @@ StoreRun StoreRowOf(const ResolvedSweep& sweep, const SweepRun& run,
       row.axis_values.emplace_back(v.toml);
     }
   }
-  row.status = r.diverged_at ? "diverged" : "finished";
-  row.diverged_at = r.diverged_at;
-  row.metrics = MetricValues(r.metrics);
-  row.wall_s = r.timing.wall_s;
-  row.ns_per_step = r.timing.ns_per_step;
   return row;
 }
 
-SweepRunStats RunSweepRuns(
-    const ResolvedSweep& sweep, const std::vector<const SweepRun*>& todo,
+EvaluationStats RunSweepRuns(
+    const ResolvedSweep& sweep, const std::vector<const SweepRun*>& runs,
     SweepStore& store, int jobs, BatchProgress* progress,
     const std::function<void(const EpisodeResult&)>& on_done) {
-  std::vector<RunSpec> specs;
-  specs.reserve(todo.size());
-  for (const SweepRun* r : todo)
-    specs.push_back({r->controller, r->scenario, {}});
-  SweepRunStats stats;
-  const auto start = std::chrono::steady_clock::now();
-  RunBatch(specs, jobs, progress, [&](size_t i, const EpisodeResult& r) {
-    store.Insert(StoreRowOf(sweep, *todo[i], r));
-    ++stats.runs;
-    if (r.diverged_at) ++stats.diverged;
-    stats.cycles += r.cycles_run;
-    stats.episode_s += r.timing.wall_s;
-    if (on_done) on_done(r);
+  std::vector<PlannedRun> planned;
+  planned.reserve(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i)
+    planned.push_back({runs[i]->id, runs[i]->controller, runs[i]->scenario, i});
+  StoreLedger ledger(store, [&](const PlannedRun& p, const EpisodeResult& r) {
+    return StoreRowOf(sweep, *runs[p.tag], r);
   });
-  stats.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
-  return stats;
+  EvaluateOptions options;
+  options.jobs = jobs;
+  options.progress = progress;
+  options.read_back = false;
+  options.on_done = on_done;
+  return Evaluate(planned, ledger, options);
 }
 
 }  // namespace rfpt

@@ -14,7 +14,7 @@
 #include "io/scenario_file.h"
 #include "io/toml_parse.h"
 #include "sim/stop.h"
-#include "sweep/hash.h"
+#include "experiment/hash.h"
 
 namespace rfpt {
 namespace {

@@ -26,8 +26,7 @@ double CubeObjective(const std::vector<double>& u, std::vector<double>& grad,
   // Never one evaluation beyond the budget or after a failure (NLopt notices
   // a forced stop only between its steps, e.g. after CRS2's whole initial
   // population).
-  if (s.failure ||
-      static_cast<int>(s.result->evaluations.size()) >= s.budget) {
+  if (s.failure || static_cast<int>(s.result->evaluations.size()) >= s.budget) {
     throw nlopt::forced_stop();
   }
   TuneEvaluation e;
