@@ -17,6 +17,7 @@
 #include "io/scenario_file.h"
 #include "io/trace.h"
 #include "plants/registry.h"
+#include "util/format.h"
 
 namespace rfpt::cli {
 namespace {
@@ -108,12 +109,6 @@ std::string DescribeJson() {
   return w.str();
 }
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
-
 // `text` followed by spaces to `columns` characters (counting UTF-8 code
 // points, so "f1 … fN" lines up too).
 std::string Padded(const std::string& text, size_t columns) {
@@ -143,8 +138,8 @@ std::string DescribeText() {
       char line[160];
       std::snprintf(line, sizeof(line), "  %-18s  %-8s %8s %10s\n",
                     params[i].key.c_str(), params[i].unit.c_str(),
-                    Num(plant->theta_true()(k)).c_str(),
-                    Num(plant->theta_initial()(k)).c_str());
+                    Short(plant->theta_true()(k)).c_str(),
+                    Short(plant->theta_initial()(k)).c_str());
       out += line;
     }
     std::string physical;
@@ -158,15 +153,15 @@ std::string DescribeText() {
       "tuned over\n";
   for (const GainSpec& g : AllGains()) {
     const std::string valid =
-        std::string(g.min_exclusive ? "> " : "≥ ") + Num(g.min);
-    const std::string tune = g.tunable ? "[" + Num(g.tune_min) + ", " +
-                                             Num(g.tune_max) + "]" +
+        std::string(g.min_exclusive ? "> " : "≥ ") + Short(g.min);
+    const std::string tune = g.tunable ? "[" + Short(g.tune_min) + ", " +
+                                             Short(g.tune_max) + "]" +
                                              (g.log_scale ? " log" : "")
                                        : "not tuned";
     char line[240];
     std::snprintf(line, sizeof(line), "  %-15s %-28s %9s   %-12s %s\n",
                   std::string(g.name).c_str(), std::string(g.unit).c_str(),
-                  Num(g.default_value).c_str(),
+                  Short(g.default_value).c_str(),
                   std::isfinite(g.min) ? valid.c_str() : "any", tune.c_str());
     out += line;
   }

@@ -1,7 +1,8 @@
 #include "control/gains.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "util/format.h"
 
 namespace rfpt {
 namespace {
@@ -34,12 +35,6 @@ constexpr std::array<GainSpec, kGainCount> kGains = {{
      300.0, 0, false, kInf, true, 1, 1e5, true},
 }};
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::span<const GainSpec> AllGains() { return kGains; }
@@ -60,9 +55,9 @@ std::string GainProblem(const GainSpec& spec, double value) {
       return spec.min_exclusive ? "must be positive" : "must be non-negative";
     }
     return std::string("must be ") + (spec.min_exclusive ? "> " : "≥ ") +
-           Num(spec.min);
+           Short(spec.min);
   }
-  if (value > spec.max) return "must be ≤ " + Num(spec.max);
+  if (value > spec.max) return "must be ≤ " + Short(spec.max);
   return "";
 }
 

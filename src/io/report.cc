@@ -7,6 +7,7 @@
 #include "io/json.h"
 #include "io/metadata.h"
 #include "io/text.h"
+#include "util/format.h"
 
 namespace rfpt {
 namespace {
@@ -18,7 +19,8 @@ std::string Format(const char* fmt, double v) {
   return buf;
 }
 
-std::string Sci(double v) { return Format("%.3e", v); }
+// Sci3, or "-" for a value that is not finite.
+std::string Sci3OrDash(double v) { return std::isfinite(v) ? Sci3(v) : "-"; }
 
 struct MetricField {
   const char* key;
@@ -201,9 +203,9 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
         row.insert(row.end(), columns - 1, "-");
         continue;
       }
-      row.push_back(Sci(r.metrics.rms_e));
-      row.push_back(Sci(r.metrics.max_e));
-      row.push_back(Sci(r.metrics.rms_e_window));
+      row.push_back(Sci3OrDash(r.metrics.rms_e));
+      row.push_back(Sci3OrDash(r.metrics.max_e));
+      row.push_back(Sci3OrDash(r.metrics.rms_e_window));
       row.push_back(Format("%.3f", r.metrics.theta_err));
       row.push_back(Format("%.0f", r.timing.ns_per_step));
     }
@@ -264,14 +266,16 @@ std::string RunSummaryText(const EpisodeResult& r) {
   }
   out += "\n";
   const Metrics& m = r.metrics;
-  out += "  rms_e          " + Sci(m.rms_e) + " m\n";
-  out += "  max_e          " + Sci(m.max_e) + " m\n";
-  out += "  rms_e_early    " + Sci(m.rms_e_early) + " m    (t < 2 s)\n";
-  out += "  rms_e_late     " + Sci(m.rms_e_late) + " m    (last 25 %)\n";
-  out += "  rms_e_window   " + Sci(m.rms_e_window) + " m    (4 ≤ t < 8 s)\n";
-  out += "  rms_def_early  " + Sci(m.rms_def_early) +
+  out += "  rms_e          " + Sci3OrDash(m.rms_e) + " m\n";
+  out += "  max_e          " + Sci3OrDash(m.max_e) + " m\n";
+  out += "  rms_e_early    " + Sci3OrDash(m.rms_e_early) + " m    (t < 2 s)\n";
+  out += "  rms_e_late     " + Sci3OrDash(m.rms_e_late) + " m    (last 25 %)\n";
+  out += "  rms_e_window   " + Sci3OrDash(m.rms_e_window) +
+         " m    (4 ≤ t < 8 s)\n";
+  out += "  rms_def_early  " + Sci3OrDash(m.rms_def_early) +
          " m/s² (RMS ‖r − r_d‖, t < 2 s)\n";
-  out += "  rms_def_late   " + Sci(m.rms_def_late) + " m/s² (last 2 s)\n";
+  out +=
+      "  rms_def_late   " + Sci3OrDash(m.rms_def_late) + " m/s² (last 2 s)\n";
   out += "  rms_F          " + Format("%.3f", m.rms_F) + " N\n";
   out += "  theta_err      " + Format("%.4f", m.theta_err) +
          "      (‖Θ̂_end − Θ_true‖)\n";

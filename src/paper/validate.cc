@@ -1,20 +1,14 @@
 #include "paper/validate.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
 
 #include "io/json.h"
 #include "io/text.h"
+#include "util/format.h"
 
 namespace rfpt {
 namespace {
-
-std::string Sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3g", v);
-  return buf;
-}
 
 struct Pair {
   const char* controller;
@@ -32,7 +26,7 @@ std::string Diverged(std::initializer_list<const EpisodeResult*> runs) {
   for (const EpisodeResult* r : runs) {
     if (r->diverged_at) {
       out += (out.empty() ? "" : "; ") + r->controller + "/" + r->scenario +
-             " diverged at t = " + Sci(*r->diverged_at) + " s";
+             " diverged at t = " + Short(*r->diverged_at, 3) + " s";
     }
   }
   return out;
@@ -78,10 +72,10 @@ std::vector<ClaimCheck> EvaluateClaims(
       c.check += sep + part.claim;
       const std::string unit = part.unit.empty() ? "" : " " + part.unit;
       c.measured +=
-          sep + part.quantity + " = " + Sci(part.max_error) + unit +
-          (part.at_time > 0 ? " over " + Sci(p0_duration) + " s" : "") +
+          sep + part.quantity + " = " + Short(part.max_error, 3) + unit +
+          (part.at_time > 0 ? " over " + Short(p0_duration, 3) + " s" : "") +
           (part.finite ? "" : " (non-finite)");
-      c.threshold += sep + std::string("≤ ") + Sci(part.tolerance) + unit;
+      c.threshold += sep + std::string("≤ ") + Short(part.tolerance, 3) + unit;
     }
     checks.push_back(c);
   }
@@ -97,16 +91,16 @@ std::vector<ClaimCheck> EvaluateClaims(
   {
     const double ratio = sym_n.metrics.rms_e / ct_n.metrics.rms_e;
     add({"C1", "Fig. 1", "rfpt-maidcr tracks precisely (nominal)",
-         "rms_e = " + Sci(sym_n.metrics.rms_e) + m + "; ct " +
-             Sci(ct_n.metrics.rms_e) + m + "; ratio " + Sci(ratio),
+         "rms_e = " + Short(sym_n.metrics.rms_e, 3) + m + "; ct " +
+             Short(ct_n.metrics.rms_e, 3) + m + "; ratio " + Short(ratio, 3),
          "rms_e < 1e-3 m and ratio ≤ 0.2",
          sym_n.metrics.rms_e < 1e-3 && ratio <= 0.2},
         {&sym_n, &ct_n});
   }
   {
     add({"C2", "Fig. 2", "rfpt-maidcr learns Θ (nominal)",
-         "theta_err = " + Sci(sym_n.metrics.theta_err) + " (initial " +
-             Sci(initial_theta_err) + ")",
+         "theta_err = " + Short(sym_n.metrics.theta_err, 3) + " (initial " +
+             Short(initial_theta_err, 3) + ")",
          "≤ 0.5 × initial", sym_n.metrics.theta_err <= 0.5 * initial_theta_err},
         {&sym_n});
   }
@@ -114,8 +108,9 @@ std::vector<ClaimCheck> EvaluateClaims(
     const double ratio =
         sym_n.metrics.rms_def_late / sym_n.metrics.rms_def_early;
     add({"C3", "Fig. 3", "RFPT's deformation fades as Θ̂ improves (nominal)",
-         "rms_def early " + Sci(sym_n.metrics.rms_def_early) + ", late " +
-             Sci(sym_n.metrics.rms_def_late) + ms2 + "; ratio " + Sci(ratio),
+         "rms_def early " + Short(sym_n.metrics.rms_def_early, 3) + ", late " +
+             Short(sym_n.metrics.rms_def_late, 3) + ms2 + "; ratio " +
+             Short(ratio, 3),
          "late ≤ 0.25 × early", ratio <= 0.25},
         {&sym_n});
   }
@@ -123,9 +118,10 @@ std::vector<ClaimCheck> EvaluateClaims(
     const double ratio = m_n.metrics.rms_e_early / sym_n.metrics.rms_e_early;
     add({"C4", "Figs. 4–5",
          "maidcr alone is worse early, then improves (nominal)",
-         "maidcr early " + Sci(m_n.metrics.rms_e_early) + m + ", late " +
-             Sci(m_n.metrics.rms_e_late) + m + "; rfpt-maidcr early " +
-             Sci(sym_n.metrics.rms_e_early) + m + "; ratio " + Sci(ratio),
+         "maidcr early " + Short(m_n.metrics.rms_e_early, 3) + m + ", late " +
+             Short(m_n.metrics.rms_e_late, 3) + m + "; rfpt-maidcr early " +
+             Short(sym_n.metrics.rms_e_early, 3) + m + "; ratio " +
+             Short(ratio, 3),
          "ratio ≥ 5 and late < early",
          ratio >= 5 && m_n.metrics.rms_e_late < m_n.metrics.rms_e_early},
         {&m_n, &sym_n});
@@ -133,10 +129,11 @@ std::vector<ClaimCheck> EvaluateClaims(
   {
     const double ratio = m_d.metrics.rms_e_window / m_n.metrics.rms_e_window;
     add({"C5", "Figs. 6–8", "the disturbance hurts maidcr and its Θ̂",
-         "window rms_e disturbed " + Sci(m_d.metrics.rms_e_window) +
-             " / nominal " + Sci(m_n.metrics.rms_e_window) + " = " +
-             Sci(ratio) + "; theta_err " + Sci(m_d.metrics.theta_err) + " vs " +
-             Sci(m_n.metrics.theta_err),
+         "window rms_e disturbed " + Short(m_d.metrics.rms_e_window, 3) +
+             " / nominal " + Short(m_n.metrics.rms_e_window, 3) + " = " +
+             Short(ratio, 3) + "; theta_err " +
+             Short(m_d.metrics.theta_err, 3) + " vs " +
+             Short(m_n.metrics.theta_err, 3),
          "ratio ≥ 2; disturbed theta_err > nominal",
          ratio >= 2 && m_d.metrics.theta_err > m_n.metrics.theta_err},
         {&m_d, &m_n});
@@ -145,10 +142,11 @@ std::vector<ClaimCheck> EvaluateClaims(
     const double ratio =
         sym_d.metrics.rms_e_window / sym_n.metrics.rms_e_window;
     add({"C6", "Figs. 9–11", "rfpt-maidcr keeps tracking under the disturbance",
-         "window rms_e disturbed " + Sci(sym_d.metrics.rms_e_window) +
-             " / nominal " + Sci(sym_n.metrics.rms_e_window) + " = " +
-             Sci(ratio) + "; theta_err " + Sci(sym_d.metrics.theta_err) +
-             " vs " + Sci(sym_n.metrics.theta_err),
+         "window rms_e disturbed " + Short(sym_d.metrics.rms_e_window, 3) +
+             " / nominal " + Short(sym_n.metrics.rms_e_window, 3) + " = " +
+             Short(ratio, 3) + "; theta_err " +
+             Short(sym_d.metrics.theta_err, 3) + " vs " +
+             Short(sym_n.metrics.theta_err, 3),
          "ratio ≤ 1.25; disturbed theta_err > nominal",
          ratio <= 1.25 && sym_d.metrics.theta_err > sym_n.metrics.theta_err},
         {&sym_d, &sym_n});
@@ -159,8 +157,8 @@ std::vector<ClaimCheck> EvaluateClaims(
         sym_d.metrics.rms_e_window / a_d.metrics.rms_e_window;
     add({"C7", "Conclusions",
          "aidcr suffers from the disturbance, rfpt-maidcr does not",
-         "aidcr window disturbed/nominal = " + Sci(ratio_a) +
-             "; rfpt-maidcr/aidcr disturbed = " + Sci(ratio_s),
+         "aidcr window disturbed/nominal = " + Short(ratio_a, 3) +
+             "; rfpt-maidcr/aidcr disturbed = " + Short(ratio_s, 3),
          "≥ 1.5; ≤ 0.25", ratio_a >= 1.5 && ratio_s <= 0.25},
         {&a_d, &a_n, &sym_d});
   }

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "sim/random.h"
+#include "util/format.h"
 
 namespace rfpt {
 
@@ -29,16 +29,6 @@ ParamVector Scenario::InitialModel() const {
   return theta;
 }
 
-namespace {
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
-
-}  // namespace
-
 double Scenario::cycle_count() const {
   return std::round(duration / plant->timestep());
 }
@@ -48,13 +38,13 @@ long Scenario::cycles() const {
   const double n = cycle_count();
   if (!std::isfinite(n) || n > kMaxRepresentableCycles) {
     throw std::invalid_argument(
-        "scenario " + name + ": duration " + Num(duration) +
-        " s is too many cycles of h = " + Num(h) + " s to count");
+        "scenario " + name + ": duration " + Short(duration) +
+        " s is too many cycles of h = " + Short(h) + " s to count");
   }
   if (n < 1) {
     throw std::invalid_argument(
-        "scenario " + name + ": duration " + Num(duration) +
-        " s is shorter than one control cycle (h = " + Num(h) + " s)");
+        "scenario " + name + ": duration " + Short(duration) +
+        " s is shorter than one control cycle (h = " + Short(h) + " s)");
   }
   return static_cast<long>(n);
 }
@@ -73,11 +63,11 @@ void CheckRunLength(const Scenario& s, long max_cycles) {
   if (!std::isfinite(n)) s.cycles();  // throws: beyond counting
   if (n > static_cast<double>(max_cycles)) {
     throw std::invalid_argument(
-        "scenario " + s.name + ": " + Num(s.duration) + " s is " + Num(n) +
-        " cycles of h = " + Num(s.plant->timestep()) +
-        " s, more than the limit of " + Num(static_cast<double>(max_cycles)) +
+        "scenario " + s.name + ": " + Short(s.duration) + " s is " + Short(n) +
+        " cycles of h = " + Short(s.plant->timestep()) +
+        " s, more than the limit of " + Short(static_cast<double>(max_cycles)) +
         " (--max-cycles; its trace " + "would be about " +
-        Num(s.TraceBytesEstimate() / 1e9) + " GB)");
+        Short(s.TraceBytesEstimate() / 1e9) + " GB)");
   }
   s.cycles();  // N ≥ 1
 }

@@ -13,6 +13,7 @@
 #include "io/text.h"
 #include "sim/stop.h"
 #include "sweep/stats.h"
+#include "util/format.h"
 
 namespace rfpt {
 namespace {
@@ -38,12 +39,8 @@ struct Group {
   std::vector<Improvement> vs_baseline;  // one per chosen metric
 };
 
-std::string Sci(double v) {
-  if (std::isnan(v)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3e", v);
-  return buf;
-}
+// Sci3, or "-" for a missing value (NaN; an infinity prints as inf).
+std::string Sci3Cell(double v) { return std::isnan(v) ? "-" : Sci3(v); }
 
 std::string Fixed2(double v) {
   if (std::isnan(v)) return "-";
@@ -53,11 +50,7 @@ std::string Fixed2(double v) {
 }
 
 std::string ValueText(const StoreValue& v) {
-  if (const double* d = std::get_if<double>(&v)) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%g", *d);
-    return buf;
-  }
+  if (const double* d = std::get_if<double>(&v)) return Short(*d);
   return std::get<std::string>(v);
 }
 
@@ -264,10 +257,7 @@ SweepReport MakeSweepReport(const SweepStore& store,
       "mean_ci95_lo,mean_ci95_hi,cvar90,p_improvement,p_improvement_ci95_lo,"
       "p_improvement_ci95_hi\n";
   auto num = [](double v) {
-    if (std::isnan(v)) return std::string();
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.17g", v);
-    return std::string(buf);
+    return std::isnan(v) ? std::string() : Short(v, 17);
   };
   for (const auto& [key, g] : groups) {
     for (size_t i = 0; i < chosen.size(); ++i) {
@@ -338,9 +328,10 @@ SweepReport MakeSweepReport(const SweepStore& store,
         }
         const Group& g = *it->second;
         const MetricStats& s = g.metrics[i];
-        md += " " + Sci(s.median) + "; " + Sci(s.mean) + " [" + Sci(s.mean_lo) +
-              ", " + Sci(s.mean_hi) + "]; " + std::to_string(g.diverged) + "/" +
-              std::to_string(g.runs.size()) + " |";
+        md += " " + Sci3Cell(s.median) + "; " + Sci3Cell(s.mean) + " [" +
+              Sci3Cell(s.mean_lo) + ", " + Sci3Cell(s.mean_hi) + "]; " +
+              std::to_string(g.diverged) + "/" + std::to_string(g.runs.size()) +
+              " |";
       }
       md += "\n";
     }
