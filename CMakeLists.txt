@@ -21,7 +21,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 if(RFPT_FUZZ)
   # The fuzz build instruments our code and toml++'s parser (header-only here, see
-  # src/io/scenario_file.cc); nothing else is built.
+  # src/io/toml_parse.h); nothing else is built.
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "RFPT_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
   endif()

@@ -14,7 +14,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   # NDEBUG on purpose: the release-like setting in which toml++ would turn its preconditions
-  # into assumptions (see src/io/scenario_file.cc). -g1: line tables only, to build faster.
+  # into assumptions (see src/io/toml_parse.h). -g1: line tables only, to build faster.
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DRFPT_FUZZ=ON -DCMAKE_BUILD_TYPE=Fuzz \
     -DCMAKE_CXX_FLAGS_FUZZ="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_FUZZ="-O1 -g1 -DNDEBUG" > /dev/null
 fi

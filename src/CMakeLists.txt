@@ -3,7 +3,8 @@
 #   rfpt_plant       the Plant interface, the MuJoCo callback bridge, MuJoCo error handling
 #   rfpt_plants      the plants (src/plants/<family>/) and the plant registry
 #   rfpt_sim         scenarios, the Episode loop, metrics
-#   rfpt_io          scenario TOML, trace CSV, summaries (JSON/CSV/Markdown), atomic files
+#   rfpt_io          the strict TOML reader, scenario and tuned-gain files, --set, the data
+#                    directory; trace CSV, summaries (JSON/CSV/Markdown), atomic files
 #   rfpt_experiment  run specs and batches
 #   rfpt_paper       the paper's claims (validate)
 #   rfpt_sweep_spec  the sweep file and its resolved runs (no SQLite: the fuzz build has it)
@@ -32,9 +33,10 @@ rfpt_library(rfpt_sim sim/scenario.cc sim/metrics.cc sim/episode.cc sim/stop.cc
   sim/signal_models.cc)
 target_link_libraries(rfpt_sim PUBLIC rfpt_plant rfpt_control)
 
-rfpt_library(rfpt_io io/atomic_file.cc io/trace.cc io/scenario_file.cc io/report.cc
-  io/json_check.cc
-  io/metadata.cc io/toml_parse.cc)
+rfpt_library(rfpt_io io/atomic_file.cc io/trace.cc io/report.cc io/json_check.cc
+  io/metadata.cc io/toml_parse.cc io/schema_reader.cc io/overrides.cc
+  io/robustness_keys.cc io/scenario_sections.cc io/scenario_file.cc io/plant_cache.cc
+  io/data_dir.cc io/tuned_gains.cc)
 if(RFPT_FUZZ)
   # toml++ compiled into this library, instrumented, instead of Debian's shared one.
   target_link_libraries(rfpt_io PUBLIC rfpt_sim rfpt_plants)
@@ -56,7 +58,7 @@ add_library(rfpt_core INTERFACE)
 target_link_libraries(rfpt_core INTERFACE rfpt_paper rfpt_experiment rfpt_io rfpt_sim
                       rfpt_plants rfpt_plant rfpt_control)
 
-rfpt_library(rfpt_sweep_spec sweep/sweep.cc)
+rfpt_library(rfpt_sweep_spec sweep/sweep_file.cc sweep/sweep.cc)
 if(RFPT_FUZZ)
   target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_io rfpt_sim)
   target_compile_definitions(rfpt_sweep_spec PRIVATE TOML_HEADER_ONLY=1)

@@ -102,7 +102,7 @@ std::string LoadError(const std::filesystem::path& file,
 
 // toml++ 3.3.0's parse_key precondition fails on these (fixed upstream later):
 // an error, never an abort or an assumption (see the top of
-// io/scenario_file.cc), in the file and in --set.
+// io/toml_parse.h), in the file and in --set.
 TEST(ScenarioErrors, InputsThatBreakTheTomlParsersPreconditions) {
   const std::filesystem::path file = tu::ScratchDir("scenario_pre") / "p.toml";
   for (const char* text : {"[}", "[[[1]]]", "a = 1\n[}\n"}) {

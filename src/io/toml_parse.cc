@@ -1,9 +1,10 @@
+// Reading a text file and parsing it as TOML, errors as ScenarioError.
 #include "io/toml_parse.h"
 
 #include <fstream>
 #include <sstream>
 
-#include "io/scenario_file.h"
+#include "io/scenario_error.h"
 
 namespace rfpt {
 

@@ -1,5 +1,5 @@
-// The one way our code includes toml++ (scenario and sweep files), and the
-// reading and parsing both kinds share.
+// The one way our code includes toml++ (scenario, sweep and tuned-gain
+// files), and the reading and parsing they share.
 #pragma once
 
 #include <stdexcept>
@@ -29,6 +29,9 @@ struct TomlPreconditionFailed : std::runtime_error {
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "io/overrides.h"
 
 namespace rfpt {
 
@@ -40,5 +43,11 @@ std::string ReadTextFile(const std::filesystem::path& file,
 // toml::parse, with a syntax error (or a broken parser precondition) as a
 // ScenarioError naming the file and, where known, the line.
 toml::table ParseToml(std::string_view text, const std::filesystem::path& file);
+
+// ParseToml, then `overrides` applied on top (io/overrides.cc): an override's
+// value is parsed under the source name "--set KEY", which SchemaReader names.
+toml::table ParseWithOverrides(std::string_view text,
+                               const std::filesystem::path& file,
+                               const std::vector<ScenarioOverride>& overrides);
 
 }  // namespace rfpt

@@ -127,7 +127,7 @@ void Exercise(std::string_view input) {
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   rfpt::InstallMujocoErrorHandlers();
   // This build compiles toml++'s parser header-only, with NDEBUG: unless
-  // io/scenario_file.cc keeps its preconditions as checks, "[}" would be an
+  // io/toml_parse.h keeps its preconditions as checks, "[}" would be an
   // assumption broken (undefined behaviour) rather than this error.
   try {
     rfpt::ParseScenarioText("[}", "precondition.toml");

@@ -1,0 +1,49 @@
+// The section readers of a scenario file: each reads one table ([nominal]'s
+// sums of sines, [[disturbance]], [sensor], [actuator], [plant],
+// [initial_model], [gains], [metrics]) strictly into the Scenario.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "control/registry.h"
+#include "io/schema_reader.h"
+#include "sim/scenario.h"
+
+namespace rfpt {
+
+// A sum of sines at parent[key]: [{ sin = a, omega = w, phase = φ },
+// { cos = a, omega = w }, { const = a }]; empty when absent.
+SineSum ReadSines(const SchemaReader& r, const toml::table& parent,
+                  const std::string& path, std::string_view key);
+
+// [gains] (controller == nullptr: gains shared by every controller that
+// declares them) or [gains.<controller>] (only that controller's gains),
+// checked against the gains' declarations.
+void ReadGains(const SchemaReader& r, const toml::table& t,
+               const std::string& path, const ControllerInfo* controller,
+               GainOverrides& out);
+
+// The sections below need s.plant and s.duration read.
+
+// [disturbance] (method §4's enveloped table) or [[disturbance]] terms
+// (method §9).
+void ReadDisturbance(const SchemaReader& r, const toml::table& root,
+                     Scenario& s);
+// [sensor] and [actuator] (method §9).
+void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
+                           Scenario& s);
+// [plant] (method §9's mismatch): `scale` turns s.plant into its scaled copy.
+void ReadPlantMismatch(const SchemaReader& r, const toml::table& root,
+                       Scenario& s);
+// [initial_model] over the plant's own Θ̂_0.
+void ReadInitialModel(const SchemaReader& r, const toml::table& root,
+                      Scenario& s);
+// [gains] and [gains.<controller>].
+void ReadGainTables(const SchemaReader& r, const toml::table& root,
+                    Scenario& s);
+// [metrics]: method §6's time windows.
+void ReadMetricWindows(const SchemaReader& r, const toml::table& root,
+                       Scenario& s);
+
+}  // namespace rfpt
