@@ -22,20 +22,15 @@ CLI::Validator PositiveSeconds() {
 }
 
 void ApplyDuration(Scenario& scenario, double duration, long max_cycles) {
-  if (duration > 0) {
-    if (duration > scenario.duration * (1 + 1e-12)) {
-      char msg[400];
-      std::snprintf(msg, sizeof(msg),
-                    "--duration %g s is longer than scenario %s (%g s): it "
-                    "runs only the first T seconds; use --set duration=%g to "
-                    "lengthen the scenario itself",
-                    duration, scenario.name.c_str(), scenario.duration,
-                    duration);
-      throw std::invalid_argument(msg);
-    }
-    scenario.duration = duration;
-  }
-  CheckRunLength(scenario, max_cycles);
+  ShortenRun(scenario, duration, max_cycles, [&] {
+    char msg[400];
+    std::snprintf(msg, sizeof(msg),
+                  "--duration %g s is longer than scenario %s (%g s): it "
+                  "runs only the first T seconds; use --set duration=%g to "
+                  "lengthen the scenario itself",
+                  duration, scenario.name.c_str(), scenario.duration, duration);
+    return std::string(msg);
+  });
 }
 
 void AddMaxCyclesOption(CLI::App* sub, long& max_cycles) {

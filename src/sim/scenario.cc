@@ -72,6 +72,16 @@ void CheckRunLength(const Scenario& s, long max_cycles) {
   s.cycles();  // N ≥ 1
 }
 
+void ShortenRun(Scenario& s, double duration, long max_cycles,
+                const std::function<std::string()>& too_long) {
+  if (duration > 0) {
+    if (duration > s.duration * (1 + 1e-12))
+      throw std::invalid_argument(too_long());
+    s.duration = duration;
+  }
+  CheckRunLength(s, max_cycles);
+}
+
 Scenario BuiltinScenario(bool disturbed,
                          std::shared_ptr<const PlantModel> plant) {
   if (plant->type_name() != "coupled_vdp") {

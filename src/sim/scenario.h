@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -78,6 +79,13 @@ struct Scenario {
 // Throws std::invalid_argument naming the scenario, its cycle count, the limit
 // and the trace size when s.cycles() > max_cycles (or s.cycles() throws).
 void CheckRunLength(const Scenario& s, long max_cycles);
+
+// Only the first `duration` seconds of `s` (0: all of it), then
+// CheckRunLength. A duration longer than the scenario's (beyond rounding) is
+// refused with std::invalid_argument(too_long()): its windows and disturbance
+// were written for its own length, which `--set duration=T` changes.
+void ShortenRun(Scenario& s, double duration, long max_cycles,
+                const std::function<std::string()>& too_long);
 
 // Method §3–4's defaults on the paper's plant: "nominal" (no disturbance) or
 // "disturbed"; `plant` must be the coupled_vdp plant.

@@ -51,15 +51,11 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
     try {
       base = LoadScenarioFile(spec_.scenario_file, overrides);
       resolved_text = ResolvedScenarioText(spec_.scenario_file, overrides);
-      if (spec_.duration > 0) {
-        if (spec_.duration > base.duration * (1 + 1e-12)) {
-          throw ScenarioError("duration " + FloatToml(spec_.duration) +
-                              " s is longer than the scenario's " +
-                              FloatToml(base.duration) + " s");
-        }
-        base.duration = spec_.duration;
-      }
-      CheckRunLength(base, max_cycles);
+      ShortenRun(base, spec_.duration, max_cycles, [&] {
+        return "duration " + FloatToml(spec_.duration) +
+               " s is longer than the scenario's " + FloatToml(base.duration) +
+               " s";
+      });
       auto model = models.find(base.plant->path());
       if (model == models.end()) {
         model = models
