@@ -14,6 +14,7 @@
 #include "sweep/store.h"
 #include "tune/tune_report.h"
 #include "tune/tuning.h"
+#include "util/format.h"
 
 namespace rfpt::cli {
 namespace {
@@ -38,11 +39,7 @@ std::string CommandLine(const TuneOptions& opt) {
                   std::to_string(opt.replicates) + " --held-out " +
                   std::to_string(opt.held_out) + " --seed " +
                   std::to_string(opt.seed);
-  if (opt.duration > 0) {
-    char b[32];
-    std::snprintf(b, sizeof(b), " --duration %g", opt.duration);
-    c += b;
-  }
+  if (opt.duration > 0) c += " --duration " + Short(opt.duration);
   return c;
 }
 
@@ -162,8 +159,8 @@ int TuneAll(const TuneOptions& opt) {
             "tune: %-12s %d evaluations x %zu runs: objective %s -> %s "
             "(%.1f s)\n",
             r.controller.c_str(), plan.budget, runs_per_evaluation,
-            TuningNumber(r.train_default).c_str(),
-            TuningNumber(r.train_tuned).c_str(), r.seconds);
+            Sci3(r.train_default).c_str(), Sci3(r.train_tuned).c_str(),
+            r.seconds);
         WriteFileAtomically(out / (r.controller + ".toml"), GainsToml(r, plan));
       },
       [](const std::string& name) {

@@ -1,16 +1,8 @@
 #include "experiment/run_id.h"
 
-#include <charconv>
+#include "util/format.h"
 
 namespace rfpt {
-
-std::string ShortestFloat(double v) {
-  char buf[64];
-  const auto end = std::to_chars(buf, buf + sizeof(buf), v).ptr;
-  std::string s(buf, end);
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
-}
 
 RunIdHasher::RunIdHasher(std::string_view scenario_text,
                          std::string_view model_bytes) {
@@ -21,7 +13,7 @@ std::string RunIdHasher::Id(double duration, std::string_view controller,
                             std::string_view controller_bytes, uint64_t seed,
                             uint64_t replicate) const {
   Fnv128 id = scenario_part_;  // the same stream as hashing it all per run
-  id.Add(ShortestFloat(duration)).Add(controller);
+  id.Add(FloatToml(duration)).Add(controller);
   // A built-in adds nothing here, so its ids are those of before plug-ins.
   if (!controller_bytes.empty()) id.Add("library").Add(controller_bytes);
   id.Add(std::to_string(seed)).Add(std::to_string(replicate));

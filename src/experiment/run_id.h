@@ -43,9 +43,4 @@ class RunIdHasher {
 
 std::string RunId(const RunIdentity& run);
 
-// `v` as the shortest decimal that reads back to it, with ".0" when it has
-// neither a point nor an exponent (TOML's float syntax); the duration's text
-// in a run id.
-std::string ShortestFloat(double v);
-
 }  // namespace rfpt

@@ -5,6 +5,7 @@
 
 #include "io/json.h"
 #include "sweep/stats.h"
+#include "util/format.h"
 
 namespace rfpt {
 namespace {
@@ -24,22 +25,14 @@ void WriteInterval(JsonWriter& w, const std::vector<double>& v,
   w.EndObject();
 }
 
-std::string Sci(double v) { return TuningNumber(v); }
-
 std::string MeanWithInterval(const std::vector<double>& v,
                              const std::string& stream) {
   const auto [lo, hi] =
       BootstrapMeanInterval(v, kBootstrapResamples, kBootstrapSeed, stream);
-  return Sci(Mean(v)) + " [" + Sci(lo) + ", " + Sci(hi) + "]";
+  return Sci3(Mean(v)) + " [" + Sci3(lo) + ", " + Sci3(hi) + "]";
 }
 
 }  // namespace
-
-std::string TuningNumber(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.3e", v);
-  return b;
-}
 
 std::string GainsToml(const ControllerReport& r, const TuningPlan& plan) {
   std::string t = "# Tuned gains of " + r.controller +
@@ -48,13 +41,10 @@ std::string GainsToml(const ControllerReport& r, const TuningPlan& plan) {
                   plan.command +
                   "\n"
                   "# Objective, mean rms_e over the training runs: default " +
-                  Sci(r.train_default) + ", tuned " + Sci(r.train_tuned) +
+                  Sci3(r.train_default) + ", tuned " + Sci3(r.train_tuned) +
                   "\n[gains." + r.controller + "]\n";
-  for (size_t i = 0; i < r.dims.size(); ++i) {
-    char b[64];
-    std::snprintf(b, sizeof(b), "%.17g", r.tuned_gains[i]);
-    t += r.dims[i].name + " = " + b + "\n";
-  }
+  for (size_t i = 0; i < r.dims.size(); ++i)
+    t += r.dims[i].name + " = " + Short(r.tuned_gains[i], 17) + "\n";
   return t;
 }
 
@@ -134,13 +124,11 @@ std::string TuningReportMarkdown(const std::vector<ControllerReport>& reports,
   for (const ControllerReport& r : reports) {
     std::string g;
     for (size_t i = 0; i < r.dims.size(); ++i) {
-      char b[96];
-      std::snprintf(b, sizeof(b), "%s%s %.3g → %.3g", i ? ", " : "",
-                    r.dims[i].name.c_str(), r.dims[i].start, r.tuned_gains[i]);
-      g += b;
+      g += (i ? ", " : "") + r.dims[i].name + " " + Short(r.dims[i].start, 3) +
+           " → " + Short(r.tuned_gains[i], 3);
     }
-    md += "| " + r.controller + " | " + g + " | " + Sci(r.train_default) +
-          " | " + Sci(r.train_tuned) + " |\n";
+    md += "| " + r.controller + " | " + g + " | " + Sci3(r.train_default) +
+          " | " + Sci3(r.train_tuned) + " |\n";
   }
   md += "\n| controller | scenario | default | tuned |\n|---|---|---:|---:|\n";
   for (const ControllerReport& r : reports) {

@@ -15,7 +15,5 @@ std::string TuningReportJson(const std::vector<ControllerReport>& reports,
                              const TuningPlan& plan);
 std::string TuningReportMarkdown(const std::vector<ControllerReport>& reports,
                                  const TuningPlan& plan);
-// "%.3e": the reports' and the command's printed numbers.
-std::string TuningNumber(double v);
 
 }  // namespace rfpt

@@ -12,15 +12,10 @@
 #include "io/toml_parse.h"
 #include "sweep/run_sweep.h"
 #include "sweep/stats.h"
+#include "util/format.h"
 
 namespace rfpt {
 namespace {
-
-std::string Digits17(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.17g", v);
-  return b;
-}
 
 GainOverrides AsOverrides(const std::vector<TuneDimension>& dims,
                           const std::vector<double>& gains) {
@@ -54,7 +49,7 @@ std::vector<TuneDimension> DimensionsOf(const ControllerInfo& controller,
 std::string GainsText(const GainOverrides& gains) {
   std::string t;
   for (const auto& [name, value] : gains)
-    t += (t.empty() ? "" : ",") + name + "=" + Digits17(value);
+    t += (t.empty() ? "" : ",") + name + "=" + Short(value, 17);
   return t;
 }
 
@@ -74,7 +69,7 @@ std::vector<double> TuningRuns::Values(
   // is the scenario's text with them (a path is its file, always).
   std::vector<ScenarioOverride> overrides;
   for (const auto& [name, value] : gains)
-    overrides.push_back({"gains." + controller + "." + name, Digits17(value)});
+    overrides.push_back({"gains." + controller + "." + name, Short(value, 17)});
   for (const Scenario* base : bases) {
     auto model = model_bytes_.find(base->plant->path());
     if (model == model_bytes_.end()) {
