@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "plant/axes.h"
+#include "core/axes.h"
 
 namespace rfpt::render {
 

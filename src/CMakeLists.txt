@@ -1,4 +1,6 @@
 # One library per concern, each linking only what it needs (see README, "Structure"):
+#   rfpt_axes        the run-time sized axis and parameter vectors (core/axes.h; Eigen only),
+#                    below the controllers and the plants alike
 #   rfpt_control     controllers generic in N × P, gains, the controller registry (Eigen only)
 #   rfpt_plant       the Plant interface, the MuJoCo callback bridge, MuJoCo error handling
 #   rfpt_plants      the plants (src/plants/<family>/) and the plant registry
@@ -18,11 +20,15 @@ function(rfpt_library name)
   target_link_libraries(${name} PRIVATE rfpt_warnings)
 endfunction()
 
+add_library(rfpt_axes INTERFACE)
+target_include_directories(rfpt_axes INTERFACE ${RFPT_SRC})
+target_link_libraries(rfpt_axes INTERFACE Eigen3::Eigen)
+
 rfpt_library(rfpt_control control/gains.cc control/registry.cc)
-target_link_libraries(rfpt_control PUBLIC Eigen3::Eigen)
+target_link_libraries(rfpt_control PUBLIC rfpt_axes Eigen3::Eigen)
 
 rfpt_library(rfpt_plant plant/plant.cc plant/hooks.cc plant/mujoco_errors.cc)
-target_link_libraries(rfpt_plant PUBLIC rfpt_control mujoco::mujoco Eigen3::Eigen)
+target_link_libraries(rfpt_plant PUBLIC rfpt_axes rfpt_control mujoco::mujoco Eigen3::Eigen)
 
 rfpt_library(rfpt_plants plants/registry.cc plants/vdp/vdp_plant.cc plants/vdp/eq1_oracle.cc
   plants/planar_arm2/arm_plant.cc)

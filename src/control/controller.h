@@ -12,7 +12,7 @@
 #include <string_view>
 
 #include "control/gains.h"
-#include "plant/axes.h"
+#include "core/axes.h"
 
 namespace rfpt {
 

@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-#include "plant/axes.h"
+#include "core/axes.h"
 #include "plant/mujoco_util.h"
 
 namespace rfpt {

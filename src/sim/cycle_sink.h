@@ -6,7 +6,7 @@
 #include <span>
 
 #include "control/controller.h"
-#include "plant/axes.h"
+#include "core/axes.h"
 #include "sim/trajectory.h"
 
 namespace rfpt {

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "plant/axes.h"
+#include "core/axes.h"
 
 namespace rfpt {
 

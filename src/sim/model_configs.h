@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "plant/axes.h"
+#include "core/axes.h"
 #include "sim/trajectory.h"
 
 namespace rfpt {

@@ -17,7 +17,7 @@
 #include <memory>
 
 #include "control/controller.h"
-#include "plant/axes.h"
+#include "core/axes.h"
 #include "sim/scenario.h"
 
 namespace rfpt {

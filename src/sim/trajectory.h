@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "plant/axes.h"
+#include "core/axes.h"
 
 namespace rfpt {
 

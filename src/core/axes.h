@@ -1,4 +1,7 @@
 // Run-time sized per-axis and per-parameter vectors with fixed capacity.
+// Below every layer (Eigen only): the controllers (control/), the plants
+// (plant/, plants/) and everything above them share these types, so no layer
+// includes another just for them.
 //
 // The layers that serve every plant (episode loop, metrics, trace, renderer)
 // work on these: their size is set once when a run is built and their storage
