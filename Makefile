@@ -5,7 +5,8 @@ FUZZ_BUILD ?= build-fuzz
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build build-compute test run sweep tune asan bench bench-instr fuzz format clean
+.PHONY: all deps build build-compute test run sweep tune asan bench bench-instr fuzz format \
+        check-docs clean
 
 all: build
 
@@ -59,6 +60,10 @@ bench: build
 # Instruction counts per cycle under Callgrind: results/bench-instr.{json,md}.
 bench-instr: build
 	/usr/bin/python3 tools/bench_instr.py $(BUILD)/bin/instr_bench $(RESULTS)
+
+# No comment or document names a file, README section or method section that is not there.
+check-docs:
+	/usr/bin/python3 tools/check_docs_refs.py
 
 format:
 	clang-format -i --style=Google $$(git ls-files '*.h' '*.cc')

@@ -18,7 +18,7 @@ if(BUILD_TESTING)
   set_tests_properties(sweep_bench_smoke PROPERTIES LABELS bench)
 endif()
 
-# Instruction counts under Callgrind (make bench-instr, scripts/bench_instr.sh).
+# Instruction counts under Callgrind (make bench-instr, tools/bench_instr.py).
 add_executable(instr_bench instr_bench.cc)
 target_link_libraries(instr_bench PRIVATE rfpt_core rfpt_warnings)
 if(BUILD_TESTING AND NOT RFPT_SANITIZE)  # Valgrind cannot run an ASan binary

@@ -1,7 +1,7 @@
 // Instruction counts of the measured loops (issue 16): one case per process,
 // run under `valgrind --tool=callgrind --collect-atstart=no`; only the loop of
 // `cycles` control cycles is collected (Callgrind's client requests toggle it),
-// so start-up, model loading and warm-up stay outside. scripts/bench_instr.sh
+// so start-up, model loading and warm-up stay outside. tools/bench_instr.py
 // runs every case and divides by the cycles. Outside Valgrind the requests do
 // nothing and the program just runs.
 //

@@ -1,4 +1,4 @@
-# One library per concern, each linking only what it needs (see README, "Structure"):
+# One library per concern, each linking only what it needs (see README, "How it is built"):
 #   rfpt_axes        the run-time sized axis and parameter vectors (core/axes.h; Eigen only),
 #                    below the controllers and the plants alike
 #   rfpt_control     controllers generic in N × P, gains, the controller registry (Eigen only)

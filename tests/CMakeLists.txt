@@ -56,6 +56,10 @@ set_tests_properties(coupled_vdp_regression PROPERTIES TIMEOUT 120)
 add_test(NAME bench_table_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_table.py)
 
+# make check-docs: no comment or document names a file or section that is not there.
+add_test(NAME docs_refs_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_docs_refs.py)
+
 if(RFPT_WITH_RENDER)  # the page shows videos
   # The figures and the results page, on a real short results folder.
   set(PAGE_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/tmp/page_results)

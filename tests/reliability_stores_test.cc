@@ -366,7 +366,8 @@ TEST(Models, AnIncludeThatIsNotARegularFileIsRefused) {
       "FIFO include");
 }
 
-// SPEC §5 on tune: --evaluate naming another plant's scenario was dropped.
+// tune --evaluate naming another plant's scenario is refused (README,
+// "Tuning"), not dropped without a word.
 TEST(Tune, EvaluatingAnotherPlantsScenarioIsRefused) {
   const auto dir = tu::ScratchDir("rel24_tune_evaluate");
   ExpectBadInput(tu::RunCli("tune -c pd -s nominal --duration 0.01 --budget 2 "

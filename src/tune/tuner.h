@@ -5,7 +5,7 @@
 //
 // The objective is any function of the gains, so that the search can be
 // checked on functions with a known optimum; the tuning of a controller plugs
-// in the mean rms_e of its training runs (tune/objective.h).
+// in the mean rms_e of its training runs (src/cli/tune_command.cc).
 #pragma once
 
 #include <cstdint>
