@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "control/registry.h"
 #include "experiment/batch.h"
@@ -175,6 +174,21 @@ TEST(MassClamp, OnlyWhereTheInertiaIsInverted) {
   }
 }
 
+// Each plant of the registry has its expectations, with a band for every
+// controller of the registry and none for a controller it does not have.
+TEST(Registry, EveryPlantHasItsTestExpectations) {
+  std::vector<std::string> controllers;
+  for (const ControllerInfo& c : AllControllers())
+    controllers.emplace_back(c.name);
+  for (const tu::PlantCase& p : tu::AllPlantCases()) {
+    std::vector<std::string> banded;
+    for (const auto& [name, measured] : tu::ExpectationsOf(p.plant).tracking)
+      banded.push_back(name);
+    EXPECT_THAT(banded, ::testing::UnorderedElementsAreArray(controllers))
+        << p.plant;
+  }
+}
+
 struct ControllerOnPlant {
   std::string controller;
   tu::PlantCase plant;
@@ -233,43 +247,10 @@ TEST_P(EveryControllerOnEveryPlant, ComputeIsRepeatableUntilAdvance) {
   }
 }
 
-// rms_e and ‖Θ̂ − Θ‖ after 2 s on the nominal scenario, as measured with
-// `rfptbench compare -s nominal,chain3-nominal --duration 2`. The bands are
-// tight enough that a controller with its adaptation, its RFPT deformation
-// or its model terms switched off falls outside it.
-struct Measured {
-  double rms_e;
-  double theta_err;  // 0: not adaptive, Θ̂ stays Θ̂_0
-};
-const std::map<std::string, std::map<std::string, Measured>> kMeasured = {
-    {"coupled_vdp",
-     {{"pd", {1.331e-1, 0}},
-      {"ct", {5.215e-2, 0}},
-      {"aidcr", {1.893e-3, 16.173}},
-      {"maidcr", {7.497e-3, 15.150}},
-      {"rfpt", {1.632e-3, 0}},
-      {"rfpt-maidcr", {7.008e-4, 15.060}},
-      {"slotine-li", {2.253e-3, 15.566}}}},
-    {"vdp_chain3",
-     {{"pd", {1.412e-1, 0}},
-      {"ct", {5.465e-2, 0}},
-      {"aidcr", {2.952e-3, 18.124}},
-      {"maidcr", {8.799e-3, 16.246}},
-      {"rfpt", {1.755e-3, 0}},
-      {"rfpt-maidcr", {7.919e-4, 16.181}},
-      {"slotine-li", {3.438e-3, 16.876}}}},
-    // `rfptbench compare -s arm-nominal --duration 2`: Θ̂_0 is 36.362 from
-    // Θ_true, and what aidcr learns in 2 s (0.007) is small but not zero.
-    {"planar_arm2",
-     {{"pd", {5.284e-2, 0}},
-      {"ct", {2.181e-2, 0}},
-      {"aidcr", {2.177e-2, 36.35533}},
-      {"maidcr", {2.127e-2, 36.04705}},
-      {"rfpt", {3.439e-4, 0}},
-      {"rfpt-maidcr", {3.766e-4, 36.04205}},
-      {"slotine-li", {3.640e-3, 20.81743}}}},
-};
-
+// rms_e and ‖Θ̂ − Θ‖ after 2 s on the nominal scenario near the values each
+// plant's expectations hold (tests/plants/<plant>_expectations.h). The bands
+// are tight enough that a controller with its adaptation, its RFPT
+// deformation or its model terms switched off falls outside it.
 TEST_P(EveryControllerOnEveryPlant, TracksAsMeasured) {
   Scenario s = tu::ShippedScenario(GetParam().plant.nominal);
   s.duration = 2.0;
@@ -277,8 +258,8 @@ TEST_P(EveryControllerOnEveryPlant, TracksAsMeasured) {
   const EpisodeResult r = ep.Run();
   ASSERT_FALSE(r.diverged_at.has_value());
   EXPECT_EQ(r.cycles_run, 20000);
-  const Measured m =
-      kMeasured.at(GetParam().plant.plant).at(GetParam().controller);
+  const tu::Measured m = tu::ExpectationsOf(GetParam().plant.plant)
+                             .tracking.at(GetParam().controller);
   EXPECT_GT(r.metrics.rms_e, 0.8 * m.rms_e);
   EXPECT_LT(r.metrics.rms_e, 1.25 * m.rms_e);
   const double initial = (s.theta0 - s.plant->theta_true()).norm();

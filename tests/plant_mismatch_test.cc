@@ -126,17 +126,15 @@ TEST(PlantMismatch, SelfCheckFollowsTheScale) {
     EXPECT_EQ(scaled->Scaled({{first, 2.0}})->scale().at(first), 2.5);
     // The controllers' initial model is not the plant's truth: it stays.
     EXPECT_EQ(scaled->theta_initial(), plant->theta_initial()) << p.plant;
-    if (p.plant == "planar_arm2") {
-      // Every a_i is linear in the masses and in g, b_i in the damping.
-      EXPECT_NEAR(scaled->theta_true()(4), plant->theta_true()(4) * 1.25 * 1.25,
-                  1e-12);
-      EXPECT_NEAR(scaled->theta_true()(1), plant->theta_true()(1) * 1.25,
-                  1e-12);
-      continue;
+    // The plant's Θ layout says which entries scale how.
+    const auto& entries = tu::ExpectationsOf(p.plant).scaled_entries;
+    EXPECT_FALSE(entries.empty()) << p.plant;
+    for (const tu::ScaledEntry& e : entries) {
+      double expected = plant->theta_true()(e.index);
+      for (int k = 0; k < e.degree; ++k) expected *= 1.25;
+      EXPECT_NEAR(scaled->theta_true()(e.index), expected, e.tolerance)
+          << p.plant << ": Θ entry " << e.index;
     }
-    EXPECT_EQ(scaled->theta_true()(0), 1.25 * plant->theta_true()(0));
-    // μ·c scales with both.
-    EXPECT_EQ(scaled->theta_true()(2), plant->theta_true()(2) * 1.25 * 1.25);
   }
 }
 

@@ -1,4 +1,5 @@
-// Shared test helpers: the shipped files and temporary variants of them.
+// Shared test helpers: the shipped files and temporary variants of them, the
+// registry's plants and their test expectations.
 #pragma once
 
 #include <filesystem>
@@ -9,6 +10,8 @@
 #include <vector>
 
 #include "io/scenario_file.h"
+#include "plants/expectations.h"
+#include "plants/registry.h"
 
 namespace rfpt::testing_util {
 
@@ -22,25 +25,31 @@ inline Scenario ShippedScenario(const std::string& name) {
   return LoadScenarioFile(DataDir() / "scenarios" / (name + ".toml"));
 }
 
-// Every shipped plant with its nominal and disturbed scenarios: the generic
-// suites run over all of them.
+// Every plant of the registry (src/plants/registry.h) with its nominal and
+// disturbed scenarios: the generic suites run over all of them.
 struct PlantCase {
   std::string plant;
   std::string model;
   std::string nominal;
   std::string disturbed;
 };
-// The van der Pol plants only (eq. 1 and its oracle).
-inline std::vector<PlantCase> VdpPlantCases() {
-  return {
-      {"coupled_vdp", "coupled_vdp.xml", "nominal", "disturbed"},
-      {"vdp_chain3", "vdp_chain3.xml", "chain3-nominal", "chain3-disturbed"}};
-}
 inline std::vector<PlantCase> AllPlantCases() {
-  return {
-      {"coupled_vdp", "coupled_vdp.xml", "nominal", "disturbed"},
-      {"vdp_chain3", "vdp_chain3.xml", "chain3-nominal", "chain3-disturbed"},
-      {"planar_arm2", "planar_arm2.xml", "arm-nominal", "arm-disturbed"}};
+  std::vector<PlantCase> cases;
+  for (const PlantType& t : AllPlants()) {
+    const std::string prefix(t.scenario_prefix);
+    cases.push_back({std::string(t.name), std::string(t.model_file),
+                     prefix + "nominal", prefix + "disturbed"});
+  }
+  return cases;
+}
+// The van der Pol plants only (eq. 1 and its oracle), as their expectations
+// say (tests/plants/).
+inline std::vector<PlantCase> VdpPlantCases() {
+  std::vector<PlantCase> cases;
+  for (const PlantCase& p : AllPlantCases()) {
+    if (ExpectationsOf(p.plant).eq1) cases.push_back(p);
+  }
+  return cases;
 }
 
 // MuJoCo warnings fail the running test (test_main.cc) unless one of these
