@@ -31,16 +31,12 @@
 namespace rfpt {
 namespace {
 
-// The plants the per-controller benchmarks run on, each on its disturbed
-// scenario (tools/bench_table.py divides each plant's rows by its own
-// BM_BareStep/<plant>).
-struct BenchPlant {
-  const char* plant;
-  const char* scenario;
-};
-constexpr BenchPlant kBenchPlants[] = {{"coupled_vdp", "disturbed"},
-                                       {"vdp_chain3", "chain3-disturbed"},
-                                       {"planar_arm2", "arm-disturbed"}};
+// The per-controller benchmarks run on every plant of the registry, each on
+// its disturbed scenario (tools/bench_table.py divides each plant's rows by
+// its own BM_BareStep/<plant>).
+std::string DisturbedScenarioOf(const PlantType& p) {
+  return std::string(p.scenario_prefix) + "disturbed";
+}
 
 // A shipped scenario (with its plant), loaded once on first use. Episodes keep
 // a reference to it, so it lives until the process exits.
@@ -283,21 +279,20 @@ void BM_Episode(benchmark::State& state, std::string controller,
 }
 
 void RegisterPerController() {
-  for (const BenchPlant& p : kBenchPlants) {
+  for (const PlantType& p : AllPlants()) {
     for (const ControllerInfo& info : AllControllers()) {
       const std::string name(info.name);
       benchmark::RegisterBenchmark(
-          (std::string("BM_ClosedLoopStep/") + p.plant + "/" + name).c_str(),
-          BM_ClosedLoopStep, std::string(p.scenario), name);
+          ("BM_ClosedLoopStep/" + std::string(p.name) + "/" + name).c_str(),
+          BM_ClosedLoopStep, DisturbedScenarioOf(p), name);
     }
   }
-  for (const BenchPlant& p : kBenchPlants) {
+  for (const PlantType& p : AllPlants()) {
     for (const ControllerInfo& info : AllControllers()) {
       const std::string name(info.name);
       benchmark::RegisterBenchmark(
-          (std::string("BM_ControllerCompute/") + p.plant + "/" + name)
-              .c_str(),
-          BM_ControllerCompute, std::string(p.scenario), name);
+          ("BM_ControllerCompute/" + std::string(p.name) + "/" + name).c_str(),
+          BM_ControllerCompute, DisturbedScenarioOf(p), name);
     }
   }
   for (const ControllerInfo& info : AllControllers()) {

@@ -6,7 +6,9 @@ results=${2:-results}
 bin="$build/bin/rfptbench"
 mkdir -p "$results"
 
-echo "== rfptbench compare: 7 controllers x 2 scenarios, 20 s each"
+controllers=$("$bin" describe --json | /usr/bin/python3 -c \
+  'import json, sys; print(len(json.load(sys.stdin)["controllers"]))')
+echo "== rfptbench compare: $controllers controllers x 2 scenarios, 20 s each"
 "$bin" compare --out "$results" --jobs 2
 echo
 echo "== rfptbench compare --gains scenarios/tuned: the shipped tuned gains (make tune) on"
@@ -44,8 +46,8 @@ for s in nominal disturbed; do
 done
 echo
 echo "== figures and the results page"
-/usr/bin/python3 tools/figures.py "$results"
-/usr/bin/python3 tools/make_page.py "$results"
+/usr/bin/python3 tools/figures.py --rfptbench "$bin" "$results"
+/usr/bin/python3 tools/make_page.py --rfptbench "$bin" "$results"
 echo
 echo "Open $(realpath "$results/index.html")"
 exit "$status"

@@ -69,11 +69,13 @@ if(RFPT_WITH_RENDER)  # the page shows videos
   add_test(NAME figures_test
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_figures.py ${PAGE_RESULTS}
                    --chain ${PAGE_RESULTS}-chain3 --arm ${PAGE_RESULTS}-arm)
-  set_tests_properties(figures_test PROPERTIES FIXTURES_REQUIRED page_results FIXTURES_SETUP figures)
+  set_tests_properties(figures_test PROPERTIES FIXTURES_REQUIRED page_results FIXTURES_SETUP figures
+                       ENVIRONMENT RFPTBENCH=$<TARGET_FILE:rfptbench>)
   add_test(NAME page_test
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_page.py ${PAGE_RESULTS}
                    ${CMAKE_BINARY_DIR}/artifacts/results_page.png --expect-videos 2 --video-seconds 2)
-  set_tests_properties(page_test PROPERTIES FIXTURES_REQUIRED "page_results;figures" TIMEOUT 120)
+  set_tests_properties(page_test PROPERTIES FIXTURES_REQUIRED "page_results;figures" TIMEOUT 120
+                       ENVIRONMENT RFPTBENCH=$<TARGET_FILE:rfptbench>)
 endif()
 # The test replaces the global operator new/delete with malloc/free; GCC 12 flags the pair
 # it inlines from the standard library as mismatched although both sides are ours.

@@ -6,6 +6,8 @@ Runs build/bin/instr_bench once per case under `valgrind --tool=callgrind
 OUT_DIR/bench-instr.json and OUT_DIR/bench-instr.md: instructions per cycle, the ratio to the
 bare step, and for two cases a second run's deviation (instruction counts do not wobble as
 wall-clock times do).
+The controllers come from `rfptbench describe --json` (the rfptbench next to INSTR_BENCH,
+unless --rfptbench or --describe says otherwise).
 Usage: tools/bench_instr.py INSTR_BENCH OUT_DIR [--cycles N]
 """
 import argparse
@@ -17,9 +19,15 @@ import subprocess
 import sys
 import tempfile
 
-CONTROLLERS = ["pd", "ct", "aidcr", "maidcr", "rfpt", "rfpt-maidcr", "slotine-li"]
-CASES = (["bare", "bare_scene", "plant"] + [f"closed/{c}" for c in CONTROLLERS] + ["trace/rfpt-maidcr"])
+import rfpt_describe
+
 REPEATED = ["bare", "closed/rfpt-maidcr"]
+
+
+def all_cases(controllers):
+    """Every case: the engine alone, each controller's closed loop, one loop with a trace."""
+    return (["bare", "bare_scene", "plant"] + [f"closed/{c}" for c in controllers] +
+            ["trace/rfpt-maidcr"])
 
 
 def count(binary, case, cycles, work):
@@ -42,14 +50,27 @@ def main():
     p.add_argument("instr_bench")
     p.add_argument("out_dir")
     p.add_argument("--cycles", type=int, default=20000)
-    p.add_argument("--cases", help="comma-separated subset of: " + ", ".join(CASES))
+    p.add_argument("--cases", help="comma-separated subset of: bare, bare_scene, plant, "
+                   "closed/<controller>, trace/rfpt-maidcr (default: all, every controller)")
     p.add_argument("--max-repeat-deviation", type=float,
                    help="exit 1 when a repeated case differs by more (e.g. 0.005)")
+    rfpt_describe.add_arguments(p)
     args = p.parse_args()
     if shutil.which("valgrind") is None:
         print("bench_instr: error: valgrind not found (make deps installs it)", file=sys.stderr)
         return 2
-    cases = args.cases.split(",") if args.cases else CASES
+    if args.cases:
+        cases = args.cases.split(",")
+    else:
+        try:
+            sibling = os.path.join(os.path.dirname(os.path.abspath(args.instr_bench)),
+                                   "rfptbench")
+            desc = rfpt_describe.load(args, rfptbench=args.rfptbench or (
+                sibling if os.path.exists(sibling) else None))
+        except rfpt_describe.DescribeError as e:
+            print(f"bench_instr: error: {e}", file=sys.stderr)
+            return 2
+        cases = all_cases(rfpt_describe.controllers(desc))
     os.makedirs(args.out_dir, exist_ok=True)
     rows = {}
     with tempfile.TemporaryDirectory() as work:

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Draw the counterparts of the paper's Figs. 1-11 (and an overview) from `rfptbench compare`.
 
-Reads RESULTS_DIR/summary.json and RESULTS_DIR/runs/<scenario>/<controller>/trace.csv and
-writes RESULTS_DIR/figures/figNN.{png,svg}, overview.{png,svg} and captions.json (used by
+Reads RESULTS_DIR/summary.json and RESULTS_DIR/runs/<scenario>/<controller>/trace.csv, and
+the trace's column names by quantity from `rfptbench describe --json` (tools/rfpt_describe.py
+says where it finds it), and writes RESULTS_DIR/figures/figNN.{png,svg}, overview.{png,svg} and captions.json (used by
 tools/make_page.py).  Restyle freely: colours, line styles and sizes are set in STYLE below,
 and each figure is one short function.
 """
@@ -21,6 +22,8 @@ import matplotlib.patches  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402  (after use("Agg"))
 import numpy as np  # noqa: E402
+
+import rfpt_describe  # noqa: E402
 
 MAX_POINTS = 4000        # long traces are thinned to about this many points per curve
 
@@ -97,9 +100,9 @@ class Results:
 
 
 class Trace:
-    """One trace.csv as named numpy columns: tr["e1_m"], tr.t, tr.axes("e", "m") -> (N, n)."""
+    """One trace.csv as named numpy columns: tr["e1_m"], tr.t."""
 
-    def __init__(self, path, plant):
+    def __init__(self, path, plant, time_column):
         try:
             with open(path) as f:
                 header = f.readline().strip().split(",")
@@ -116,27 +119,39 @@ class Trace:
             raise InputError(f"malformed {path}: {reason}")
         self.path = path
         self.col = {name: data[:, i] for i, name in enumerate(header)}
-        self.t = self.col["t_s"]
+        self.t = self.col[time_column]
 
     def __getitem__(self, name):
         return self.col[name]
 
 
-class Context:
-    """What a figure needs besides the trace: the plant's axes and parameters, and the
-    scenario's disturbance window."""
+def column_groups(desc, plant):
+    """The trace columns of summary.json's `plant` by quantity, from describe --json: {"t":
+    ["t_s"], "qN": ["qN1_m", …], …, "theta": [one per entry of Θ]}."""
+    try:
+        groups = rfpt_describe.plant(desc, plant["name"])["trace_column_groups"]
+    except (rfpt_describe.DescribeError, KeyError) as e:
+        raise InputError(f"rfptbench describe --json: {e}")
+    if [c for g in groups.values() for c in g] != plant["trace_columns"]:
+        raise InputError(f"summary.json's trace columns of {plant['name']} are not those of "
+                         "rfptbench describe --json (results of another rfptbench?)")
+    return groups
 
-    def __init__(self, plant, scenario):
+
+class Context:
+    """What a figure needs besides the trace: the plant's axes and parameters, the trace's
+    columns by quantity (describe --json), and the scenario's disturbance window."""
+
+    def __init__(self, plant, scenario, groups):
         self.plant = plant
         self.scenario = scenario
+        self.groups = groups
         self.n = len(plant["axes"])
 
-    def unit(self, i, suffix=""):
-        """Trace column unit of axis i: 'm' → 'm', 'mps', 'mps2'; force → 'N'."""
-        return self.plant["axes"][i]["unit"].replace(" ", "") + suffix
-
-    def force_unit(self, i):
-        return self.plant["axes"][i]["force_unit"].replace(" ", "")
+    def col(self, quantity, i):
+        """The trace column of `quantity` ("e", "qN", "F", "theta", …) on axis (or Θ entry)
+        i, 0-based."""
+        return self.groups[quantity][i]
 
     def label_unit(self, i):
         return self.plant["axes"][i]["unit"]
@@ -176,7 +191,7 @@ def plot_time(ax, tr, curves, ylabel, ctx, sl=slice(None), ncol=None):
 
 
 def plot_errors(ax, tr, ctx):
-    plot_time(ax, tr, [(f"e{i + 1}_{ctx.unit(i)}", f"e{sub(i + 1)}", axis_style(i))
+    plot_time(ax, tr, [(ctx.col("e", i), f"e{sub(i + 1)}", axis_style(i))
                        for i in range(ctx.n)],
               f"tracking error $e = q_N - q$ [{ctx.common_unit()}]", ctx)
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
@@ -186,9 +201,9 @@ def plot_trajectories(ax, tr, ctx):
     curves = []
     for i in range(ctx.n):
         colour = {"color": AXIS_COLOURS[i % len(AXIS_COLOURS)]}
-        curves += [(f"qN{i + 1}_{ctx.unit(i)}", f"q{sub(i + 1)} nominal",
+        curves += [(ctx.col("qN", i), f"q{sub(i + 1)} nominal",
                     {**STYLE["nominal"], **colour}),
-                   (f"q{i + 1}_{ctx.unit(i)}", f"q{sub(i + 1)} realised",
+                   (ctx.col("q", i), f"q{sub(i + 1)} realised",
                     {**STYLE["realised"], **colour, "alpha": 0.8})]
     # ncol = N puts each axis's nominal and realised curves in one legend column
     plot_time(ax, tr, curves, f"position [{ctx.common_unit()}]", ctx, ncol=ctx.n)
@@ -197,10 +212,9 @@ def plot_trajectories(ax, tr, ctx):
 def plot_phase(axes, tr, ctx):
     s = slice(None, None, thin(len(tr.t)))
     for i, ax in enumerate(axes):
-        u, v = ctx.unit(i), ctx.unit(i, "ps")
-        ax.plot(tr[f"qN{i + 1}_{u}"][s], tr[f"qdN{i + 1}_{v}"][s], label="nominal",
+        ax.plot(tr[ctx.col("qN", i)][s], tr[ctx.col("qdN", i)][s], label="nominal",
                 color="black", **STYLE["nominal"])
-        ax.plot(tr[f"q{i + 1}_{u}"][s], tr[f"qd{i + 1}_{v}"][s], label="realised",
+        ax.plot(tr[ctx.col("q", i)][s], tr[ctx.col("qd", i)][s], label="realised",
                 color="tab:red", **STYLE["realised"])
         unit = ctx.label_unit(i)
         ax.set_xlabel(f"$q_{i + 1}$ [{unit}]")
@@ -210,7 +224,7 @@ def plot_phase(axes, tr, ctx):
 
 
 def plot_forces(ax, tr, stem, what, ctx):
-    plot_time(ax, tr, [(f"{stem}{i + 1}_{ctx.force_unit(i)}", f"{what}{sub(i + 1)}",
+    plot_time(ax, tr, [(ctx.col(stem, i), f"{what}{sub(i + 1)}",
                         axis_style(i)) for i in range(ctx.n)],
               f"force {what} [{ctx.common_unit('force_unit')}]", ctx)
 
@@ -245,7 +259,7 @@ def fig_theta(tr, ctx):
     s = slice(None, None, thin(len(tr.t)))
     for k, p in enumerate(params):
         ax = axes[k // cols, k % cols]
-        ax.plot(tr.t[s], tr[f"theta_{p['symbol']}"][s], label="estimate", **STYLE["estimate"])
+        ax.plot(tr.t[s], tr[ctx.col("theta", k)][s], label="estimate", **STYLE["estimate"])
         ax.axhline(p["true"], label="true", **STYLE["true"])
         shade_disturbance(ax, tr, ctx)
         ax.set_title(f"{p['symbol']} [{p['unit']}]")
@@ -273,12 +287,11 @@ def fig_deformation(tr, ctx):
     late = slice(int(np.searchsorted(tr.t, t1 - width, side="left")), None)
     fig, axes = plt.subplots(ctx.n, 2, figsize=(11, 3.25 * ctx.n), squeeze=False)
     for i in range(ctx.n):
-        a = ctx.unit(i, "ps2")
         for k, (sl, name) in enumerate(((early, "early"), (late, "late"))):
             ax = axes[i, k]
-            plot_time(ax, tr, [(f"rd{i + 1}_{a}", "desired $r_d$", STYLE["rd"]),
-                               (f"r{i + 1}_{a}", "deformed $r$", STYLE["r"]),
-                               (f"qdd{i + 1}_{a}", "realised $\\ddot q$", STYLE["qdd"])],
+            plot_time(ax, tr, [(ctx.col("rd", i), "desired $r_d$", STYLE["rd"]),
+                               (ctx.col("r", i), "deformed $r$", STYLE["r"]),
+                               (ctx.col("qdd", i), "realised $\\ddot q$", STYLE["qdd"])],
                       f"acceleration, axis {i + 1} [{ctx.label_unit(i)}/s²]", ctx, sl)
             ax.set_title(f"axis {i + 1}, {name}: {tr.t[sl][0]:.2f}–{tr.t[sl][-1]:.2f} s")
     return fig
@@ -430,18 +443,25 @@ def main():
     ap = argparse.ArgumentParser(
         description="Draw the counterparts of the paper's Figs. 1-11 and an overview figure "
                     "from the results folder of `rfptbench compare`, for each plant in it "
-                    "(names, units and true Θ come from summary.json). Writes "
+                    "(names, units and true Θ come from summary.json, the trace columns from "
+                    "rfptbench describe --json). Writes "
                     "RESULTS_DIR/figures/{fig01..fig11,overview}.{png,svg} and captions.json; "
                     "with several plants the stems start with the plant's name; with "
                     "RESULTS_DIR/robustness/summary.json (compare -s robustness) also "
                     "robustness.{png,svg}.")
     ap.add_argument("results_dir", metavar="RESULTS_DIR",
                     help="folder with summary.json and runs/<scenario>/<controller>/trace.csv")
+    rfpt_describe.add_arguments(ap)
     args = ap.parse_args()
     results = args.results_dir
     prog = os.path.basename(sys.argv[0])
     try:
+        try:
+            desc = rfpt_describe.load(args)
+        except rfpt_describe.DescribeError as e:
+            raise InputError(str(e))
         res = Results(results)
+        groups = {model: column_groups(desc, p) for model, p in res.plants.items()}
         plan = figure_plan(res)
         if not plan:
             raise InputError(f"{results}/summary.json has no run of rfpt-maidcr or maidcr "
@@ -453,8 +473,9 @@ def main():
         traces = {}   # load every needed trace first: fail before writing anything
         for _, _, c, s, _, _ in plan:
             if (c, s) not in traces:
+                model = res.scenarios[s]["model"]
                 traces[(c, s)] = Trace(os.path.join(results, "runs", s, c, "trace.csv"),
-                                       res.plant(s))
+                                       res.plant(s), groups[model]["t"][0])
     except InputError as e:
         print(f"{prog}: error: {e}", file=sys.stderr)
         return 2
@@ -468,7 +489,8 @@ def main():
         diverged = res.runs[(c, s)].get("diverged_at")
         if diverged is not None:
             title += f" (diverged at t = {diverged} s)"
-        save(draw(traces[(c, s)], Context(plant, res.scenarios[s])), out_dir, stem, title)
+        ctx = Context(plant, res.scenarios[s], groups[res.scenarios[s]["model"]])
+        save(draw(traces[(c, s)], ctx), out_dir, stem, title)
         captions.append({"file": stem, "paper": paper, "controller": c, "scenario": s,
                          "plant": plant["name"], "quantity": quantity, "caption": title})
     scenarios = list(res.scenarios)

@@ -18,11 +18,25 @@ import re
 import sys
 from urllib.parse import quote
 
-# (summary key, column heading, unit, format); "{window}" is the scenarios' rms_e_window span,
-# "{unit}" the plants' position unit, both read from summary.json.
+import rfpt_describe
+
+# The page's choice of columns: (summary key, column heading, unit, format); "{window}" is the
+# scenarios' rms_e_window span, "{unit}" the plants' position unit, both read from
+# summary.json. Every key but the timing ones must be a metric of `rfptbench describe --json`.
 COLUMNS = [("rms_e", "RMS ‖e‖", "{unit}", ".3g"), ("max_e", "max |e|", "{unit}", ".3g"),
            ("rms_e_window", "RMS ‖e‖ {window}", "{unit}", ".3g"),
            ("theta_err", "‖Θ̂ − Θ‖", "SI", ".3g"), ("ns_per_step", "ns/step", "ns", ".0f")]
+TIMING = {"ns_per_step"}  # under the run's timing, not a metric
+
+
+def check_metric_names(desc):
+    """The page's metric keys against describe --json's: a renamed metric is an error, not
+    a column of dashes."""
+    known = rfpt_describe.metrics(desc)
+    unknown = [k for k, *_ in COLUMNS if k not in TIMING and k not in known]
+    if unknown:
+        raise InputError(f"{', '.join(unknown)}: not a metric of rfptbench describe --json "
+                         f"({', '.join(known)})")
 
 CSS = """
 body { font: 15px/1.45 system-ui, sans-serif; margin: 0 auto; max-width: 1180px;
@@ -518,9 +532,14 @@ def main():
         description="Write RESULTS_DIR/index.html from summary.json, validate.json, bench.md, "
                     "figures/ (tools/figures.py) and videos/ of an rfptbench results folder.")
     ap.add_argument("results_dir", metavar="RESULTS_DIR", help="folder written by rfptbench compare")
+    rfpt_describe.add_arguments(ap)
     args = ap.parse_args()
     prog = os.path.basename(sys.argv[0])
     try:
+        try:
+            check_metric_names(rfpt_describe.load(args))
+        except rfpt_describe.DescribeError as e:
+            raise InputError(str(e))
         page = build_page(args.results_dir)
     except InputError as e:
         print(f"{prog}: error: {e}", file=sys.stderr)

@@ -22,12 +22,14 @@ std::string Compact(const std::string& unit) {
 
 }  // namespace
 
-std::vector<std::string> TraceColumns(const PlantModel& plant) {
-  std::vector<std::string> cols = {"t_s"};
+std::vector<TraceColumnGroup> TraceColumnGroups(const PlantModel& plant) {
+  std::vector<TraceColumnGroup> groups = {{"t", {"t_s"}}};
   const auto axes = plant.axes();
   auto group = [&](const std::string& prefix, auto unit_of) {
+    TraceColumnGroup& g = groups.emplace_back(TraceColumnGroup{prefix, {}});
     for (size_t i = 0; i < axes.size(); ++i) {
-      cols.push_back(prefix + std::to_string(i + 1) + "_" + unit_of(axes[i]));
+      g.columns.push_back(prefix + std::to_string(i + 1) + "_" +
+                          unit_of(axes[i]));
     }
   };
   auto pos = [](const AxisInfo& a) { return Compact(a.unit); };
@@ -50,8 +52,17 @@ std::vector<std::string> TraceColumns(const PlantModel& plant) {
   group("qdm", vel);
   group("qddm", acc);
   group("Fa", force);
+  TraceColumnGroup& theta = groups.emplace_back(TraceColumnGroup{"theta", {}});
   for (const ParameterInfo& p : plant.parameters()) {
-    cols.push_back("theta_" + p.symbol);
+    theta.columns.push_back("theta_" + p.symbol);
+  }
+  return groups;
+}
+
+std::vector<std::string> TraceColumns(const PlantModel& plant) {
+  std::vector<std::string> cols;
+  for (const TraceColumnGroup& g : TraceColumnGroups(plant)) {
+    cols.insert(cols.end(), g.columns.begin(), g.columns.end());
   }
   return cols;
 }

@@ -14,8 +14,17 @@
 
 namespace rfpt {
 
-// The trace's column names for `plant`, in row order: t_s, qN1_m, …,
-// theta_lambda2 for the paper's plant.
+// The trace's columns for `plant` by quantity, in row order: "t" (t_s), one
+// group per quantity of every axis ("qN": qN1_m, qN2_m; "qd", "e", "F", …)
+// and "theta" (one column per entry of Θ). Tools read them from `describe
+// --json` instead of rebuilding the names.
+struct TraceColumnGroup {
+  std::string name;
+  std::vector<std::string> columns;
+};
+std::vector<TraceColumnGroup> TraceColumnGroups(const PlantModel& plant);
+// The groups' columns in row order: t_s, qN1_m, …, theta_lambda2 for the
+// paper's plant.
 std::vector<std::string> TraceColumns(const PlantModel& plant);
 
 class TraceWriter final : public CycleSink {

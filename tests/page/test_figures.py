@@ -10,8 +10,7 @@ SVG plus captions.json listing each with a caption naming controller and scenari
 has the PNG signature and a valid IHDR (width, height > 0, CRC), reads back with matplotlib
 and is not blank (pixel variance, and some pixels far from the background); every SVG parses
 as XML with an <svg> root and draws paths; the Θ figures have one panel per parameter of the
-folder's plant (12 on coupled_vdp, 18 on vdp_chain3, 7 on planar_arm2, read by figures.py
-from summary.json).  Also checks that figures.py fails cleanly (exit
+folder's plant (as many as `$RFPTBENCH describe --json` lists for it).  Also checks that figures.py fails cleanly (exit
 2, one line naming the file) when a needed trace is missing.  Exits 1 on any failure.
 """
 import argparse
@@ -33,6 +32,8 @@ import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FIGURES_PY = os.path.join(HERE, "..", "..", "tools", "figures.py")
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+import rfpt_describe  # noqa: E402  (the plants' Θ sizes: $RFPTBENCH describe --json)
 STEMS = [f"fig{i:02d}" for i in range(1, 12)] + ["overview"]
 errors = []
 
@@ -105,9 +106,12 @@ def count_axes(svg_path):
     return sum(1 for el in root.iter() if el.get("id", "").startswith("axes_"))
 
 
-def check_folder(results, plant, params):
-    """figures.py on one results folder of `plant` with `params` parameters: every figure as
-    PNG and SVG, captions naming controller, scenario and plant, one Θ panel per parameter."""
+def check_folder(results, desc):
+    """figures.py on one results folder of one plant: every figure as PNG and SVG, captions
+    naming controller, scenario and plant, one Θ panel per parameter (describe --json's)."""
+    with open(os.path.join(results, "summary.json")) as f:
+        plant = json.load(f)["plants"][0]["name"]
+    params = len(rfpt_describe.plant(desc, plant)["parameters"])
     start = time.monotonic()
     r = subprocess.run([sys.executable, FIGURES_PY, results], capture_output=True, text=True,
                        timeout=300)
@@ -153,12 +157,13 @@ def main():
     ap.add_argument("--arm", metavar="ARM_DIR",
                     help="also check a compare folder of arm-nominal,arm-disturbed")
     args = ap.parse_args()
-    check_folder(args.results_dir, "coupled_vdp", 12)
+    desc = rfpt_describe.load()
+    check_folder(args.results_dir, desc)
     check_missing_trace_error(args.results_dir)
     if args.chain:
-        check_folder(args.chain, "vdp_chain3", 18)
+        check_folder(args.chain, desc)
     if args.arm:
-        check_folder(args.arm, "planar_arm2", 7)
+        check_folder(args.arm, desc)
 
     for e in errors:
         print(f"test_figures: FAIL: {e}", file=sys.stderr)
