@@ -6,7 +6,7 @@ JOBS       ?= 2
 RESULTS    ?= results
 
 .PHONY: all deps build build-compute test run sweep tune asan bench bench-instr fuzz format \
-        check-docs clean
+        docs check-docs clean
 
 all: build
 
@@ -60,6 +60,11 @@ bench: build
 # Instruction counts per cycle under Callgrind: results/bench-instr.{json,md}.
 bench-instr: build
 	/usr/bin/python3 tools/bench_instr.py $(BUILD)/bin/instr_bench $(RESULTS)
+
+# The README's gain table rewritten from `rfptbench describe --json` (a test checks it and the
+# names of keys, metrics and trace columns in README.md and docs/method.md).
+docs: build
+	/usr/bin/python3 tools/doc_tables.py --write --rfptbench $(BUILD)/bin/rfptbench
 
 # No comment or document names a file, README section or method section that is not there.
 check-docs:

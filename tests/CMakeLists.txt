@@ -56,6 +56,12 @@ set_tests_properties(coupled_vdp_regression PROPERTIES TIMEOUT 120)
 add_test(NAME bench_table_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_table.py)
 
+# The README's gain table, robustness keys, metrics and trace columns against describe --json
+# (make docs rewrites the gain table).
+add_test(NAME doc_tables_test
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/doc_tables.py --check
+                 --rfptbench $<TARGET_FILE:rfptbench> ${PROJECT_SOURCE_DIR})
+
 # make check-docs: no comment or document names a file or section that is not there.
 add_test(NAME docs_refs_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_docs_refs.py)

@@ -1,7 +1,9 @@
 // Every gain a controller can have, declared once: name, unit, default,
 // validity bounds, and whether and where the fair tuner may search it
 // (method §5 and §11). The scenario parser, --set, construction-time
-// validation, `rfptbench describe` and the README table all read this table.
+// validation and `rfptbench describe` read this table; the README's gain
+// table is written from `describe --json` (make docs, tools/doc_tables.py),
+// and a test fails when the two differ.
 #pragma once
 
 #include <array>
