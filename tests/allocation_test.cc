@@ -32,8 +32,11 @@ namespace rfpt {
 namespace {
 
 TEST(Allocation, CounterSeesAnAllocation) {
+  // Through a volatile pointer: the compiler may elide a new/delete pair whose
+  // pointer nobody sees (GCC does, depending on what else it inlines).
+  static std::vector<int>* volatile v;
   const long before = g_allocations.load();
-  auto* v = new std::vector<int>(100);
+  v = new std::vector<int>(100);
   delete v;
   EXPECT_GE(g_allocations.load() - before, 2);
 }
