@@ -56,6 +56,16 @@ set_tests_properties(coupled_vdp_regression PROPERTIES TIMEOUT 120)
 add_test(NAME bench_table_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_table.py)
 
+# The README's gain table, robustness keys, metrics and trace columns against describe --json
+# (make docs rewrites the gain table).
+add_test(NAME doc_tables_test
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/doc_tables.py --check
+                 --rfptbench $<TARGET_FILE:rfptbench> ${PROJECT_SOURCE_DIR})
+
+# make check-docs: no comment or document names a file or section that is not there.
+add_test(NAME docs_refs_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_docs_refs.py)
+
 if(RFPT_WITH_RENDER)  # the page shows videos
   # The figures and the results page, on a real short results folder.
   set(PAGE_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/tmp/page_results)
@@ -65,11 +75,13 @@ if(RFPT_WITH_RENDER)  # the page shows videos
   add_test(NAME figures_test
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_figures.py ${PAGE_RESULTS}
                    --chain ${PAGE_RESULTS}-chain3 --arm ${PAGE_RESULTS}-arm)
-  set_tests_properties(figures_test PROPERTIES FIXTURES_REQUIRED page_results FIXTURES_SETUP figures)
+  set_tests_properties(figures_test PROPERTIES FIXTURES_REQUIRED page_results FIXTURES_SETUP figures
+                       ENVIRONMENT RFPTBENCH=$<TARGET_FILE:rfptbench>)
   add_test(NAME page_test
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_page.py ${PAGE_RESULTS}
                    ${CMAKE_BINARY_DIR}/artifacts/results_page.png --expect-videos 2 --video-seconds 2)
-  set_tests_properties(page_test PROPERTIES FIXTURES_REQUIRED "page_results;figures" TIMEOUT 120)
+  set_tests_properties(page_test PROPERTIES FIXTURES_REQUIRED "page_results;figures" TIMEOUT 120
+                       ENVIRONMENT RFPTBENCH=$<TARGET_FILE:rfptbench>)
 endif()
 # The test replaces the global operator new/delete with malloc/free; GCC 12 flags the pair
 # it inlines from the standard library as mismatched although both sides are ours.
