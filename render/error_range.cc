@@ -1,3 +1,4 @@
+// The fixed y range of a panel's live error plot, chosen from the whole run.
 #include "render/error_range.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// A video's frames rendered on a thread of their own and handed over in order.
 #include "render/frame_pipeline.h"
 
 #include <condition_variable>

@@ -1,3 +1,4 @@
+// Whole video frames: one panel per track side by side, read back from GL.
 #include "render/frame_renderer.h"
 
 #include <string>

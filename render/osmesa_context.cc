@@ -1,3 +1,4 @@
+// The OSMesa GL context that lets MuJoCo render with no display and no GPU.
 #include "render/osmesa_context.h"
 
 #include <GL/osmesa.h>

@@ -1,3 +1,5 @@
+// One panel of a frame: the MuJoCo scene of one controller's run and its
+// overlays.
 #include "render/panel_renderer.h"
 
 #include <algorithm>

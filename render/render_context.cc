@@ -1,3 +1,4 @@
+// The GL side of a video: the OSMesa context and MuJoCo's GL resources.
 #include "render/render_context.h"
 
 #define GL_GLEXT_PROTOTYPES

@@ -1,3 +1,4 @@
+// A headless video of episodes: simulate the panels, render the frames, encode.
 #include "render/render_video.h"
 
 #include <malloc.h>

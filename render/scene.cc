@@ -1,3 +1,4 @@
+// The model a plant is drawn with: its physics file inside its render scene.
 #include "render/scene.h"
 
 #include "plants/registry.h"

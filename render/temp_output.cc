@@ -1,3 +1,4 @@
+// A video written under a temporary name and renamed into place when complete.
 #include "render/temp_output.h"
 
 #include <fcntl.h>

@@ -1,3 +1,5 @@
+// The H.264 MP4 writer on FFmpeg's libraries (libavcodec, libavformat,
+// libswscale).
 #include "render/video_writer.h"
 
 extern "C" {

@@ -1,3 +1,4 @@
+// Framing the model's camera to a panel so that the plant fills it.
 #include "render/view_fit.h"
 
 #include <algorithm>

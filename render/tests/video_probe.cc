@@ -1,3 +1,4 @@
+// Test oracle: what an MP4 file holds, read back with libavformat.
 #include "render/tests/video_probe.h"
 
 extern "C" {

@@ -1,3 +1,4 @@
+// The options and checks several subcommands share (--duration, --seed, lists).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

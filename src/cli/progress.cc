@@ -1,3 +1,4 @@
+// Progress on stderr: a redrawn bar on a terminal, plain lines when piped.
 #include "cli/progress.h"
 
 #include <unistd.h>

@@ -1,3 +1,5 @@
+// Every gain a controller can have, declared once, and how a scenario's values
+// resolve.
 #include "control/gains.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// The named controllers of method §5: one list, looked up by name.
 #include "control/registry.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Many episodes on a thread pool, results in the order given.
 #include "experiment/batch.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// The one resumable evaluator that sweep and tune share.
 #include "experiment/evaluate.h"
 
 #include <chrono>

@@ -1,3 +1,4 @@
+// Independent tasks on a few threads of their own; the default thread count.
 #include "experiment/parallel.h"
 
 #include <algorithm>

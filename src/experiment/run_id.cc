@@ -1,3 +1,4 @@
+// One run's identity: the stable hash of what determines its numbers.
 #include "experiment/run_id.h"
 
 #include "util/format.h"

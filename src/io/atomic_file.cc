@@ -1,3 +1,5 @@
+// Files written under a temporary name and renamed into place; output folder
+// checks and locks.
 #include "io/atomic_file.h"
 
 #include <fcntl.h>

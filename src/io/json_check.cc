@@ -1,3 +1,4 @@
+// A strict check of JSON text (RFC 8259's grammar).
 #include "io/json_check.h"
 
 #include <cctype>

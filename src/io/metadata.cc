@@ -1,3 +1,5 @@
+// The names a reader of results needs (units, symbols, columns), from the code
+// that defines them.
 #include "io/metadata.h"
 
 #include "control/registry.h"

@@ -1,3 +1,4 @@
+// Summaries of episodes: JSON, CSV and Markdown.
 #include "io/report.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The decimated trace of an episode as CSV.
 #include "io/trace.h"
 
 #include <algorithm>

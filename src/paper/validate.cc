@@ -1,3 +1,4 @@
+// Method §7: the paper's claims as numbers (C1–C7) and the plant check (P0).
 #include "paper/validate.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The one owner of MuJoCo's process-wide callbacks, dispatching to the episode
+// of each mjData.
 #include "plant/hooks.h"
 
 #include <array>

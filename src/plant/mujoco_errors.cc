@@ -1,3 +1,4 @@
+// MuJoCo's errors and warnings turned into exceptions and captured text.
 #include "plant/mujoco_errors.h"
 
 #include <mujoco/mujoco.h>

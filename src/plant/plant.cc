@@ -1,3 +1,5 @@
+// The Plant interface's shared parts: binding joints, reading the model's
+// numerics and state, scaling parameters.
 #include "plant/plant.h"
 
 #include <algorithm>

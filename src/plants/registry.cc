@@ -1,3 +1,5 @@
+// The plant registry and the model loader that picks a plant type from the MJCF
+// file.
 #include "plants/registry.h"
 
 #include <array>

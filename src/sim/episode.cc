@@ -1,3 +1,5 @@
+// One episode: a controller on the MuJoCo plant over a scenario, cycle by
+// cycle.
 #include "sim/episode.h"
 
 #include <chrono>

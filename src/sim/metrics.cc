@@ -1,3 +1,4 @@
+// Method §6's metrics, accumulated as the run goes.
 #include "sim/metrics.h"
 
 #include <algorithm>

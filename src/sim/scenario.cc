@@ -1,3 +1,4 @@
+// A scenario's values and the rules on them (gains per controller, run length).
 #include "sim/scenario.h"
 
 #include <algorithm>

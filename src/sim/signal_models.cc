@@ -1,3 +1,4 @@
+// The disturbance, sensor and actuator models of method §9.
 #include "sim/signal_models.h"
 
 #include <algorithm>

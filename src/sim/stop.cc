@@ -1,3 +1,5 @@
+// Stop signals: recorded for the loops that poll, or ending a command that does
+// not.
 #include "sim/stop.h"
 
 #include <signal.h>

@@ -1,3 +1,4 @@
+// A sweep's runs through the one evaluator into its store.
 #include "sweep/run_sweep.h"
 
 #include "io/report.h"

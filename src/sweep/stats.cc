@@ -1,3 +1,4 @@
+// Method §10's statistics of a sample of one metric.
 #include "sweep/stats.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The sweep store: one SQLite file of runs, written by one writer, read by
+// many.
 #include "sweep/store.h"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// Method §10's aggregates of a sweep store as JSON, CSV and Markdown.
 #include "sweep/sweep_report.h"
 
 #include <algorithm>

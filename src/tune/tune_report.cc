@@ -1,3 +1,4 @@
+// A tuning's gain files and its JSON and Markdown reports.
 #include "tune/tune_report.h"
 
 #include <algorithm>

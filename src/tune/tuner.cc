@@ -1,3 +1,4 @@
+// The fair tuner's search: NLopt's CRS2 over a controller's tunable gains.
 #include "tune/tuner.h"
 
 #include <algorithm>

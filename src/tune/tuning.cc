@@ -1,3 +1,5 @@
+// The fair tuning experiment: search, held-out runs, every run through the
+// evaluator.
 #include "tune/tuning.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The two-link arm of method §8.2: its regressor, Θ_true from the model, and
+// its P0.
 #include "plants/planar_arm2/arm_plant.h"
 
 #include <algorithm>

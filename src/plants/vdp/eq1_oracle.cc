@@ -1,3 +1,4 @@
+// An independent integrator of eq. 1: the van der Pol plants' P0 oracle.
 #include "plants/vdp/eq1_oracle.h"
 
 #include <cmath>

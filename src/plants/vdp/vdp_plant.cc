@@ -1,3 +1,4 @@
+// The MuJoCo plant of eq. 1 for N oscillators (coupled_vdp, vdp_chain3).
 #include "plants/vdp/vdp_plant.h"
 
 #include <algorithm>
