@@ -67,10 +67,10 @@ target_link_libraries(rfpt_core INTERFACE rfpt_paper rfpt_experiment rfpt_io rfp
 
 rfpt_library(rfpt_sweep_spec sweep/sweep_file.cc sweep/sweep.cc)
 if(RFPT_FUZZ)
-  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_io rfpt_sim)
+  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_experiment rfpt_io rfpt_sim)
   target_compile_definitions(rfpt_sweep_spec PRIVATE TOML_HEADER_ONLY=1)
 else()
-  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_io rfpt_sim PRIVATE PkgConfig::TOMLPP)
+  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_experiment rfpt_io rfpt_sim PRIVATE PkgConfig::TOMLPP)
 endif()
 
 if(RFPT_FUZZ)
