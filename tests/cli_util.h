@@ -72,6 +72,26 @@ inline void RunAndKill(const std::vector<std::string>& args,
   waitpid(pid, &status, 0);
 }
 
+// Starts `rfptbench args` in the background (stdout to /dev/null, stderr to
+// `err`) and returns its pid.
+inline pid_t Spawn(const std::string& args, const std::filesystem::path& err) {
+  const std::string cmd = "exec " + std::string(RFPTBENCH_BIN) + " " + args +
+                          " > /dev/null 2> " + err.string() + " < /dev/null";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits for `pid`: its exit status, or 128 + the signal that ended it.
+inline int WaitExit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 // Number of '\n' in s.
 inline long CountLines(const std::string& s) {
   return static_cast<long>(std::count(s.begin(), s.end(), '\n'));

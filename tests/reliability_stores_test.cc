@@ -72,21 +72,14 @@ std::filesystem::path SweepFile(const std::filesystem::path& dir, int cells,
                            values + "]\n");
 }
 
-pid_t Spawn(const std::string& args, const std::filesystem::path& err) {
-  const std::string cmd = "exec " + std::string(RFPTBENCH_BIN) + " " + args +
-                          " > /dev/null 2> " + err.string() + " < /dev/null";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
-
-int WaitExit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+// Runs one SQL statement on `db` with Python's sqlite3 module (not the
+// store's code): the exit status.
+int SqliteExec(const std::filesystem::path& db, const std::string& sql) {
+  const std::string cmd =
+      "python3 -c 'import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); "
+      "c.execute(sys.argv[2]); c.commit(); c.close()' " +
+      Arg(db) + " \"" + sql + "\"";
+  return std::system(cmd.c_str());
 }
 
 long StoredRuns(const std::filesystem::path& db) {
@@ -99,21 +92,21 @@ TEST(Signals, ASweepOfShortRunsStopsOnTheFirstSignal) {
   const auto dir = tu::ScratchDir("rel24_short_sweep");
   const auto sweep = SweepFile(dir, 2500, "0.01");  // 10 000 runs
   const auto db = dir / "s.sqlite";
-  const pid_t pid =
-      Spawn("sweep " + Arg(sweep) + " --jobs 2 --db " + Arg(db), dir / "err");
+  const pid_t pid = tu::Spawn(
+      "sweep " + Arg(sweep) + " --jobs 2 --db " + Arg(db), dir / "err");
   // Until the first runs are stored (the store exists).
   for (int i = 0; i < 400 && !std::filesystem::exists(db); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGTERM);
-  EXPECT_EQ(WaitExit(pid), 143);
+  EXPECT_EQ(tu::WaitExit(pid), 143);
   EXPECT_THAT(tu::ReadFile(dir / "err"), HasSubstr("interrupted by SIGTERM"));
   EXPECT_LT(StoredRuns(db), 10000);
 }
 
 TEST(Signals, ATuningOfShortRunsStopsOnTheFirstSignal) {
   const auto dir = tu::ScratchDir("rel24_short_tune");
-  const pid_t pid = Spawn(
+  const pid_t pid = tu::Spawn(
       "tune -c pd,ct,aidcr -s nominal --duration 0.01 --budget 2000 "
       "--replicates 2 --evaluate none --jobs 2 --out " +
           Arg(dir / "out"),
@@ -123,7 +116,7 @@ TEST(Signals, ATuningOfShortRunsStopsOnTheFirstSignal) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);
-  EXPECT_EQ(WaitExit(pid), 130);
+  EXPECT_EQ(tu::WaitExit(pid), 130);
   EXPECT_FALSE(std::filesystem::exists(dir / "out/report.json"));
 }
 
@@ -131,10 +124,10 @@ TEST(Signals, ATuningOfShortRunsStopsOnTheFirstSignal) {
 // its own loops) ended only after its whole run; the first signal ends it.
 TEST(Signals, TheFirstSignalEndsACommandThatDoesNotPoll) {
   const auto dir = tu::ScratchDir("rel24_plant_check");
-  const pid_t pid = Spawn("plant-check --duration 200", dir / "err");
+  const pid_t pid = tu::Spawn("plant-check --duration 200", dir / "err");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(pid, SIGTERM);
-  EXPECT_EQ(WaitExit(pid), 143);
+  EXPECT_EQ(tu::WaitExit(pid), 143);
   EXPECT_THAT(tu::ReadFile(dir / "err"), HasSubstr("interrupted by SIGTERM"));
 }
 
@@ -204,12 +197,7 @@ TEST(Stores, AReadOnlyStoreIsReportedAndMergedAndNothingIsLeftBeside) {
   // A store left in WAL mode, as a killed writer leaves it, and one that a
   // writer closed (a rollback journal).
   FakeStore(ro / "w.sqlite", 8);
-  ASSERT_EQ(std::system(("python3 -c \"import sqlite3; c = sqlite3.connect('" +
-                         (ro / "w.sqlite").string() +
-                         "'); c.execute('PRAGMA journal_mode=WAL'); "
-                         "c.close()\"")
-                            .c_str()),
-            0);
+  ASSERT_EQ(SqliteExec(ro / "w.sqlite", "PRAGMA journal_mode=WAL"), 0);
   const auto out = dir / "out";
   std::filesystem::create_directories(out);
   ::chmod(out.c_str(), 0777);
@@ -308,13 +296,7 @@ TEST(Stores, ReportOptionsAndHandEditedSpecsAreChecked) {
   EXPECT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "plain-report/report.json"));
   // A hand-edited spec that is not JSON.
-  ASSERT_EQ(
-      std::system(("python3 -c \"import sqlite3; c = sqlite3.connect('" +
-                   db.string() +
-                   "'); c.execute('UPDATE sweep SET spec = \\\"{oops\\\"'); "
-                   "c.commit(); c.close()\"")
-                      .c_str()),
-      0);
+  ASSERT_EQ(SqliteExec(db, "UPDATE sweep SET spec = '{oops'"), 0);
   ExpectBadInput(
       tu::RunCli("sweep-report " + Arg(db) + " --out " + Arg(dir / "r")),
       "spec is not valid JSON", "hand-edited spec");

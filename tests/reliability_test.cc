@@ -222,17 +222,6 @@ TEST(Reliability, AFullDiskLeavesNeitherTraceNorSummary) {
 }
 
 // Starts rfptbench `args` in the background (stdout, stderr to files).
-pid_t Spawn(const std::string& args, const std::filesystem::path& err) {
-  const std::string cmd = "exec " + std::string(RFPTBENCH_BIN) + " " + args +
-                          " > /dev/null 2> " + err.string() + " < /dev/null";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
-
 // Waits (up to 20 s) until a temporary file shows up under `dir`.
 bool AwaitTempFile(const std::filesystem::path& dir) {
   for (int i = 0; i < 400; ++i) {
@@ -240,12 +229,6 @@ bool AwaitTempFile(const std::filesystem::path& dir) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return false;
-}
-
-int WaitExit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 TEST(Reliability, InterruptedCompareRemovesItsTemporaryFiles) {
@@ -256,12 +239,12 @@ TEST(Reliability, InterruptedCompareRemovesItsTemporaryFiles) {
                 .exit_code,
             0);
   ASSERT_TRUE(std::filesystem::exists(out / "summary.json"));
-  const pid_t pid = Spawn(
+  const pid_t pid = tu::Spawn(
       "compare -c pd,ct,aidcr --duration 20 --jobs 2 --out " + out.string(),
       dir / "err");
   ASSERT_TRUE(AwaitTempFile(out)) << "no trace was being written";
   kill(pid, SIGINT);
-  EXPECT_EQ(WaitExit(pid), 130);
+  EXPECT_EQ(tu::WaitExit(pid), 130);
   const std::string err = tu::ReadFile(dir / "err");
   EXPECT_THAT(err, AllOf(HasSubstr("interrupted by SIGINT"),
                          HasSubstr("temporary files removed"),
@@ -273,13 +256,14 @@ TEST(Reliability, InterruptedCompareRemovesItsTemporaryFiles) {
 
 TEST(Reliability, TerminatedRenderRemovesItsPartialVideo) {
   const auto dir = tu::ScratchDir("rel_sigterm");
-  const pid_t pid = Spawn("render -c pd,aidcr --width 320 --height 240 -o " +
-                              (dir / "v.mp4").string(),
-                          dir / "err");
+  const pid_t pid =
+      tu::Spawn("render -c pd,aidcr --width 320 --height 240 -o " +
+                    (dir / "v.mp4").string(),
+                dir / "err");
   ASSERT_TRUE(AwaitTempFile(dir)) << "no video was being written";
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGTERM);
-  EXPECT_EQ(WaitExit(pid), 143);
+  EXPECT_EQ(tu::WaitExit(pid), 143);
   EXPECT_THAT(tu::ReadFile(dir / "err"), HasSubstr("interrupted by SIGTERM"));
   EXPECT_TRUE(TempFilesUnder(dir).empty());
   EXPECT_FALSE(std::filesystem::exists(dir / "v.mp4"));

@@ -38,6 +38,17 @@ typename Model::Mat InertiaFromRegressor(const typename Model::Vec& q,
   }
 }
 
+// Every off-diagonal entry an exact zero (the van der Pol plants' M̂).
+template <int N>
+bool IsExactlyDiagonal(const Eigen::Matrix<double, N, N>& m) {
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) {
+      if (i != j && m(i, j) != 0.0) return false;
+    }
+  }
+  return true;
+}
+
 // M̂ v with M̂ exactly as Θ̂ gives it, even with an entry gone negative: the
 // mass clamp applies only where M̂ is inverted (method §5 and §8), not in the
 // modified AIDCR's b = M̂(r − q̈) or pd's M̂(q; Θ̂_0)(K1 e + K2 ė). A diagonal
@@ -45,11 +56,7 @@ typename Model::Mat InertiaFromRegressor(const typename Model::Vec& q,
 template <int N>
 Eigen::Matrix<double, N, 1> ApplyInertia(const Eigen::Matrix<double, N, N>& m,
                                          const Eigen::Matrix<double, N, 1>& v) {
-  for (int i = 0; i < N; ++i) {
-    for (int j = 0; j < N; ++j) {
-      if (i != j && m(i, j) != 0.0) return m * v;
-    }
-  }
+  if (!IsExactlyDiagonal<N>(m)) return m * v;
   return m.diagonal().cwiseProduct(v);
 }
 
@@ -65,12 +72,7 @@ class ClampedInertia {
 
   explicit ClampedInertia(const Mat& m) {
     const Mat sym = 0.5 * (m + m.transpose());
-    diagonal_ = true;
-    for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < N; ++j) {
-        if (i != j && sym(i, j) != 0.0) diagonal_ = false;
-      }
-    }
+    diagonal_ = IsExactlyDiagonal<N>(sym);
     if (diagonal_) {
       diag_ = sym.diagonal().cwiseMax(kMinInertiaEigenvalue);
       return;

@@ -12,7 +12,6 @@ EvaluationStats Evaluate(std::span<const PlannedRun> runs, RunLedger& ledger,
                          std::vector<RunOutcome>* outcomes) {
   const auto start = std::chrono::steady_clock::now();
   EvaluationStats stats;
-  stats.planned = static_cast<long>(runs.size());
   if (outcomes != nullptr) outcomes->assign(runs.size(), RunOutcome{});
   const std::set<std::string> stored = ledger.StoredIds();
   std::vector<RunSpec> todo;
@@ -20,10 +19,8 @@ EvaluationStats Evaluate(std::span<const PlannedRun> runs, RunLedger& ledger,
   for (size_t k = 0; k < runs.size(); ++k) {
     if (stored.count(runs[k].id) > 0) {
       ++stats.reused;
-      if (outcomes != nullptr) {
-        if (options.read_back) (*outcomes)[k] = ledger.Stored(runs[k].id);
-        (*outcomes)[k].reused = true;
-      }
+      if (outcomes != nullptr && options.read_back)
+        (*outcomes)[k] = ledger.Stored(runs[k].id);
     } else {
       todo.push_back({runs[k].controller, runs[k].scenario, {}});
       where.push_back(k);

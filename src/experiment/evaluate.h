@@ -29,7 +29,6 @@ struct PlannedRun {
 struct RunOutcome {
   bool diverged = false;
   std::vector<double> metrics;  // in MetricNames() order (io/report.h)
-  bool reused = false;          // read back from the ledger, not run now
 };
 
 // Where finished runs go and where runs finished before are found.
@@ -55,7 +54,6 @@ struct EvaluateOptions {
 };
 
 struct EvaluationStats {
-  long planned = 0;
   long reused = 0;  // already in the ledger
   long runs = 0;    // made now
   long diverged = 0;

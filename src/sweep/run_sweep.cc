@@ -46,8 +46,6 @@ StoreRun StoreRowOf(const ResolvedSweep& sweep, const SweepRun& run,
   StoreRun row = StoreRowOf(run.id, run.controller, *run.scenario, r);
   row.run_index = run.index;
   row.cell = run.cell;
-  row.replicate = run.replicate;
-  row.seed = static_cast<long>(run.seed);
   const std::vector<int> values = sweep.CellValues(run.cell);
   for (size_t a = 0; a < values.size(); ++a) {
     const SweepValue& v =

@@ -90,7 +90,7 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
         run.replicate = r;
         run.seed = s.seed;
         run.scenario = &s;
-        run.id = cell_id.Id(s.duration, c, "", s.seed, s.replicate);
+        run.id = cell_id.Id(s.duration, c, s.seed, s.replicate);
         sweep_hash.Add(run.id);
         runs_.push_back(std::move(run));
       }

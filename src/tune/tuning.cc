@@ -87,9 +87,8 @@ std::vector<double> TuningRuns::Values(
       for (const auto& [name, value] : gains)
         s.controller_gains[controller][name] = value;
       s.replicate = first + static_cast<uint64_t>(r);
-      planned.push_back(
-          {hasher.Id(s.duration, controller, "", s.seed, s.replicate),
-           controller, &s, planned.size()});
+      planned.push_back({hasher.Id(s.duration, controller, s.seed, s.replicate),
+                         controller, &s, planned.size()});
     }
   }
   StoreLedger ledger(store_, [&](const PlannedRun& p, const EpisodeResult& r) {
