@@ -280,29 +280,29 @@ void BM_Episode(benchmark::State& state, std::string controller,
 
 void RegisterPerController() {
   for (const PlantType& p : AllPlants()) {
-    for (const ControllerInfo& info : AllControllers()) {
-      const std::string name(info.name);
+    for (const ControllerDefinition* info : AllControllers()) {
+      const std::string name(info->name);
       benchmark::RegisterBenchmark(
           ("BM_ClosedLoopStep/" + std::string(p.name) + "/" + name).c_str(),
           BM_ClosedLoopStep, DisturbedScenarioOf(p), name);
     }
   }
   for (const PlantType& p : AllPlants()) {
-    for (const ControllerInfo& info : AllControllers()) {
-      const std::string name(info.name);
+    for (const ControllerDefinition* info : AllControllers()) {
+      const std::string name(info->name);
       benchmark::RegisterBenchmark(
           ("BM_ControllerCompute/" + std::string(p.name) + "/" + name).c_str(),
           BM_ControllerCompute, DisturbedScenarioOf(p), name);
     }
   }
-  for (const ControllerInfo& info : AllControllers()) {
-    const std::string name(info.name);
+  for (const ControllerDefinition* info : AllControllers()) {
+    const std::string name(info->name);
     benchmark::RegisterBenchmark(("BM_ClosedLoopStep_NoEngine/" + name).c_str(),
                                  BM_ClosedLoopStepNoEngine, name);
   }
-  for (const ControllerInfo& info : AllControllers()) {
+  for (const ControllerDefinition* info : AllControllers()) {
     for (const char* scenario : {"nominal", "disturbed"}) {
-      const std::string name(info.name);
+      const std::string name(info->name);
       benchmark::RegisterBenchmark(
           ("BM_Episode/" + name + "/" + scenario).c_str(), BM_Episode, name,
           std::string(scenario), true)

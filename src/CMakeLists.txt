@@ -2,6 +2,8 @@
 #   rfpt_axes        the run-time sized axis and parameter vectors (core/axes.h; Eigen only),
 #                    below the controllers and the plants alike
 #   rfpt_control     controllers generic in N × P, gains, the controller registry (Eigen only)
+#   rfpt_plugin      plug-in controllers (method §12): loading libraries, the ABI adapter;
+#                    rfpt_plugin_sdk is the ABI header alone (include/rfptbench/)
 #   rfpt_plant       the Plant interface, the MuJoCo callback bridge, MuJoCo error handling
 #   rfpt_plants      the plants (src/plants/<family>/) and the plant registry
 #   rfpt_sim         scenarios, the Episode loop, metrics
@@ -27,6 +29,14 @@ target_link_libraries(rfpt_axes INTERFACE Eigen3::Eigen)
 
 rfpt_library(rfpt_control control/gains.cc control/registry.cc)
 target_link_libraries(rfpt_control PUBLIC rfpt_axes Eigen3::Eigen)
+
+# The plug-in ABI (include/rfptbench/plugin.h): what a plug-in compiles against, nothing else.
+add_library(rfpt_plugin_sdk INTERFACE)
+target_include_directories(rfpt_plugin_sdk INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+rfpt_library(rfpt_plugin plugin/plugin_library.cc plugin/plugin_controller.cc)
+target_link_libraries(rfpt_plugin PUBLIC rfpt_control rfpt_plugin_sdk PRIVATE ${CMAKE_DL_LIBS})
 
 rfpt_library(rfpt_plant plant/plant.cc plant/hooks.cc plant/mujoco_errors.cc)
 target_link_libraries(rfpt_plant PUBLIC rfpt_axes rfpt_control mujoco::mujoco Eigen3::Eigen)
@@ -63,14 +73,15 @@ target_link_libraries(rfpt_paper PUBLIC rfpt_experiment)
 # Everything but the CLI and render/, for tests and benchmarks.
 add_library(rfpt_core INTERFACE)
 target_link_libraries(rfpt_core INTERFACE rfpt_paper rfpt_experiment rfpt_io rfpt_sim
-                      rfpt_plants rfpt_plant rfpt_control)
+                      rfpt_plants rfpt_plant rfpt_plugin rfpt_control)
 
 rfpt_library(rfpt_sweep_spec sweep/sweep_file.cc sweep/sweep.cc)
 if(RFPT_FUZZ)
-  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_experiment rfpt_io rfpt_sim)
+  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_experiment rfpt_io rfpt_sim rfpt_plugin)
   target_compile_definitions(rfpt_sweep_spec PRIVATE TOML_HEADER_ONLY=1)
 else()
-  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_experiment rfpt_io rfpt_sim PRIVATE PkgConfig::TOMLPP)
+  target_link_libraries(rfpt_sweep_spec PUBLIC rfpt_experiment rfpt_io rfpt_sim rfpt_plugin
+                        PRIVATE PkgConfig::TOMLPP)
 endif()
 
 if(RFPT_FUZZ)

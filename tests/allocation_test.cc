@@ -46,8 +46,8 @@ class EveryPlant : public ::testing::TestWithParam<testing_util::PlantCase> {};
 TEST_P(EveryPlant, NoControllerAllocatesPerCycle) {
   const Scenario s = testing_util::ShippedScenario(GetParam().disturbed);
   const int n = s.plant->dof();
-  for (const ControllerInfo& info : AllControllers()) {
-    auto controller = MakeController(s, info.name);
+  for (const ControllerDefinition* info : AllControllers()) {
+    auto controller = MakeController(s, info->name);
     Observation obs(n);
     const long before = g_allocations.load();
     for (long k = 0; k < 1000; ++k) {
@@ -63,7 +63,7 @@ TEST_P(EveryPlant, NoControllerAllocatesPerCycle) {
       controller->Advance();
       obs.qdd_prev = 0.1 * f;
     }
-    EXPECT_EQ(g_allocations.load() - before, 0) << info.name;
+    EXPECT_EQ(g_allocations.load() - before, 0) << info->name;
   }
 }
 
@@ -71,13 +71,13 @@ TEST_P(EveryPlant, EpisodeStepsDoNotAllocate) {
   const Scenario s = testing_util::ShippedScenario(GetParam().disturbed);
   const auto path =
       testing_util::ScratchDir("alloc_" + GetParam().plant) / "trace.csv";
-  for (const ControllerInfo& info : AllControllers()) {
+  for (const ControllerDefinition* info : AllControllers()) {
     TraceWriter trace(path, *s.plant);
-    Episode ep(s, MakeController(s, info.name), &trace);
+    Episode ep(s, MakeController(s, info->name), &trace);
     ep.Step();  // the first cycle may touch lazily allocated buffers (stdio)
     const long before = g_allocations.load();
     for (int k = 0; k < 1000; ++k) ep.Step();
-    EXPECT_EQ(g_allocations.load() - before, 0) << info.name;
+    EXPECT_EQ(g_allocations.load() - before, 0) << info->name;
   }
 }
 

@@ -30,8 +30,8 @@ std::vector<std::string> FilesUnder(const std::filesystem::path& dir) {
 TEST(Cli, ListShowsControllersAndScenarios) {
   const tu::CliResult r = tu::RunCli("list");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  for (const ControllerInfo& c : AllControllers())
-    EXPECT_THAT(r.out, HasSubstr(std::string(c.name) + " "));
+  for (const ControllerDefinition* c : AllControllers())
+    EXPECT_THAT(r.out, HasSubstr(std::string(c->name) + " "));
   EXPECT_THAT(r.out, HasSubstr("nominal"));
   EXPECT_THAT(r.out, HasSubstr("disturbed"));
 }
@@ -167,8 +167,8 @@ TEST(Cli, CompareIsDeterministicAcrossJobs) {
   ASSERT_EQ(one.exit_code, 0) << one.err;
   ASSERT_EQ(two.exit_code, 0) << two.err;
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  for (const ControllerInfo& c : AllControllers())
-    EXPECT_THAT(one.out, HasSubstr(std::string(c.name)));
+  for (const ControllerDefinition* c : AllControllers())
+    EXPECT_THAT(one.out, HasSubstr(std::string(c->name)));
   // Progress goes to stderr as plain lines when piped.
   EXPECT_THAT(one.err, HasSubstr("compare: [14/14]"));
   const auto files = FilesUnder(dir / "j1");

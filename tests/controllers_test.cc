@@ -1,6 +1,6 @@
 // The named controllers, on every plant: the registry, their declared gains,
 // Reset, and tracking bounds near the measured values.
-#include "control/controllers.h"
+#include "control/builtins.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -21,15 +21,17 @@ namespace tu = testing_util;
 
 TEST(Registry, HasTheSevenControllersOfTheMethod) {
   std::vector<std::string> names;
-  for (const ControllerInfo& c : AllControllers()) names.emplace_back(c.name);
+  for (const ControllerDefinition* c : AllControllers()) names.push_back(c->name);
   EXPECT_THAT(names,
               ::testing::ElementsAre("pd", "ct", "aidcr", "maidcr", "rfpt",
                                      "rfpt-maidcr", "slotine-li"));
   const Scenario s = tu::ShippedScenario("nominal");
-  for (const ControllerInfo& c : AllControllers()) {
-    EXPECT_EQ(MakeController(s, c.name)->name(), c.name);
-    EXPECT_FALSE(c.description.empty());
-    EXPECT_TRUE(c.Has(Gain::kLambda)) << c.name;
+  for (const ControllerDefinition* c : AllControllers()) {
+    EXPECT_EQ(MakeController(s, c->name)->name(), c->name);
+    EXPECT_FALSE(c->description.empty());
+    EXPECT_TRUE(c->Has("lambda")) << c->name;
+    EXPECT_TRUE(c->builtin()) << c->name;
+    EXPECT_TRUE(c->identity.empty()) << c->name;  // built-in run ids unchanged
   }
 }
 
@@ -45,42 +47,87 @@ TEST(Registry, UnknownNameIsAnErrorListingTheKnownOnes) {
 }
 
 TEST(Gains, EachIsDeclaredOnceWithItsDefaultAndBounds) {
-  EXPECT_EQ(AllGains().size(), static_cast<size_t>(kGainCount));
-  const GainValues defaults;
-  EXPECT_EQ(defaults[Gain::kLambda], 10.0);
-  EXPECT_EQ(defaults[Gain::kRfptKc], -1e6);
-  EXPECT_EQ(defaults[Gain::kMaidcrAlpha], 5.0);
-  EXPECT_EQ(defaults[Gain::kSlKD], 100.0);
-  for (const GainSpec& g : AllGains()) {
-    EXPECT_EQ(&SpecOf(g.id), &g);
-    EXPECT_EQ(FindGain(g.name), &g);
-    EXPECT_EQ(GainProblem(g, g.default_value), "") << g.name;
-    if (g.tunable) {
-      EXPECT_LT(g.tune_min, g.tune_max) << g.name;
-      EXPECT_TRUE(GainProblem(g, g.tune_min).empty()) << g.name;
+  const GainValues defaults = ControllerNamed("rfpt-maidcr").Defaults();
+  EXPECT_EQ(defaults["lambda"], 10.0);
+  EXPECT_EQ(defaults["rfpt_Kc"], -1e6);
+  EXPECT_EQ(defaults["maidcr_alpha"], 5.0);
+  EXPECT_EQ(ControllerNamed("slotine-li").Defaults()["sl_KD"], 100.0);
+  EXPECT_EQ(AllGainNames(),
+            (std::vector<std::string>{"lambda", "aidcr_gamma", "maidcr_alpha",
+                                      "maidcr_epsilon", "rfpt_Kc", "rfpt_Bc",
+                                      "rfpt_Ac", "sl_KD", "sl_gamma"}));
+  for (const ControllerDefinition* c : AllControllers()) {
+    for (const GainSpec& g : c->gains) {
+      EXPECT_EQ(GainSpecProblem(g), "") << c->name << " " << g.name;
+      // A gain two built-ins share is one spec: [gains] means one thing.
+      const GainSpec* first = FindAnyGain(g.name);
+      ASSERT_NE(first, nullptr);
+      EXPECT_EQ(first->unit, g.unit);
+      EXPECT_EQ(first->default_value, g.default_value);
+      EXPECT_EQ(first->tune_min, g.tune_min);
+      EXPECT_EQ(first->tune_max, g.tune_max);
     }
   }
   // Which controller reads which gain is declared, not guessed.
-  EXPECT_FALSE(ControllerNamed("pd").Has(Gain::kRfptKc));
-  EXPECT_TRUE(ControllerNamed("rfpt-maidcr").Has(Gain::kMaidcrAlpha));
-  EXPECT_FALSE(ControllerNamed("aidcr").Has(Gain::kMaidcrAlpha));
+  EXPECT_FALSE(ControllerNamed("pd").Has("rfpt_Kc"));
+  EXPECT_TRUE(ControllerNamed("rfpt-maidcr").Has("maidcr_alpha"));
+  EXPECT_FALSE(ControllerNamed("aidcr").Has("maidcr_alpha"));
+  EXPECT_THROW(ControllerNamed("pd").Defaults()["sl_KD"],
+               std::invalid_argument);
+}
+
+// Method §12's refusals of a gain spec (a plug-in's are checked with these).
+TEST(Gains, UnsoundSpecsAreNamed) {
+  GainSpec g{"k", "1", "a gain", 1.0, 0, true, 10, true, 0.5, 5, true};
+  EXPECT_EQ(GainSpecProblem(g), "");
+  GainSpec bad = g;
+  bad.min = 20;
+  EXPECT_THAT(GainSpecProblem(bad), ::testing::HasSubstr("min 20 > max 10"));
+  bad = g;
+  bad.default_value = 11;
+  EXPECT_THAT(GainSpecProblem(bad), ::testing::HasSubstr("default 11"));
+  bad = g;
+  bad.default_value = 0;  // min is exclusive
+  EXPECT_THAT(GainSpecProblem(bad), ::testing::HasSubstr("must be positive"));
+  bad = g;
+  bad.tune_max = 50;
+  EXPECT_THAT(GainSpecProblem(bad),
+              ::testing::HasSubstr("outside its valid range"));
+  bad = g;
+  bad.tune_min = 6;
+  EXPECT_THAT(GainSpecProblem(bad), ::testing::HasSubstr("not increasing"));
+  bad = g;
+  bad.min = -10;
+  bad.tune_min = -1;
+  EXPECT_THAT(GainSpecProblem(bad), ::testing::HasSubstr("not of one sign"));
+  bad.log_scale = false;
+  EXPECT_EQ(GainSpecProblem(bad), "");
+  bad = g;
+  bad.tunable = false;
+  bad.tune_min = 100;  // an interval that is not searched is not checked
+  EXPECT_EQ(GainSpecProblem(bad), "");
 }
 
 TEST(Gains, InvalidValuesAreRejectedWhenTheControllerIsBuilt) {
-  GainValues g;
-  g.Set(Gain::kLambda, 0);  // K1 = 0: the Lyapunov tuner would divide by it
+  GainValues g = ControllerNamed("aidcr").Defaults();
+  g.Set("lambda", 0);  // K1 = 0: the Lyapunov tuner would divide by it
   ControllerConfig config{1e-4, g, ParamVector::Ones(12)};
-  EXPECT_THROW(MakeControllerFor<VdpModel<2>>("aidcr", config),
+  EXPECT_THROW(MakeBuiltinFor<VdpModel<2>>("aidcr", config),
                std::invalid_argument);
-  config.gains = GainValues();
-  config.gains.Set(Gain::kSlGamma, -1);
-  EXPECT_THROW(MakeControllerFor<VdpModel<2>>("slotine-li", config),
+  config.gains = ControllerNamed("slotine-li").Defaults();
+  config.gains.Set("sl_gamma", -1);
+  EXPECT_THROW(MakeBuiltinFor<VdpModel<2>>("slotine-li", config),
                std::invalid_argument);
-  // A gain the controller does not read is not its business.
-  EXPECT_NO_THROW(MakeControllerFor<VdpModel<2>>("pd", config));
+  // Gains without the ones the controller reads.
   config.gains = GainValues();
+  EXPECT_THROW(MakeBuiltinFor<VdpModel<2>>("pd", config),
+               std::invalid_argument);
+  config.gains = ControllerNamed("ct").Defaults();
+  EXPECT_NO_THROW(MakeBuiltinFor<VdpModel<2>>("ct", config));
   config.theta0 = ParamVector::Ones(18);  // the chain's Θ on the pair
-  EXPECT_THROW(MakeControllerFor<VdpModel<2>>("ct", config),
+  EXPECT_THROW(MakeBuiltinFor<VdpModel<2>>("ct", config),
+               std::invalid_argument);
+  EXPECT_THROW(MakeBuiltinFor<VdpModel<2>>("pid", config),
                std::invalid_argument);
 }
 
@@ -88,10 +135,10 @@ TEST(Gains, ScenarioOverridesResolvePerController) {
   const GainOverrides common = {{"lambda", 12.0}, {"maidcr_alpha", 8.0}};
   const GainOverrides own = {{"maidcr_alpha", 2.0}};
   const GainValues pd = ResolveGains(ControllerNamed("pd"), common, {});
-  EXPECT_EQ(pd[Gain::kLambda], 12.0);
+  EXPECT_EQ(pd["lambda"], 12.0);
   const GainValues sym =
       ResolveGains(ControllerNamed("rfpt-maidcr"), common, own);
-  EXPECT_EQ(sym[Gain::kMaidcrAlpha], 2.0);
+  EXPECT_EQ(sym["maidcr_alpha"], 2.0);
   EXPECT_THROW(ResolveGains(ControllerNamed("pd"), {}, own),
                std::invalid_argument);
 }
@@ -136,17 +183,18 @@ TEST(MassClamp, OnlyWhereTheInertiaIsInverted) {
   const Stream st = MakeStream(s, 2);
   ParamVector theta0(12);
   theta0 << -2, 2, 7, 110, 0.9, 1.5, 5, 2, 7, 110, 3, 4;  // m̂1 < 0
-  const ControllerConfig config{1e-4, GainValues(), theta0};
+  const ControllerConfig config{1e-4, ControllerNamed("maidcr").Defaults(),
+                                theta0};
   const double lambda = 10, k1 = lambda * lambda, k2 = 2 * lambda;
 
-  auto pd = MakeControllerFor<VdpModel<2>>("pd", config);
+  auto pd = MakeBuiltinFor<VdpModel<2>>("pd", config);
   const Observation& o0 = st.obs[0];
   const AxisVector e0 = o0.q_nominal - o0.q, ed0 = o0.qd_nominal - o0.qd;
   const AxisVector f = pd->Compute(o0).force;
   EXPECT_DOUBLE_EQ(f[0], -2 * (k1 * e0[0] + k2 * ed0[0]));
   EXPECT_DOUBLE_EQ(f[1], 5 * (k1 * e0[1] + k2 * ed0[1]));
 
-  auto maidcr = MakeControllerFor<VdpModel<2>>("maidcr", config);
+  auto maidcr = MakeBuiltinFor<VdpModel<2>>("maidcr", config);
   maidcr->Step(o0);
   const Observation& o1 = st.obs[1];
   maidcr->Step(o1);
@@ -178,8 +226,8 @@ TEST(MassClamp, OnlyWhereTheInertiaIsInverted) {
 // controller of the registry and none for a controller it does not have.
 TEST(Registry, EveryPlantHasItsTestExpectations) {
   std::vector<std::string> controllers;
-  for (const ControllerInfo& c : AllControllers())
-    controllers.emplace_back(c.name);
+  for (const ControllerDefinition* c : AllControllers())
+    controllers.push_back(c->name);
   for (const tu::PlantCase& p : tu::AllPlantCases()) {
     std::vector<std::string> banded;
     for (const auto& [name, measured] : tu::ExpectationsOf(p.plant).tracking)
@@ -197,8 +245,8 @@ struct ControllerOnPlant {
 std::vector<ControllerOnPlant> AllPairs() {
   std::vector<ControllerOnPlant> pairs;
   for (const tu::PlantCase& p : tu::AllPlantCases()) {
-    for (const ControllerInfo& c : AllControllers()) {
-      pairs.push_back({std::string(c.name), p});
+    for (const ControllerDefinition* c : AllControllers()) {
+      pairs.push_back({c->name, p});
     }
   }
   return pairs;
@@ -313,7 +361,7 @@ TEST(SlotineLi, LyapunovFunctionDecreasesOnTheUndisturbedPlant) {
       dynamic_cast<const SlotineLiController<VdpModel<2>>&>(ep.controller());
   const Eigen::Matrix<double, 12, 1> theta_true = s.plant->theta_true();
   const Eigen::Vector2d mass(theta_true(0), theta_true(6));
-  const double gamma = s.GainsFor("slotine-li")[Gain::kSlGamma];
+  const double gamma = s.GainsFor("slotine-li")["sl_gamma"];
   Eigen::Vector2d s_prev = Eigen::Vector2d::Zero();
   auto step_and_lyapunov = [&] {  // V(s_{n−1}, Θ̂_n) after cycle n
     ep.Step();

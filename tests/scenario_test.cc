@@ -364,10 +364,10 @@ TEST(ScenarioOverrides, SetGlobalAndPerControllerGains) {
                            ParseOverride("duration=5")});
   EXPECT_EQ(s.duration, 5.0);
   EXPECT_EQ(s.gains.at("lambda"), 12.0);
-  EXPECT_EQ(s.GainsFor("ct")[Gain::kLambda], 12.0);
-  EXPECT_EQ(s.GainsFor("maidcr")[Gain::kMaidcrAlpha], 5.0);
-  EXPECT_EQ(s.GainsFor("rfpt-maidcr")[Gain::kMaidcrAlpha], 8.0);
-  EXPECT_EQ(s.GainsFor("rfpt-maidcr")[Gain::kLambda],
+  EXPECT_EQ(s.GainsFor("ct")["lambda"], 12.0);
+  EXPECT_EQ(s.GainsFor("maidcr")["maidcr_alpha"], 5.0);
+  EXPECT_EQ(s.GainsFor("rfpt-maidcr")["maidcr_alpha"], 8.0);
+  EXPECT_EQ(s.GainsFor("rfpt-maidcr")["lambda"],
             12.0);  // the global override underneath
 }
 

@@ -129,7 +129,7 @@ TEST(Sweep, CanonicalOrderCellsAndSeeds) {
   EXPECT_EQ(r.controller, "rfpt");
   EXPECT_EQ(r.seed, 7u);  // seed 5 + r
   EXPECT_EQ(sweep.CellValues(4), (std::vector<int>{1, 1}));
-  EXPECT_EQ(r.scenario->GainsFor("rfpt")[Gain::kLambda], 12.0);
+  EXPECT_EQ(r.scenario->GainsFor("rfpt")["lambda"], 12.0);
   EXPECT_EQ(r.scenario->sensor.noise_q(0), *spec.axes[1].values[1].number);
   EXPECT_EQ(r.scenario->duration, 0.2);
   EXPECT_EQ(r.scenario->replicate, 2u);
@@ -469,7 +469,7 @@ values = [0.0, 1e-6]
   ASSERT_EQ(a.runs().size(), b.runs().size());
   for (size_t i = 0; i < b.runs().size(); ++i) {
     const SweepRun& r = b.runs()[i];
-    const double lambda = r.scenario->GainsFor(r.controller)[Gain::kLambda];
+    const double lambda = r.scenario->GainsFor(r.controller)["lambda"];
     EXPECT_EQ(lambda, r.controller == "pd" ? 42.5 : 10.0) << r.controller;
     EXPECT_NE(r.id, a.runs()[i].id);  // another run, another id
   }

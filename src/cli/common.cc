@@ -80,7 +80,8 @@ std::vector<std::string> SplitList(const std::string& list,
 std::vector<std::string> ParseControllerList(const std::string& list) {
   std::vector<std::string> names;
   if (list == "all") {
-    for (const ControllerInfo& c : AllControllers()) names.emplace_back(c.name);
+    for (const ControllerDefinition* c : AllControllers())
+      names.push_back(c->name);
     return names;
   }
   for (std::string& name : SplitList(list, "controller")) {

@@ -60,18 +60,20 @@ std::string DescribeJson() {
   }
   w.EndArray();
   w.Key("controllers").BeginArray();
-  for (const ControllerInfo& c : AllControllers()) {
+  for (const ControllerDefinition* c : AllControllers()) {
     w.BeginObject();
-    w.Key("name").Value(c.name);
-    w.Key("description").Value(c.description);
+    w.Key("name").Value(c->name);
+    w.Key("description").Value(c->description);
+    w.Key("origin").Value(c->Origin());
     w.Key("gains").BeginArray();
-    for (Gain g : c.gains) w.Value(SpecOf(g).name);
+    for (const GainSpec& g : c->gains) w.Value(g.name);
     w.EndArray();
     w.EndObject();
   }
   w.EndArray();
   w.Key("gains").BeginArray();
-  for (const GainSpec& g : AllGains()) {
+  for (const GainSpec* spec : AllGainSpecs()) {
+    const GainSpec& g = *spec;
     w.BeginObject();
     w.Key("name").Value(g.name);
     w.Key("unit").Value(g.unit);
@@ -158,7 +160,8 @@ std::string DescribeText() {
   out +=
       "  name            unit                          default   valid        "
       "tuned over\n";
-  for (const GainSpec& g : AllGains()) {
+  for (const GainSpec* spec : AllGainSpecs()) {
+    const GainSpec& g = *spec;
     const std::string valid =
         std::string(g.min_exclusive ? "> " : "≥ ") + Short(g.min);
     const std::string tune = g.tunable ? "[" + Short(g.tune_min) + ", " +
@@ -173,12 +176,13 @@ std::string DescribeText() {
     out += line;
   }
   out += "controllers and their gains:\n";
-  for (const ControllerInfo& c : AllControllers()) {
+  for (const ControllerDefinition* c : AllControllers()) {
     std::string gains;
-    for (Gain g : c.gains) {
-      gains += (gains.empty() ? "" : ", ") + std::string(SpecOf(g).name);
+    for (const GainSpec& g : c->gains) {
+      gains += (gains.empty() ? "" : ", ") + g.name;
     }
-    out += "  " + std::string(c.name) + ": " + gains + "\n";
+    out += "  " + c->name + ": " + gains +
+           (c->builtin() ? "" : "  (plug-in: " + c->Origin() + ")") + "\n";
   }
   std::string metrics;
   for (const std::string& m : MetricNames()) {

@@ -24,10 +24,12 @@ Command AddListCommand(CLI::App& app) {
                   static_cast<int>(p.model_file.size()), p.model_file.data());
             }
             std::printf("controllers:\n");
-            for (const ControllerInfo& c : AllControllers()) {
-              std::printf("  %-12s %.*s\n", std::string(c.name).c_str(),
-                          static_cast<int>(c.description.size()),
-                          c.description.data());
+            for (const ControllerDefinition* c : AllControllers()) {
+              std::printf("  %-12s %s%s\n", c->name.c_str(),
+                          c->description.c_str(),
+                          c->builtin()
+                              ? ""
+                              : ("  [plug-in " + c->Origin() + "]").c_str());
             }
             std::printf("scenarios (%s):\n", (DataDir() / "scenarios").c_str());
             for (const std::string& name : ShippedScenarioNames()) {

@@ -3,14 +3,18 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <string>
 
 #include "cli/commands.h"
+#include "control/controller.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "plant/mujoco_errors.h"
 #include "plant/mujoco_util.h"
+#include "plugin/plugin_library.h"
 #include "sim/stop.h"
 #include "sweep/store.h"
 #if RFPT_WITH_RENDER
@@ -29,6 +33,7 @@ bool IsBadInput(const std::exception& e) {
 #if RFPT_WITH_RENDER
          dynamic_cast<const rfpt::render::RenderError*>(&e) != nullptr ||
 #endif
+         dynamic_cast<const rfpt::ControllerFailure*>(&e) != nullptr ||
          dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
 }
 
@@ -56,6 +61,24 @@ int main(int argc, char** argv) {
       AddDescribeCommand(app),   AddSweepCommand(app),
       AddSweepMergeCommand(app), AddSweepReportCommand(app),
       AddTuneCommand(app)};
+  // Plug-in controllers (method §12): --plugin before the subcommand or on
+  // any subcommand that names controllers, and $RFPTBENCH_PLUGINS.
+  const std::string plugin_help =
+      "Load the controllers of a plug-in library (method §12; repeatable; "
+      "$RFPTBENCH_PLUGINS adds a ':'-separated list)";
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins, plugin_help)->type_name("FILE");
+  std::vector<std::vector<std::string>> sub_plugins(commands.size());
+  for (size_t i = 0; i < commands.size(); ++i) {
+    static const std::set<std::string> kTakesControllers = {
+        "list", "run", "compare", "validate", "render",
+        "describe", "sweep", "tune"};
+    if (kTakesControllers.count(commands[i].app->get_name()) != 0) {
+      commands[i]
+          .app->add_option("--plugin", sub_plugins[i], plugin_help)
+          ->type_name("FILE");
+    }
+  }
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;
@@ -82,6 +105,13 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   try {
+    for (const std::filesystem::path& file : rfpt::PluginsFromEnvironment())
+      rfpt::LoadPlugin(file);
+    for (const std::string& file : plugins) rfpt::LoadPlugin(file);
+    for (size_t i = 0; i < commands.size(); ++i) {
+      if (!commands[i].app->parsed()) continue;
+      for (const std::string& file : sub_plugins[i]) rfpt::LoadPlugin(file);
+    }
     for (const Command& c : commands) {
       if (!c.app->parsed()) continue;
       if (!c.polls_for_stop) return c.run();

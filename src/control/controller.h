@@ -9,6 +9,8 @@
 #pragma once
 
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "control/gains.h"
@@ -77,6 +79,9 @@ class Controller {
   virtual std::span<const double> theta_hat() const = 0;
   // The last Compute's record.
   virtual const CycleRecord& last() const = 0;
+  // Why the last Compute failed, or empty (a plug-in's compute may refuse to
+  // go on, method §12; a built-in never does). The run then stops.
+  virtual std::string_view failure() const { return {}; }
 
   // Compute then Advance: one whole cycle, for callers without an engine.
   const CycleRecord& Step(const Observation& obs) {
@@ -84,6 +89,13 @@ class Controller {
     Advance();
     return rec;
   }
+};
+
+// A controller stopped the run (Controller::failure()): the controller, the
+// cycle and its reason.
+class ControllerFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace rfpt

@@ -1,54 +1,11 @@
-// Every gain a controller can have, declared once, and how a scenario's values
-// resolve.
+// A controller's gains: checks of values and of specs, and resolved values.
 #include "control/gains.h"
 
-#include <cmath>
+#include <stdexcept>
 
 #include "util/format.h"
 
 namespace rfpt {
-namespace {
-
-constexpr double kInf = HUGE_VAL;
-
-// method §5 (defaults) and §11 (tuning intervals).
-constexpr std::array<GainSpec, kGainCount> kGains = {{
-    {Gain::kLambda, "lambda", "1/s",
-     "Λ of the kinematic rule: K1 = Λ², K2 = 2Λ (method §3)", 10.0, 0, true,
-     kInf, true, 1, 100, true},
-    {Gain::kRfptKc, "rfpt_Kc", "m/s²", "RFPT Kc (eq. 6)", -1e6, -kInf, false,
-     kInf, true, -1e8, -1e3, true},
-    {Gain::kRfptBc, "rfpt_Bc", "1", "RFPT Bc (eq. 6)", 1.0, -kInf, false, kInf,
-     false, 0, 0, false},
-    {Gain::kRfptAc, "rfpt_Ac", "s²/m", "RFPT Ac (eq. 6)", 1e-8, -kInf, false,
-     kInf, true, 1e-10, 1e-6, true},
-    {Gain::kMaidcrAlpha, "maidcr_alpha", "1/s",
-     "modified AIDCR learning rate α (eq. 7)", 5.0, 0, false, kInf, true, 0.1,
-     100, true},
-    {Gain::kMaidcrEpsilon, "maidcr_epsilon", "1",
-     "modified AIDCR ε: keeps the Gram-Schmidt divisions regular", 1e-6, 0,
-     false, kInf, false, 0, 0, false},
-    {Gain::kAidcrGamma, "aidcr_gamma", "1",
-     "original AIDCR adaptation gain Γ = γ I", 1e6, 0, false, kInf, true, 1e2,
-     1e8, true},
-    {Gain::kSlKD, "sl_KD", "N s/m (N m s/rad on hinges)",
-     "Slotine-Li feedback gain K_D", 100.0, 0, false, kInf, true, 1, 1e4, true},
-    {Gain::kSlGamma, "sl_gamma", "1", "Slotine-Li adaptation gain Γ = γ I",
-     300.0, 0, false, kInf, true, 1, 1e5, true},
-}};
-
-}  // namespace
-
-std::span<const GainSpec> AllGains() { return kGains; }
-
-const GainSpec& SpecOf(Gain g) { return kGains[static_cast<int>(g)]; }
-
-const GainSpec* FindGain(std::string_view name) {
-  for (const GainSpec& g : kGains) {
-    if (g.name == name) return &g;
-  }
-  return nullptr;
-}
 
 std::string GainProblem(const GainSpec& spec, double value) {
   if (!std::isfinite(value)) return "must be finite";
@@ -63,9 +20,62 @@ std::string GainProblem(const GainSpec& spec, double value) {
   return "";
 }
 
-GainValues::GainValues() {
-  for (const GainSpec& g : kGains)
-    values_[static_cast<int>(g.id)] = g.default_value;
+std::string GainSpecProblem(const GainSpec& spec) {
+  if (spec.name.empty()) return "has no name";
+  if (std::isnan(spec.min) || std::isnan(spec.max) || spec.min > spec.max) {
+    return "has min " + Short(spec.min) + " > max " + Short(spec.max);
+  }
+  if (const std::string p = GainProblem(spec, spec.default_value); !p.empty()) {
+    return "has a default " + Short(spec.default_value) + " that " + p;
+  }
+  if (!spec.tunable) return "";
+  if (!(spec.tune_min < spec.tune_max)) {
+    return "has a tuning interval [" + Short(spec.tune_min) + ", " +
+           Short(spec.tune_max) + "] that is not increasing";
+  }
+  for (const double end : {spec.tune_min, spec.tune_max}) {
+    if (const std::string p = GainProblem(spec, end); !p.empty()) {
+      return "has a tuning interval [" + Short(spec.tune_min) + ", " +
+             Short(spec.tune_max) + "] outside its valid range (" +
+             Short(end) + " " + p + ")";
+    }
+  }
+  if (spec.log_scale && !(spec.tune_min > 0 || spec.tune_max < 0)) {
+    return "has a log-scale tuning interval [" + Short(spec.tune_min) + ", " +
+           Short(spec.tune_max) + "] that is not of one sign";
+  }
+  return "";
+}
+
+GainValues::GainValues(std::span<const GainSpec> specs)
+    : specs_(specs.begin(), specs.end()) {
+  values_.reserve(specs.size());
+  for (const GainSpec& g : specs) values_.push_back(g.default_value);
+}
+
+int GainValues::IndexOf(std::string_view name) const {
+  for (size_t i = 0; i < specs_.size(); ++i) {
+    if (specs_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+double GainValues::operator[](std::string_view name) const {
+  const int i = IndexOf(name);
+  if (i < 0) {
+    throw std::invalid_argument("no gain \"" + std::string(name) +
+                                "\" among the controller's gains");
+  }
+  return values_[i];
+}
+
+void GainValues::Set(std::string_view name, double value) {
+  const int i = IndexOf(name);
+  if (i < 0) {
+    throw std::invalid_argument("no gain \"" + std::string(name) +
+                                "\" among the controller's gains");
+  }
+  values_[i] = value;
 }
 
 }  // namespace rfpt

@@ -1,103 +1,171 @@
-// The named controllers of method §5: one list, looked up by name.
+// The named controllers: the built-ins, then the plug-ins, in one list.
 #include "control/registry.h"
 
 #include <algorithm>
-#include <array>
+#include <deque>
 #include <stdexcept>
+
+#include "control/builtins.h"
 
 namespace rfpt {
 namespace {
 
-using G = Gain;
-constexpr std::array kPdGains = {G::kLambda};
-constexpr std::array kAidcrGains = {G::kLambda, G::kAidcrGamma};
-constexpr std::array kMaidcrGains = {G::kLambda, G::kMaidcrAlpha,
-                                     G::kMaidcrEpsilon};
-constexpr std::array kRfptGains = {G::kLambda, G::kRfptKc, G::kRfptBc,
-                                   G::kRfptAc};
-constexpr std::array kRfptMaidcrGains = {G::kLambda,      G::kRfptKc,
-                                         G::kRfptBc,      G::kRfptAc,
-                                         G::kMaidcrAlpha, G::kMaidcrEpsilon};
-constexpr std::array kSlotineLiGains = {G::kLambda, G::kSlKD, G::kSlGamma};
+std::deque<ControllerDefinition> MakeBuiltins() {
+  std::deque<ControllerDefinition> defs;
+  auto add = [&]<class Definition>(Definition) {
+    ControllerDefinition def;
+    def.name = std::string(Definition::kName);
+    def.description = std::string(Definition::kDescription);
+    def.gains = Definition::Gains();
+    def.factory = [](const PlantEquations& plant,
+                     const ControllerConfig& config) {
+      return plant.MakeBuiltin(Definition::kName, config);
+    };
+    defs.push_back(std::move(def));
+  };
+  std::apply([&](auto... definitions) { (add(definitions), ...); },
+             BuiltinControllers{});
+  return defs;
+}
 
-const std::array<ControllerInfo, 7> kControllers = {{
-    {ControllerKind::kPd, "pd",
-     "PD with the initial model's inertia, no model terms, no adaptation",
-     kPdGains},
-    {ControllerKind::kCt, "ct", "computed torque with the fixed initial model",
-     kPdGains},
-    {ControllerKind::kAidcr, "aidcr",
-     "adaptive inverse dynamics, original Lyapunov tuner (paper's baseline)",
-     kAidcrGains},
-    {ControllerKind::kMaidcr, "maidcr",
-     "modified AIDCR: Gram-Schmidt tuner, kinematic rule (paper Figs. 4-8)",
-     kMaidcrGains},
-    {ControllerKind::kRfpt, "rfpt",
-     "RFPT-deformed command with the fixed initial model", kRfptGains},
-    {ControllerKind::kRfptMaidcr, "rfpt-maidcr",
-     "RFPT together with the modified AIDCR (the paper's symbiosis, Figs. "
-     "1-3, 9-11)",
-     kRfptMaidcrGains},
-    {ControllerKind::kSlotineLi, "slotine-li",
-     "Slotine-Li adaptive control with sliding variable s", kSlotineLiGains},
-}};
+// A deque: registering never moves an entry, so pointers to it stay valid.
+std::deque<ControllerDefinition>& Registry() {
+  static std::deque<ControllerDefinition> registry = MakeBuiltins();
+  return registry;
+}
 
 }  // namespace
 
-bool ControllerInfo::Has(Gain g) const {
-  return std::find(gains.begin(), gains.end(), g) != gains.end();
-}
-
-std::span<const ControllerInfo> AllControllers() { return kControllers; }
-
-const ControllerInfo* FindController(std::string_view name) {
-  for (const ControllerInfo& info : kControllers) {
-    if (info.name == name) return &info;
+const GainSpec* ControllerDefinition::FindGain(std::string_view gain) const {
+  for (const GainSpec& g : gains) {
+    if (g.name == gain) return &g;
   }
   return nullptr;
 }
 
-const ControllerInfo& ControllerNamed(std::string_view name) {
-  if (const ControllerInfo* info = FindController(name)) return *info;
+std::string ControllerDefinition::Origin() const {
+  return builtin() ? "built in" : library.string();
+}
+
+std::vector<const ControllerDefinition*> AllControllers() {
+  std::vector<const ControllerDefinition*> all;
+  for (const ControllerDefinition& def : Registry()) all.push_back(&def);
+  return all;
+}
+
+const ControllerDefinition* FindController(std::string_view name) {
+  for (const ControllerDefinition& def : Registry()) {
+    if (def.name == name) return &def;
+  }
+  return nullptr;
+}
+
+const ControllerDefinition& ControllerNamed(std::string_view name) {
+  if (const ControllerDefinition* def = FindController(name)) return *def;
   std::string known;
-  for (const ControllerInfo& c : kControllers) {
-    known += (known.empty() ? "" : ", ") + std::string(c.name);
+  for (const ControllerDefinition& c : Registry()) {
+    known += (known.empty() ? "" : ", ") + c.name;
   }
   throw std::invalid_argument("unknown controller \"" + std::string(name) +
                               "\" (known: " + known + ")");
 }
 
-void CheckGains(const ControllerInfo& controller, const GainValues& gains) {
-  for (Gain g : controller.gains) {
-    const GainSpec& spec = SpecOf(g);
-    const std::string problem = GainProblem(spec, gains[g]);
+const ControllerDefinition& RegisterController(ControllerDefinition def) {
+  const std::string origin = def.Origin();
+  if (def.name.empty()) {
+    throw std::invalid_argument(origin + ": a controller without a name");
+  }
+  if (const ControllerDefinition* other = FindController(def.name)) {
+    throw std::invalid_argument(
+        "controller \"" + def.name + "\" of " + origin +
+        " has the name of the " +
+        (other->builtin() ? std::string("built-in one")
+                          : "one of " + other->library.string()));
+  }
+  if (!def.factory) {
+    throw std::invalid_argument(origin + ": controller \"" + def.name +
+                                "\" has no factory");
+  }
+  for (size_t i = 0; i < def.gains.size(); ++i) {
+    const GainSpec& g = def.gains[i];
+    const std::string problem = GainSpecProblem(g);
     if (!problem.empty()) {
-      throw std::invalid_argument(std::string(controller.name) + ": gain " +
-                                  std::string(spec.name) + " " + problem);
+      throw std::invalid_argument(origin + ": controller \"" + def.name +
+                                  "\": gain " +
+                                  (g.name.empty() ? "#" + std::to_string(i)
+                                                  : "\"" + g.name + "\"") +
+                                  " " + problem);
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (def.gains[j].name == g.name) {
+        throw std::invalid_argument(origin + ": controller \"" + def.name +
+                                    "\" declares gain \"" + g.name +
+                                    "\" twice");
+      }
+    }
+  }
+  return Registry().emplace_back(std::move(def));
+}
+
+const GainSpec* FindAnyGain(std::string_view name) {
+  for (const ControllerDefinition& def : Registry()) {
+    if (const GainSpec* g = def.FindGain(name)) return g;
+  }
+  return nullptr;
+}
+
+std::vector<const GainSpec*> AllGainSpecs() {
+  std::vector<const GainSpec*> specs;
+  for (const ControllerDefinition& def : Registry()) {
+    for (const GainSpec& g : def.gains) {
+      if (FindAnyGain(g.name) == &g) specs.push_back(&g);
+    }
+  }
+  return specs;
+}
+
+std::vector<std::string> AllGainNames() {
+  std::vector<std::string> names;
+  for (const GainSpec* g : AllGainSpecs()) names.push_back(g->name);
+  return names;
+}
+
+void CheckGains(std::string_view controller, const GainValues& gains) {
+  const auto specs = gains.specs();
+  for (size_t i = 0; i < specs.size(); ++i) {
+    const std::string problem =
+        GainProblem(specs[i], gains.at(static_cast<int>(i)));
+    if (!problem.empty()) {
+      throw std::invalid_argument(std::string(controller) + ": gain " +
+                                  specs[i].name + " " + problem);
     }
   }
 }
 
-GainValues ResolveGains(const ControllerInfo& controller,
+GainValues ResolveGains(const ControllerDefinition& controller,
                         const GainOverrides& common, const GainOverrides& own) {
-  GainValues values;
+  GainValues values = controller.Defaults();
   for (const auto& [name, value] : common) {
-    const GainSpec* spec = FindGain(name);
-    if (spec == nullptr) {
+    if (FindAnyGain(name) == nullptr) {
       throw std::invalid_argument("unknown gain \"" + name + "\"");
     }
-    if (controller.Has(spec->id)) values.Set(spec->id, value);
+    if (controller.Has(name)) values.Set(name, value);
   }
   for (const auto& [name, value] : own) {
-    const GainSpec* spec = FindGain(name);
-    if (spec == nullptr || !controller.Has(spec->id)) {
-      throw std::invalid_argument(std::string(controller.name) +
-                                  " has no gain \"" + name + "\"");
+    if (!controller.Has(name)) {
+      throw std::invalid_argument(controller.name + " has no gain \"" + name +
+                                  "\"");
     }
-    values.Set(spec->id, value);
+    values.Set(name, value);
   }
-  CheckGains(controller, values);
+  CheckGains(controller.name, values);
   return values;
+}
+
+std::unique_ptr<Controller> MakeController(const ControllerDefinition& def,
+                                           const PlantEquations& plant,
+                                           const ControllerConfig& config) {
+  return def.factory(plant, config);
 }
 
 }  // namespace rfpt

@@ -14,10 +14,11 @@ namespace rfpt {
 
 std::unique_ptr<Controller> MakeController(const Scenario& scenario,
                                            std::string_view controller) {
+  const ControllerDefinition& def = ControllerNamed(controller);
   const ControllerConfig config{scenario.plant->timestep(),
                                 scenario.GainsFor(controller),
                                 scenario.InitialModel()};
-  return scenario.plant->MakeController(controller, config);
+  return rfpt::MakeController(def, *scenario.plant, config);
 }
 
 EpisodeResult RunOne(const RunSpec& spec, std::atomic<long>* cycles_done) {

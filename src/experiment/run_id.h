@@ -3,8 +3,9 @@
 // store runs under. A run is a pure function of
 //   the scenario's TOML after every override (ResolvedScenarioText: what the
 //     file means, not how it is written; a scenario given by path is that
-//     file), the model file's bytes, the duration, the controller's name,
-//     the seed and the replicate,
+//     file), the model file's bytes, the duration, the controller's name
+//     (and for a plug-in, its library's bytes: method §12), the seed and the
+//     replicate,
 // so equal ids mean equal numbers, and a change to any of them is a new run.
 #pragma once
 

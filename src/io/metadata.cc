@@ -85,7 +85,7 @@ void WriteScenarioJson(JsonWriter& w, const Scenario& s) {
 
 void WriteControllerNames(JsonWriter& w) {
   w.BeginArray();
-  for (const ControllerInfo& c : AllControllers()) w.Value(c.name);
+  for (const ControllerDefinition* c : AllControllers()) w.Value(c->name);
   w.EndArray();
 }
 

@@ -191,7 +191,7 @@ SineSum ReadSines(const SchemaReader& r, const toml::table& parent,
 // [gains] (controller == nullptr: gains shared by every controller that
 // declares them) or [gains.<controller>] (only that controller's gains).
 void ReadGains(const SchemaReader& r, const toml::table& t,
-               const std::string& path, const ControllerInfo* controller,
+               const std::string& path, const ControllerDefinition* controller,
                GainOverrides& out) {
   for (auto&& [k, v] : t) {
     const std::string key = JoinKey(path, k.str());
@@ -199,20 +199,20 @@ void ReadGains(const SchemaReader& r, const toml::table& t,
       if (controller == nullptr) continue;  // [gains.<controller>], read apart
       r.Fail(&v, key, "a table is not allowed here (gains are numbers)");
     }
-    const GainSpec* spec = FindGain(k.str());
-    if (spec == nullptr ||
-        (controller != nullptr && !controller->Has(spec->id))) {
+    const GainSpec* spec = controller == nullptr
+                               ? FindAnyGain(k.str())
+                               : controller->FindGain(k.str());
+    if (spec == nullptr) {
       std::string list;
       if (controller == nullptr) {
-        for (const GainSpec& g : AllGains())
-          list += (list.empty() ? "" : ", ") + std::string(g.name);
+        for (const std::string& g : AllGainNames())
+          list += (list.empty() ? "" : ", ") + g;
         r.Fail(&v, key, "unknown gain (known: " + list + ")");
       }
-      for (Gain g : controller->gains)
-        list += (list.empty() ? "" : ", ") + std::string(SpecOf(g).name);
+      for (const GainSpec& g : controller->gains)
+        list += (list.empty() ? "" : ", ") + g.name;
       r.Fail(&v, key,
-             std::string(controller->name) +
-                 " has no such gain (its gains: " + list + ")");
+             controller->name + " has no such gain (its gains: " + list + ")");
     }
     const double value = r.Number(v, key);
     const std::string problem = GainProblem(*spec, value);
@@ -405,7 +405,7 @@ void ReadGainTables(const SchemaReader& r, const toml::table& root,
     for (auto&& [k, v] : *gains) {
       if (!v.is_table()) continue;
       const std::string name(k.str());
-      const ControllerInfo* controller = FindController(name);
+      const ControllerDefinition* controller = FindController(name);
       if (controller == nullptr) {
         r.Fail(&v, "gains." + name,
                "unknown controller (see `rfptbench list`)");

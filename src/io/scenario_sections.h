@@ -21,7 +21,7 @@ SineSum ReadSines(const SchemaReader& r, const toml::table& parent,
 // declares them) or [gains.<controller>] (only that controller's gains),
 // checked against the gains' declarations.
 void ReadGains(const SchemaReader& r, const toml::table& t,
-               const std::string& path, const ControllerInfo* controller,
+               const std::string& path, const ControllerDefinition* controller,
                GainOverrides& out);
 
 // The sections below need s.plant and s.duration read.

@@ -21,7 +21,7 @@ TunedGains LoadGainsFile(const std::filesystem::path& file) {
   if (gains == nullptr) r.Fail(&root, "gains", "missing");
   for (auto&& [k, v] : *gains) {
     const std::string name(k.str());
-    const ControllerInfo* controller = FindController(name);
+    const ControllerDefinition* controller = FindController(name);
     if (!v.is_table() || controller == nullptr) {
       r.Fail(&v, "gains." + name,
              "expected a table [gains.<controller>] of a known controller");

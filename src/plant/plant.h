@@ -3,7 +3,7 @@
 //
 // A plant is an MJCF file with N joints and one motor per joint, P true
 // parameters stated once in that file, a regressor Y(q, q̇, v, a) linear in Θ
-// (the controllers use only Y, see control/controllers.h), the non-inertial
+// (the controllers use only Y, see control/plant_equations.h), the non-inertial
 // forces the engine does not model itself (the mjcb_passive hook), and an
 // independent check of itself (its P0). One immutable PlantModel is shared by
 // every episode on the plant (one mjData each).
@@ -18,13 +18,11 @@
 #include <string_view>
 #include <vector>
 
+#include "control/plant_equations.h"
 #include "core/axes.h"
 #include "plant/mujoco_util.h"
 
 namespace rfpt {
-
-class Controller;
-struct ControllerConfig;
 
 // Method §9's plant mismatch: factors on named physical parameters of the
 // true plant ("osc1.k" = 1.2), keyed by PlantModel::PhysicalParameters().
@@ -67,7 +65,7 @@ inline bool AllPass(std::span<const PlantCheckResult> parts) {
   return !parts.empty();
 }
 
-class PlantModel {
+class PlantModel : public PlantEquations {
  public:
   virtual ~PlantModel() = default;
   PlantModel(const PlantModel&) = delete;
@@ -105,10 +103,13 @@ class PlantModel {
   // regressor or its passive hook (P0); runs last `duration` simulated
   // seconds. P0 passes when every part passes (AllPass).
   virtual std::vector<PlantCheckResult> SelfCheck(double duration) const = 0;
-  // The named controller for this plant's regressor; throws
-  // std::invalid_argument for an unknown name or an invalid gain.
-  virtual std::unique_ptr<Controller> MakeController(
-      std::string_view name, const ControllerConfig& config) const = 0;
+  // PlantEquations: N, P and the names from axes() and parameters(); the
+  // regressor, the inertia and the built-in controllers come from each
+  // plant's fixed-size equations.
+  int axis_count() const final { return dof(); }
+  int param_count() const final { return num_params(); }
+  std::string_view axis_name(int i) const final { return axes_[i].name; }
+  std::string_view param_name(int j) const final { return params_[j].key; }
 
   // The physical parameters of the model file a scenario's [plant] scale may
   // multiply, e.g. "osc1.m", "osc1.c" (Θ may hold products of them, as μ·c).

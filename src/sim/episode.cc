@@ -4,9 +4,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "sim/stop.h"
+#include "util/format.h"
 
 namespace rfpt {
 namespace {
@@ -79,6 +81,16 @@ void Episode::OnControl(const mjModel*, mjData* d) {
     // The controller's F_n (in its record, valid until its next Compute).
     const AxisVector& commanded = controller_->Compute(obs_).force;
     ++computations_;
+    if (const std::string_view why = controller_->failure(); !why.empty()) {
+      // Not thrown here: an exception must not cross MuJoCo's C frames. Step
+      // throws once mj_step has returned.
+      failure_ = "controller \"" + std::string(controller_->name()) +
+                 "\" failed at cycle " + std::to_string(cycle_) + " (t = " +
+                 Short(obs_.t) + " s): " + std::string(why);
+      applied_force_.setZero();
+      plant_->SetControl(d, applied_force_);
+      return;
+    }
     bool ok = divergence_.CheckForce(obs_.t, commanded);
     if (actuator_) {
       saturated_ = actuator_->Apply(cycle_, commanded, applied_force_);
@@ -114,6 +126,7 @@ bool Episode::Step() {
   const int bad_before = BadNumberWarnings(d);
   awaiting_control_ = true;
   mj_step(m, d);
+  if (!failure_.empty()) throw ControllerFailure(failure_);
   // Cycle n is done for the controller, whatever the engine made of it.
   controller_->Advance();
   if (divergence_.diverged()) return false;

@@ -65,6 +65,7 @@ class Episode final : public StepHooks {
   ~Episode() override;
 
   // Runs cycle n; false once the run is over (all cycles done, or diverged).
+  // Throws ControllerFailure when the controller refused to go on.
   bool Step();
   // Steps to the end and returns the result, with wall-clock timing; throws
   // Interrupted when a stop signal arrived (sim/stop.h). When
@@ -122,6 +123,7 @@ class Episode final : public StepHooks {
   bool awaiting_control_ =
       false;  // set before mj_step; the first mjcb_control clears it
   DivergenceMonitor divergence_;
+  std::string failure_;  // set when the controller failed (ControllerFailure)
   long computations_ = 0;
   long reapplications_ = 0;
 

@@ -13,6 +13,7 @@
 #include "io/schema_reader.h"
 #include "io/toml_parse.h"
 #include "io/tuned_gains.h"
+#include "plugin/plugin_library.h"
 #include "util/format.h"
 
 namespace rfpt {
@@ -248,15 +249,14 @@ void CheckAxesChangeRuns(const SchemaReader& r, SweepSpec& s) {
                    " is not one of the sweep's controllers");
     }
     if (parts.size() != 2 || parts[0] != "gains") continue;
-    const GainSpec* gain = FindGain(parts[1]);
-    if (gain == nullptr) continue;  // resolving the cells names it
+    if (FindAnyGain(parts[1]) == nullptr) continue;  // resolving the cells names it
     // A controller's own value of the gain wins over the shared one.
     std::string unchanged;
     size_t changed = 0;
     for (const std::string& c : s.controllers) {
       const std::string per = "gains." + c + "." + parts[1];
       std::string why;
-      if (!FindController(c)->Has(gain->id)) {
+      if (!FindController(c)->Has(parts[1])) {
         why = "it has no " + parts[1];
       } else if (tuned.count(per) != 0) {
         why = "the tuned gains set " + per;
@@ -320,14 +320,29 @@ SweepSpec ParseSweepText(std::string_view text,
   const toml::table root = ParseToml(text, file);
   const SchemaReader r(file);
   r.OnlyKeys(root, "",
-             {"description", "scenario", "controllers", "replicates", "seed",
-              "duration", "gains", "axis"});
+             {"description", "plugins", "scenario", "controllers",
+              "replicates", "seed", "duration", "gains", "axis"});
   SweepSpec s;
   s.name = file.stem().string();
   s.file = file;
   s.text = std::string(text);
   if (const toml::node* d = root.get("description"))
     s.description = r.String(*d, "description");
+  // plugins = ["lib.so", …] (relative to the sweep file): loaded before the
+  // controllers and the scenario name theirs.
+  if (const toml::node* p = root.get("plugins")) {
+    if (!p->is_array()) r.Fail(p, "plugins", "expected an array of paths");
+    for (const toml::node& entry : *p->as_array()) {
+      std::filesystem::path lib(r.String(entry, "plugins"));
+      if (lib.is_relative()) lib = file.parent_path() / lib;
+      try {
+        LoadPlugin(lib);
+      } catch (const PluginError& e) {
+        r.Fail(&entry, "plugins", e.what());
+      }
+      s.plugins.push_back(lib);
+    }
+  }
 
   const toml::node* scenario = root.get("scenario");
   if (scenario == nullptr)
@@ -344,8 +359,8 @@ SweepSpec ParseSweepText(std::string_view text,
   if (controllers == nullptr)
     r.Fail(&root, "controllers", "missing (\"all\" or a list of names)");
   if (controllers->is_string() && controllers->as_string()->get() == "all") {
-    for (const ControllerInfo& c : AllControllers())
-      s.controllers.emplace_back(c.name);
+    for (const ControllerDefinition* c : AllControllers())
+      s.controllers.push_back(c->name);
   } else if (controllers->is_array() && !controllers->as_array()->empty()) {
     for (const toml::node& c : *controllers->as_array()) {
       const std::string name = r.String(c, "controllers");

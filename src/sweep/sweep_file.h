@@ -68,6 +68,9 @@ struct SweepSpec {
   std::filesystem::path file;
   std::string text;  // the file as read (kept in the store)
   std::string description;
+  // `plugins = [...]`: plug-in libraries, relative to the sweep file, loaded
+  // as the file is read (method §12).
+  std::vector<std::filesystem::path> plugins;
   std::string scenario;  // as written
   std::filesystem::path scenario_file;
   std::vector<std::string> controllers;

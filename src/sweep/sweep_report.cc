@@ -100,7 +100,7 @@ SweepReport MakeSweepReport(const SweepStore& store,
   auto rank = [](const std::string& controller) {
     const auto all = AllControllers();
     for (size_t i = 0; i < all.size(); ++i) {
-      if (all[i].name == controller) return static_cast<int>(i);
+      if (all[i]->name == controller) return static_cast<int>(i);
     }
     return static_cast<int>(all.size());
   };

@@ -34,16 +34,15 @@ size_t IndexOfMetric(const std::string& name) {
 
 }  // namespace
 
-std::vector<TuneDimension> DimensionsOf(const ControllerInfo& controller,
-                                        const Scenario& scenario) {
+std::vector<TuneDimension> DimensionsOf(
+    const ControllerDefinition& controller, const Scenario& scenario) {
   const GainValues start = scenario.GainsFor(controller.name);
   std::vector<TuneDimension> dims;
-  for (const Gain g : controller.gains) {
-    const GainSpec& spec = SpecOf(g);
+  for (const GainSpec& spec : controller.gains) {
     if (!spec.tunable) continue;
-    dims.push_back({std::string(spec.name), spec.tune_min, spec.tune_max,
-                    spec.log_scale,
-                    std::clamp(start[g], spec.tune_min, spec.tune_max)});
+    dims.push_back({spec.name, spec.tune_min, spec.tune_max, spec.log_scale,
+                    std::clamp(start[spec.name], spec.tune_min,
+                               spec.tune_max)});
   }
   return dims;
 }

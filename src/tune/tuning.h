@@ -43,7 +43,7 @@ struct TuningPlan {
 
 // The gains of `controller` as the search sees them: each tunable gain it
 // declares, from the training scenario's value (clamped into the interval).
-std::vector<TuneDimension> DimensionsOf(const ControllerInfo& controller,
+std::vector<TuneDimension> DimensionsOf(const ControllerDefinition& controller,
                                         const Scenario& scenario);
 
 struct Comparison {

@@ -79,9 +79,9 @@ void ExerciseGains(std::string_view text) {
       LoadScenarioFile(DataDir() / "scenarios" / "disturbed.toml");
   Scenario s = base;
   ApplyTunedGains(tuned, s);
-  for (const ControllerInfo& c : AllControllers()) {
+  for (const ControllerDefinition* c : AllControllers()) {
     try {
-      s.GainsFor(c.name);
+      s.GainsFor(c->name);
     } catch (const std::invalid_argument&) {
     }
   }
@@ -107,9 +107,9 @@ void Exercise(std::string_view input) {
   const Scenario s =
       ParseScenarioText(text, DataDir() / "scenarios" / "fuzz.toml", overrides);
   CheckRunLength(s, kDefaultMaxCycles);
-  for (const ControllerInfo& c : AllControllers()) {
+  for (const ControllerDefinition* c : AllControllers()) {
     try {
-      s.GainsFor(c.name);
+      s.GainsFor(c->name);
     } catch (const std::invalid_argument&) {
     }
   }

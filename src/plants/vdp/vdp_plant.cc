@@ -7,7 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "control/controllers.h"
+#include "control/builtins.h"
+#include "control/fixed_size_equations.h"
 #include "plant/plant_hooks.h"
 #include "plants/vdp/vdp_model.h"
 
@@ -91,9 +92,17 @@ class VdpPlant final : public PlantModel {
     return {Eq1Check(duration)};
   }
 
-  std::unique_ptr<Controller> MakeController(
+  std::unique_ptr<Controller> MakeBuiltin(
       std::string_view name, const ControllerConfig& config) const override {
-    return MakeControllerFor<Model>(name, config);
+    return MakeBuiltinFor<Model>(name, config);
+  }
+  void EvalRegressor(const double* q, const double* qd, const double* v,
+                     const double* a, double* y) const override {
+    EvalRegressorOf<Model>(q, qd, v, a, y);
+  }
+  void EvalInertia(const double* q, const double* theta, bool clamp,
+                   double* m) const override {
+    EvalInertiaOf<Model>(q, theta, clamp, m);
   }
 
   std::vector<std::string> PhysicalParameters() const override {

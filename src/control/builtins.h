@@ -1,0 +1,46 @@
+// The built-in controllers of method §5, in its order: the one list. Each
+// entry is a definition (name, description, gains, and its implementation for
+// a plant's fixed-size equations `For<Model>`); a new built-in is its file
+// pair and one line here. control/registry.cc registers them beside the
+// plug-ins; a plant instantiates them through MakeBuiltinFor<Model>.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+#include "control/inverse_dynamics.h"
+#include "control/pd.h"
+#include "control/slotine_li.h"
+
+namespace rfpt {
+
+using BuiltinControllers =
+    std::tuple<builtin::PdDefinition, builtin::CtDefinition,
+               builtin::AidcrDefinition, builtin::MaidcrDefinition,
+               builtin::RfptDefinition, builtin::RfptMaidcrDefinition,
+               builtin::SlotineLiDefinition>;
+
+// The built-in `name` for plant equations `Model`; throws
+// std::invalid_argument for a name that is not a built-in's.
+template <class Model>
+std::unique_ptr<Controller> MakeBuiltinFor(std::string_view name,
+                                           const ControllerConfig& config) {
+  std::unique_ptr<Controller> made;
+  auto try_one = [&]<class Definition>(Definition) {
+    if (made == nullptr && Definition::kName == name) {
+      made = std::make_unique<typename Definition::template For<Model>>(
+          Definition::kName, config);
+    }
+  };
+  std::apply([&](auto... definitions) { (try_one(definitions), ...); },
+             BuiltinControllers{});
+  if (made == nullptr) {
+    throw std::invalid_argument("\"" + std::string(name) +
+                                "\" is not a built-in controller");
+  }
+  return made;
+}
+
+}  // namespace rfpt
