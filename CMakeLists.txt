@@ -60,6 +60,16 @@ set(RFPT_DATA_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH "Folder holding models/ and
 file(RELATIVE_PATH RFPT_INSTALL_DATA_RELATIVE "/prefix/${CMAKE_INSTALL_BINDIR}"
      "/prefix/${CMAKE_INSTALL_DATADIR}/rfptbench")
 
+# The plug-in SDK (method §12): the ABI header and its C++ layer, header-only, depending on
+# nothing. In-tree code links rfpt_plugin_sdk (or its alias rfptbench::plugin); installed, it
+# is find_package(rfptbench CONFIG)'s rfptbench::plugin (see the install rules below).
+add_library(rfpt_plugin_sdk INTERFACE)
+add_library(rfptbench::plugin ALIAS rfpt_plugin_sdk)
+target_sources(rfpt_plugin_sdk INTERFACE
+  FILE_SET HEADERS BASE_DIRS include
+  FILES include/rfptbench/plugin.h include/rfptbench/plugin.hpp)
+set_target_properties(rfpt_plugin_sdk PROPERTIES EXPORT_NAME plugin)
+
 add_subdirectory(src)
 if(RFPT_FUZZ)
   add_subdirectory(tests/fuzz)
@@ -76,7 +86,7 @@ if(BUILD_TESTING)
 endif()
 
 # cmake --install build --prefix P: P/bin/rfptbench and P/share/rfptbench/{models,scenarios,
-# sweeps,tools}; cpack (in build/) makes a .deb of the same.
+# sweeps,tools}, and the plug-in SDK (below); cpack (in build/) makes a .deb of the same.
 install(TARGETS rfptbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models scenarios sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench)
 install(PROGRAMS tools/figures.py tools/make_page.py tools/sweep_figures.py tools/tune_figures.py
@@ -84,6 +94,25 @@ install(PROGRAMS tools/figures.py tools/make_page.py tools/sweep_figures.py tool
 install(FILES tools/rfpt_describe.py DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/tools)
 install(DIRECTORY scripts/slurm DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/scripts
         USE_SOURCE_PERMISSIONS OPTIONAL)
+# The plug-in SDK: P/include/rfptbench/plugin.h{,pp} and the CMake package in
+# P/share/cmake/rfptbench (architecture-independent: the target is header-only), so that an
+# out-of-tree controller (examples/controllers/sliding_mode/) does
+# find_package(rfptbench CONFIG REQUIRED) and links rfptbench::plugin.
+include(CMakePackageConfigHelpers)
+set(RFPT_CMAKE_PACKAGE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/rfptbench)
+install(TARGETS rfpt_plugin_sdk EXPORT rfptbenchTargets
+        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rfptbenchTargets NAMESPACE rfptbench:: DESTINATION ${RFPT_CMAKE_PACKAGE_DIR})
+set(RFPT_CONFIG_EXECUTABLE ${CMAKE_INSTALL_BINDIR}/rfptbench)
+configure_package_config_file(cmake/rfptbenchConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/rfptbenchConfig.cmake
+  INSTALL_DESTINATION ${RFPT_CMAKE_PACKAGE_DIR}
+  PATH_VARS RFPT_CONFIG_EXECUTABLE)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rfptbenchConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/rfptbenchConfig.cmake
+              ${PROJECT_BINARY_DIR}/rfptbenchConfigVersion.cmake
+        DESTINATION ${RFPT_CMAKE_PACKAGE_DIR})
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME rfptbench)
 set(CPACK_PACKAGE_CONTACT "rfptbench maintainers <rfptbench@localhost>")

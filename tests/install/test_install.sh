@@ -3,7 +3,8 @@
 # folder, the prefix moved elsewhere (the binary finds P/share/rfptbench from its own path),
 # then list, a short sweep of a shipped sweep file by name and its report, run with the
 # source tree hidden behind an empty mount (unshare; as root) so nothing can come from it.
-# Then `cpack` makes the .deb, whose contents are checked.
+# Then `cpack` makes the .deb, whose contents are checked (the plug-in SDK's too; the SDK in
+# use is tests/install/test_sdk_install.py's).
 #   tests/install/test_install.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$(realpath "$1")
@@ -53,6 +54,11 @@ if command -v dpkg-shlibdeps > /dev/null; then
   grep -q "usr/bin/rfptbench" "$work/contents.txt" || fail "$deb has no usr/bin/rfptbench"
   grep -q "usr/share/rfptbench/sweeps/noise.toml" "$work/contents.txt" ||
     fail "$deb has no sweeps"
+  for f in usr/include/rfptbench/plugin.h usr/include/rfptbench/plugin.hpp \
+           usr/share/cmake/rfptbench/rfptbenchConfig.cmake \
+           usr/share/cmake/rfptbench/rfptbenchTargets.cmake; do
+    grep -q "$f" "$work/contents.txt" || fail "$deb has no $f (the plug-in SDK)"
+  done
   depends=$(dpkg-deb -f "$deb" Depends)
   case "$depends" in *libmujoco*) ;; *) fail "$deb Depends lacks MuJoCo: $depends" ;; esac
   case "$depends" in *python3-matplotlib*) ;; *)
