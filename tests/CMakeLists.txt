@@ -92,7 +92,16 @@ target_compile_options(allocation_test PRIVATE -Wno-mismatched-new-delete)
 add_test(NAME install_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(install_test PROPERTIES TIMEOUT 120)
+set_tests_properties(install_test PROPERTIES TIMEOUT 120 RESOURCE_LOCK cmake_install)
+
+# The plug-in SDK (method §12) from an installed prefix only: the example controller
+# examples/controllers/sliding_mode/ built against it, then compare, a sweep and a tune of it
+# with the installed binary.
+add_test(NAME sdk_install_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/test_sdk_install.py
+                 ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(sdk_install_test PROPERTIES TIMEOUT 120 LABELS "sdk;install"
+                     RESOURCE_LOCK cmake_install)
 
 # A real one-node Slurm cluster (Debian's slurmctld, slurmd, munge; root): a sweep as a job
 # array of 4 tasks through scripts/slurm/sweep.sh, merged, equal to a local run.
