@@ -22,6 +22,7 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "rfptbench/plugin.h"
@@ -57,7 +58,13 @@ template <class T>
 void* Create(const rfpt_plant_view* plant, const double* gains, char* err,
              int err_len) {
   try {
-    return new T(*plant, gains);
+    static_assert(std::is_base_of<Controller, T>::value,
+                  "T must derive from rfptbench::Controller");
+    // Via Controller*: Self() turns the handle back into a Controller*, which
+    // is valid only for a pointer that was one (T's Controller base need not
+    // be at offset 0).
+    Controller* controller = new T(*plant, gains);
+    return controller;
   } catch (const std::exception& e) {
     CopyMessage(e.what(), err, err_len);
   } catch (...) {
