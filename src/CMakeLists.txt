@@ -3,7 +3,7 @@
 #                    below the controllers and the plants alike
 #   rfpt_control     controllers generic in N × P, gains, the controller registry (Eigen only)
 #   rfpt_plugin      plug-in controllers (method §12): loading libraries, the ABI adapter;
-#                    rfpt_plugin_sdk is the ABI header alone (include/rfptbench/)
+#                    (rfpt_plugin_sdk, the ABI header alone, is defined in the top folder)
 #   rfpt_plant       the Plant interface, the MuJoCo callback bridge, MuJoCo error handling
 #   rfpt_plants      the plants (src/plants/<family>/) and the plant registry
 #   rfpt_sim         scenarios, the Episode loop, metrics
@@ -29,11 +29,6 @@ target_link_libraries(rfpt_axes INTERFACE Eigen3::Eigen)
 
 rfpt_library(rfpt_control control/gains.cc control/registry.cc)
 target_link_libraries(rfpt_control PUBLIC rfpt_axes Eigen3::Eigen)
-
-# The plug-in ABI (include/rfptbench/plugin.h): what a plug-in compiles against, nothing else.
-add_library(rfpt_plugin_sdk INTERFACE)
-target_include_directories(rfpt_plugin_sdk INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 rfpt_library(rfpt_plugin plugin/plugin_library.cc plugin/plugin_controller.cc)
 target_link_libraries(rfpt_plugin PUBLIC rfpt_control rfpt_plugin_sdk PRIVATE ${CMAKE_DL_LIBS})
