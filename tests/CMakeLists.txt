@@ -10,6 +10,11 @@ function(rfpt_test name)
 endfunction()
 
 include(GoogleTest)
+
+# The test plug-ins (C99, plugin.h only); sets RFPT_TEST_PLUGIN_DEFS and
+# RFPT_TEST_PLUGIN_TARGETS.
+add_subdirectory(plugins)
+
 rfpt_test(plant_test plant_test.cc)
 rfpt_test(model_loading_test model_loading_test.cc)
 rfpt_test(rfpt_test rfpt_test.cc)

@@ -1,0 +1,15 @@
+/* A refusal test plug-in: a valid controller that declares ABI version 2 (the
+ * tool speaks 1). */
+#include "test_pd.h"
+
+static const rfpt_gain_spec kGains[] = {TEST_PD_KP_SPEC, TEST_PD_KD_SPEC};
+
+static const rfpt_controller_def kDefinitions[] = {
+    {2, "abi-pd", "test plug-in: a fixed-gain PD", kGains, 2, TestPdCreate,
+     TestPdDestroy, TestPdReset, TestPdCompute, TestPdAdvance, TestPdLastError},
+};
+
+const rfpt_controller_def* rfpt_plugin_controllers(int* count) {
+  *count = 1;
+  return kDefinitions;
+}
