@@ -3,7 +3,7 @@
  * ref-ct and ref-rfpt-maidcr. It includes and links nothing of rfptbench:
  * its oracle is the built-in pair (src/control/controllers.h), whose summaries
  * it must reproduce to 1e-12 relative. To get there it mirrors the built-ins'
- * floating-point operations in their order, Eigen's included (see EigenReduce),
+ * floating-point operations in their order, Eigen's included (see ReduceTerms),
  * and gives the same forces bit for bit (x86-64, SSE2, no FMA).
  *
  * With REF_PLUGIN_WRONG_TIMING defined it is deliberately wrong about when its
@@ -37,69 +37,91 @@
 
 enum { kDotUnrollMax = 55, kSquaredNormUnrollMax = 73 };
 
-/* a_k b_k, or a_k² when b is NULL. */
-static double Term(const double* a, const double* b, int k) {
-  return b != NULL ? a[k] * b[k] : a[k] * a[k];
-}
+/* Sums of n terms in that order, prepared once (create) for one n: the
+ * unrolled packet tree as a list of in-place packet additions in post-order
+ * (packet into[k] += packet from[k]; a subtree's sum lands in its first
+ * packet), and room for the terms. */
+typedef struct Reducer {
+  int n, n_ops;
+  int *into, *from;
+  double* terms; /* n: filled by the caller of ReduceTerms */
+} Reducer;
 
-/* Lane sums of the packets [start, start + len) of the terms. */
-static void PacketTree(const double* a, const double* b, int start, int len,
-                       double lane[2]) {
-  double lo[2], hi[2];
+static int PlanTree(int start, int len, Reducer* r, int count) {
   const int half = len / 2;
-  if (len == 1) {
-    lane[0] = Term(a, b, 2 * start);
-    lane[1] = Term(a, b, 2 * start + 1);
-    return;
-  }
-  PacketTree(a, b, start, half, lo);
-  PacketTree(a, b, start + half, len - half, hi);
-  lane[0] = lo[0] + hi[0];
-  lane[1] = lo[1] + hi[1];
+  if (len == 1) return count;
+  count = PlanTree(start, half, r, count);
+  count = PlanTree(start + half, len - half, r, count);
+  r->into[count] = start;
+  r->from[count] = start + half;
+  return count + 1;
 }
 
-/* Σ_k Term(k) over k < n in Eigen's order (unrolled while n ≤ unroll_max). */
-static double EigenReduce(const double* a, const double* b, int n,
-                          int unroll_max) {
-  double lane[2], sum;
+/* 1, or 0 when out of memory. */
+static int ReducerInit(Reducer* r, int n) {
+  const int packets = n / 2, ops = packets > 1 ? packets - 1 : 1;
+  r->n = n;
+  r->into = (int*)calloc((size_t)ops, sizeof(int));
+  r->from = (int*)calloc((size_t)ops, sizeof(int));
+  r->terms = (double*)calloc((size_t)n, sizeof(double));
+  if (r->into == NULL || r->from == NULL || r->terms == NULL) return 0;
+  r->n_ops = packets > 0 ? PlanTree(0, packets, r, 0) : 0;
+  return 1;
+}
+
+static void ReducerFree(Reducer* r) {
+  free(r->into);
+  free(r->from);
+  free(r->terms);
+}
+
+/* Σ_k terms_k in Eigen's order (unrolled while n ≤ unroll_max); overwrites
+ * the terms. */
+static double ReduceTerms(const Reducer* r, int unroll_max) {
+  double* x = r->terms;
+  const int n = r->n, whole = n / 2 * 2; /* terms in whole packets */
+  double sum;
   int k;
-  const int whole = n / 2 * 2; /* terms in whole packets */
-  if (n < 2) return n == 1 ? Term(a, b, 0) : 0.0;
+  if (n < 2) return n == 1 ? x[0] : 0.0;
   if (n <= unroll_max) {
-    PacketTree(a, b, 0, n / 2, lane);
+    for (k = 0; k < r->n_ops; ++k) {
+      const int into = 2 * r->into[k], from = 2 * r->from[k];
+      x[into] = x[into] + x[from];
+      x[into + 1] = x[into + 1] + x[from + 1];
+    }
   } else {
     const int pairs = n / 4 * 4; /* terms in whole pairs of packets */
-    double other[2];
-    lane[0] = Term(a, b, 0);
-    lane[1] = Term(a, b, 1);
-    other[0] = Term(a, b, 2);
-    other[1] = Term(a, b, 3);
     for (k = 4; k < pairs; k += 4) {
-      lane[0] = lane[0] + Term(a, b, k);
-      lane[1] = lane[1] + Term(a, b, k + 1);
-      other[0] = other[0] + Term(a, b, k + 2);
-      other[1] = other[1] + Term(a, b, k + 3);
+      x[0] = x[0] + x[k];
+      x[1] = x[1] + x[k + 1];
+      x[2] = x[2] + x[k + 2];
+      x[3] = x[3] + x[k + 3];
     }
-    lane[0] = lane[0] + other[0];
-    lane[1] = lane[1] + other[1];
+    x[0] = x[0] + x[2];
+    x[1] = x[1] + x[3];
     if (whole > pairs) {
-      lane[0] = lane[0] + Term(a, b, pairs);
-      lane[1] = lane[1] + Term(a, b, pairs + 1);
+      x[0] = x[0] + x[pairs];
+      x[1] = x[1] + x[pairs + 1];
     }
   }
-  sum = lane[0] + lane[1];
-  for (k = whole; k < n; ++k) sum = sum + Term(a, b, k);
+  sum = x[0] + x[1];
+  for (k = whole; k < n; ++k) sum = sum + x[k];
   return sum;
 }
 
-/* Σ_k a_k b_k, as Eigen's a.dot(b) or (a.cwiseProduct(b)).sum(). */
-static double EigenDot(const double* a, const double* b, int n) {
-  return EigenReduce(a, b, n, kDotUnrollMax);
+/* Σ_k a_k b_k over r's n terms, as Eigen's a.dot(b) or
+ * (a.cwiseProduct(b)).sum(). */
+static double EigenDot(const Reducer* r, const double* a, const double* b) {
+  int k;
+  for (k = 0; k < r->n; ++k) r->terms[k] = a[k] * b[k];
+  return ReduceTerms(r, kDotUnrollMax);
 }
 
 /* Σ_k a_k², as Eigen's squaredNorm(). */
-static double EigenSquaredNorm(const double* a, int n) {
-  return EigenReduce(a, NULL, n, kSquaredNormUnrollMax);
+static double EigenSquaredNorm(const Reducer* r, const double* a) {
+  int k;
+  for (k = 0; k < r->n; ++k) r->terms[k] = a[k] * a[k];
+  return ReduceTerms(r, kSquaredNormUnrollMax);
 }
 
 /* Σ_k a_k b_k, k < n, in the order of Eigen's scalar unroller (the same
@@ -115,12 +137,10 @@ static double ScalarTree(const double* a, const double* b, int n) {
 
 /* F = Y Θ: each row as Eigen's coefficient-based product of a row-major N×P
  * matrix and a vector computes it, (Y.row(i)ᵀ ⊙ Θ).sum(). */
-static void RegressorTimes(const double* y, const double* theta, int n_axes,
-                           int n_params, double* out) {
+static void RegressorTimes(const Reducer* rows, const double* y,
+                           const double* theta, int n_axes, double* out) {
   int i;
-  for (i = 0; i < n_axes; ++i) {
-    out[i] = EigenDot(y + i * n_params, theta, n_params);
-  }
+  for (i = 0; i < n_axes; ++i) out[i] = EigenDot(rows, y + i * rows->n, theta);
 }
 
 /* b = M̂ v with M̂ exactly as Θ̂ gives it (no clamp: nothing is inverted), as
@@ -171,13 +191,14 @@ static void KinematicRule(const rfpt_observation* obs, const double* q,
 
 /* Step 2, RFPT (eq. 6), n ≥ 1: h = q̈_{n−1} − r_d,n; ‖h‖ = 0: r_n = r_{n−1};
  * else B = Bc σ(Ac ‖h‖), r_n = (1 + B) r_{n−1} + B Kc h/‖h‖. h is scratch. */
-static void RfptNext(double kc, double bc, double ac, const double* r_prev,
-                     const double* qdd_prev, const double* r_desired, int n,
-                     double* h, double* r) {
+static void RfptNext(const Reducer* axes, double kc, double bc, double ac,
+                     const double* r_prev, const double* qdd_prev,
+                     const double* r_desired, double* h, double* r) {
+  const int n = axes->n;
   double norm, x, big_b, scale;
   int i;
   for (i = 0; i < n; ++i) h[i] = qdd_prev[i] - r_desired[i];
-  norm = sqrt(EigenSquaredNorm(h, n));
+  norm = sqrt(EigenSquaredNorm(axes, h));
   if (norm == 0.0) {
     for (i = 0; i < n; ++i) r[i] = r_prev[i];
     return;
@@ -191,23 +212,24 @@ static void RfptNext(double kc, double bc, double ac, const double* r_prev,
 /* Step 3, the modified AIDCR (eqs. 5 and 7): the rows of y (N×P, row-major;
  * overwritten with the ỹ_i) orthogonalised in order by modified Gram–Schmidt,
  * b (overwritten with b̃) alike; then Θ̂ += hα Σ_i ỹ_i b̃_i/(‖ỹ_i‖² + ε). */
-static void GramSchmidtUpdate(double* y, double* b, int n_axes, int n_params,
-                              double h_alpha, double epsilon, double* theta) {
+static void GramSchmidtUpdate(const Reducer* rows, double* y, double* b,
+                              int n_axes, double h_alpha, double epsilon,
+                              double* theta) {
+  const int n_params = rows->n;
   int i, j, k;
   for (i = 1; i < n_axes; ++i) {
     double* yi = y + i * n_params;
     for (j = 0; j < i; ++j) {
       const double* yj = y + j * n_params;
-      const double c = EigenDot(yj, yi, n_params) /
-                       (EigenSquaredNorm(yj, n_params) + epsilon);
+      const double c =
+          EigenDot(rows, yj, yi) / (EigenSquaredNorm(rows, yj) + epsilon);
       for (k = 0; k < n_params; ++k) yi[k] -= c * yj[k];
       b[i] -= c * b[j];
     }
   }
   for (i = 0; i < n_axes; ++i) {
     const double* yi = y + i * n_params;
-    const double s =
-        h_alpha * b[i] / (EigenSquaredNorm(yi, n_params) + epsilon);
+    const double s = h_alpha * b[i] / (EigenSquaredNorm(rows, yi) + epsilon);
     for (k = 0; k < n_params; ++k) theta[k] += s * yi[k];
   }
 }
@@ -241,6 +263,7 @@ static int PlantUsable(const char* name, const rfpt_plant_view* plant,
 typedef struct RefCt {
   const rfpt_plant_view* plant;
   double lambda;
+  Reducer rows;                   /* sums over a row of Y */
   double *e, *ed, *r_desired, *y; /* scratch: N, N, N, N×P */
 #ifdef REF_PLUGIN_WRONG_TIMING
   /* the measurement of the last committed cycle, and of the one compute
@@ -267,6 +290,14 @@ static void RefCtReset(void* self) {
 #endif
 }
 
+static void RefCtDestroy(void* self) {
+  RefCt* c = (RefCt*)self;
+  if (c == NULL) return;
+  ReducerFree(&c->rows);
+  free(c->e);
+  free(c);
+}
+
 static void* RefCtCreate(const rfpt_plant_view* plant, const double* gains,
                          char* err, int err_len) {
   RefCt* c;
@@ -280,16 +311,19 @@ static void* RefCtCreate(const rfpt_plant_view* plant, const double* gains,
   count += 4 * n;
 #endif
   c = (RefCt*)calloc(1, sizeof *c);
+  if (c == NULL) {
+    CopyMessage("ref-ct: out of memory", err, err_len);
+    return NULL;
+  }
   block = (double*)calloc((size_t)count, sizeof *block);
-  if (c == NULL || block == NULL) {
-    free(c);
-    free(block);
+  c->e = block;
+  if (block == NULL || !ReducerInit(&c->rows, p)) {
+    RefCtDestroy(c);
     CopyMessage("ref-ct: out of memory", err, err_len);
     return NULL;
   }
   c->plant = plant;
   c->lambda = gains[0];
-  c->e = block;
   c->ed = c->e + n;
   c->r_desired = c->ed + n;
   c->y = c->r_desired + n;
@@ -301,13 +335,6 @@ static void* RefCtCreate(const rfpt_plant_view* plant, const double* gains,
 #endif
   RefCtReset(c);
   return c;
-}
-
-static void RefCtDestroy(void* self) {
-  RefCt* c = (RefCt*)self;
-  if (c == NULL) return;
-  free(c->e);
-  free(c);
 }
 
 static int RefCtCompute(void* self, const rfpt_observation* obs,
@@ -329,7 +356,7 @@ static int RefCtCompute(void* self, const rfpt_observation* obs,
 #endif
   KinematicRule(obs, q, qd, c->lambda, n, c->e, c->ed, c->r_desired);
   plant->regressor(plant->ctx, q, qd, qd, c->r_desired, c->y);
-  RegressorTimes(c->y, plant->theta0, n, p, out->force);
+  RegressorTimes(&c->rows, c->y, plant->theta0, n, out->force);
   for (i = 0; i < n; ++i) {
     if (out->r != NULL) out->r[i] = c->r_desired[i];
     if (out->r_desired != NULL) out->r_desired[i] = c->r_desired[i];
@@ -386,6 +413,7 @@ typedef struct RefRfpt {
   double gains[kRefRfptGainCount];
   RefRfptState states[2]; /* committed (cycle n−1) and staged (cycle n) */
   int committed;
+  Reducer rows, axes; /* sums over a row of Y, over the axes */
   /* scratch: N each, then M̂ (N×N) and Y (N×P) */
   double *e, *ed, *r_desired, *h, *v, *b, *m, *y;
   double* block;
@@ -437,6 +465,15 @@ static void RefRfptReset(void* self) {
   c->committed = 0;
 }
 
+static void RefRfptDestroy(void* self) {
+  RefRfpt* c = (RefRfpt*)self;
+  if (c == NULL) return;
+  ReducerFree(&c->rows);
+  ReducerFree(&c->axes);
+  free(c->block);
+  free(c);
+}
+
 static void* RefRfptCreate(const rfpt_plant_view* plant, const double* gains,
                            char* err, int err_len) {
   RefRfpt* c;
@@ -451,16 +488,19 @@ static void* RefRfptCreate(const rfpt_plant_view* plant, const double* gains,
 #endif
   count = 2 * per_state + 6 * n + n * n + n * p;
   c = (RefRfpt*)calloc(1, sizeof *c);
+  if (c == NULL) {
+    CopyMessage("ref-rfpt-maidcr: out of memory", err, err_len);
+    return NULL;
+  }
   at = (double*)calloc((size_t)count, sizeof *at);
-  if (c == NULL || at == NULL) {
-    free(c);
-    free(at);
+  c->block = at;
+  if (at == NULL || !ReducerInit(&c->rows, p) || !ReducerInit(&c->axes, n)) {
+    RefRfptDestroy(c);
     CopyMessage("ref-rfpt-maidcr: out of memory", err, err_len);
     return NULL;
   }
   c->plant = plant;
   for (g = 0; g < kRefRfptGainCount; ++g) c->gains[g] = gains[g];
-  c->block = at;
   for (s = 0; s < 2; ++s) {
     RefRfptState* st = &c->states[s];
     st->q = at;
@@ -485,13 +525,6 @@ static void* RefRfptCreate(const rfpt_plant_view* plant, const double* gains,
   return c;
 }
 
-static void RefRfptDestroy(void* self) {
-  RefRfpt* c = (RefRfpt*)self;
-  if (c == NULL) return;
-  free(c->block);
-  free(c);
-}
-
 static int RefRfptCompute(void* self, const rfpt_observation* obs,
                           rfpt_output* out) {
   RefRfpt* c = (RefRfpt*)self;
@@ -514,8 +547,8 @@ static int RefRfptCompute(void* self, const rfpt_observation* obs,
                 c->r_desired);
   /* 2. r_n: r_0 = r_d,0, then eq. 6. */
   if (prev->has_previous) {
-    RfptNext(c->gains[kGainKc], c->gains[kGainBc], c->gains[kGainAc], prev->r,
-             qdd_prev, c->r_desired, n, c->h, r);
+    RfptNext(&c->axes, c->gains[kGainKc], c->gains[kGainBc], c->gains[kGainAc],
+             prev->r, qdd_prev, c->r_desired, c->h, r);
   } else {
     for (i = 0; i < n; ++i) r[i] = c->r_desired[i];
   }
@@ -525,12 +558,13 @@ static int RefRfptCompute(void* self, const rfpt_observation* obs,
     plant->inertia(plant->ctx, prev->q, prev->theta_hat, 0, c->m);
     for (i = 0; i < n; ++i) c->v[i] = prev->r[i] - qdd_prev[i];
     ApplyInertia(c->m, c->v, n, c->b);
-    GramSchmidtUpdate(c->y, c->b, n, p, plant->timestep * c->gains[kGainAlpha],
+    GramSchmidtUpdate(&c->rows, c->y, c->b, n,
+                      plant->timestep * c->gains[kGainAlpha],
                       c->gains[kGainEpsilon], next->theta_hat);
   }
   /* 4. F_n = Y(q_n, q̇_n, q̇_n, r_n) Θ̂_n. */
   plant->regressor(plant->ctx, obs->q, obs->qd, obs->qd, r, c->y);
-  RegressorTimes(c->y, next->theta_hat, n, p, out->force);
+  RegressorTimes(&c->rows, c->y, next->theta_hat, n, out->force);
 
   next->has_previous = 1;
   memcpy(next->q, obs->q, (size_t)n * sizeof(double));
