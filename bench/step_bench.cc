@@ -113,7 +113,8 @@ BENCHMARK_CAPTURE(BM_BareStepOf, chain, std::string("vdp_chain3.xml"))
     ->Name("BM_BareStep/vdp_chain3");
 BENCHMARK_CAPTURE(BM_BareStepOf, arm, std::string("planar_arm2.xml"))
     ->Name("BM_BareStep/planar_arm2");
-BENCHMARK_CAPTURE(BM_BareStepOf, arm_scene, std::string("planar_arm2_scene.xml"))
+BENCHMARK_CAPTURE(BM_BareStepOf, arm_scene,
+                  std::string("planar_arm2_scene.xml"))
     ->Name("BM_BareStep/planar_arm2_scene");
 
 // mj_step with only the van der Pol passive hook.

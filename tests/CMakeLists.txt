@@ -114,3 +114,9 @@ add_test(NAME slurm_test
          COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm.sh $<TARGET_FILE:rfptbench>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/slurm)
 set_tests_properties(slurm_test PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+
+# Plug-in controllers (method §12) against the test plug-ins of tests/plugins/.
+rfpt_test(plugin_test plugin_test.cc)
+target_compile_definitions(plugin_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>"
+                           ${RFPT_TEST_PLUGIN_DEFS})
+add_dependencies(plugin_test rfptbench ${RFPT_TEST_PLUGIN_TARGETS})

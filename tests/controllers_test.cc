@@ -1,13 +1,12 @@
 // The named controllers, on every plant: the registry, their declared gains,
 // Reset, and tracking bounds near the measured values.
-#include "control/builtins.h"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "control/builtins.h"
 #include "control/registry.h"
 #include "experiment/batch.h"
 #include "plants/vdp/vdp_model.h"
@@ -21,7 +20,8 @@ namespace tu = testing_util;
 
 TEST(Registry, HasTheSevenControllersOfTheMethod) {
   std::vector<std::string> names;
-  for (const ControllerDefinition* c : AllControllers()) names.push_back(c->name);
+  for (const ControllerDefinition* c : AllControllers())
+    names.push_back(c->name);
   EXPECT_THAT(names,
               ::testing::ElementsAre("pd", "ct", "aidcr", "maidcr", "rfpt",
                                      "rfpt-maidcr", "slotine-li"));

@@ -10,9 +10,9 @@
 #include <limits>
 #include <set>
 
+#include "experiment/hash.h"
 #include "io/report.h"
 #include "sim/stop.h"
-#include "experiment/hash.h"
 #include "sweep/stats.h"
 #include "sweep/store.h"
 #include "sweep/sweep_report.h"

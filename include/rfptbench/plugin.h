@@ -2,15 +2,14 @@
  * in a shared library that exports one symbol, rfpt_plugin_controllers.
  *
  * The contract, in the order rfptbench uses it for one run:
- *   create(plant, gains, err, err_len)  once, with the gains resolved and checked
- *   reset(self)                         back to the state before cycle 0
+ *   create(plant, gains, err, err_len): once, the gains resolved and checked;
+ *   reset(self): back to the state before cycle 0;
  *   for n = 0, 1, 2, ...:
- *     compute(self, obs_n, out)         one or more times (RK4 stages, a
- *                                       renderer's mj_forward); each call gives
- *                                       cycle n from the state after cycle n-1
- *                                       and changes nothing a later compute reads
- *     advance(self)                     exactly once: commits cycle n
- *   destroy(self)
+ *     compute(self, obs_n, out): one or more times (RK4 stages, a renderer's
+ *       mj_forward), each giving cycle n from the state after cycle n-1 and
+ *       changing nothing a later compute reads;
+ *     advance(self): exactly once, committing cycle n;
+ *   destroy(self).
  * Instances of one definition may run at once on different threads; rfptbench
  * never calls one instance from two threads. C99 and C++ both compile this
  * header; it depends on nothing else. A change to anything below raises
@@ -43,7 +42,7 @@ typedef struct rfpt_gain_spec {
  * instance's life. */
 typedef struct rfpt_plant_view {
   int n_axes, n_params;
-  double timestep; /* h [s]: one control cycle per MuJoCo step */
+  double timestep;      /* h [s]: one control cycle per MuJoCo step */
   const double* theta0; /* the initial model, n_params entries */
   const char* const* axis_names;
   const char* const* param_names;

@@ -71,8 +71,8 @@ int main(int argc, char** argv) {
   std::vector<std::vector<std::string>> sub_plugins(commands.size());
   for (size_t i = 0; i < commands.size(); ++i) {
     static const std::set<std::string> kTakesControllers = {
-        "list", "run", "compare", "validate", "render",
-        "describe", "sweep", "tune"};
+        "list",   "run",      "compare", "validate",
+        "render", "describe", "sweep",   "tune"};
     if (kTakesControllers.count(commands[i].app->get_name()) != 0) {
       commands[i]
           .app->add_option("--plugin", sub_plugins[i], plugin_help)

@@ -36,8 +36,8 @@ std::string GainSpecProblem(const GainSpec& spec) {
   for (const double end : {spec.tune_min, spec.tune_max}) {
     if (const std::string p = GainProblem(spec, end); !p.empty()) {
       return "has a tuning interval [" + Short(spec.tune_min) + ", " +
-             Short(spec.tune_max) + "] outside its valid range (" +
-             Short(end) + " " + p + ")";
+             Short(spec.tune_max) + "] outside its valid range (" + Short(end) +
+             " " + p + ")";
     }
   }
   if (spec.log_scale && !(spec.tune_min > 0 || spec.tune_max < 0)) {

@@ -100,7 +100,7 @@ class InverseDynamicsController final
 
  private:
   RfptParams rfpt_;
-  double alpha_ = 0, epsilon_ = 0;  // the modified AIDCR's
+  double alpha_ = 0, epsilon_ = 0;        // the modified AIDCR's
   double gamma_ = 0, p12_ = 0, p22_ = 0;  // the original AIDCR's
 };
 
@@ -172,8 +172,8 @@ struct RfptMaidcrDefinition {
       "RFPT together with the modified AIDCR (the paper's symbiosis, Figs. "
       "1-3, 9-11)";
   static std::vector<GainSpec> Gains() {
-    return {g::Lambda(),      g::RfptKc(),        g::RfptBc(),
-            g::RfptAc(),      g::MaidcrAlpha(),   g::MaidcrEpsilon()};
+    return {g::Lambda(), g::RfptKc(),      g::RfptBc(),
+            g::RfptAc(), g::MaidcrAlpha(), g::MaidcrEpsilon()};
   }
   template <class Model>
   using For = RfptMaidcr<Model>;

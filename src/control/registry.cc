@@ -76,11 +76,11 @@ const ControllerDefinition& RegisterController(ControllerDefinition def) {
     throw std::invalid_argument(origin + ": a controller without a name");
   }
   if (const ControllerDefinition* other = FindController(def.name)) {
-    throw std::invalid_argument(
-        "controller \"" + def.name + "\" of " + origin +
-        " has the name of the " +
-        (other->builtin() ? std::string("built-in one")
-                          : "one of " + other->library.string()));
+    throw std::invalid_argument("controller \"" + def.name + "\" of " + origin +
+                                " has the name of the " +
+                                (other->builtin()
+                                     ? std::string("built-in one")
+                                     : "one of " + other->library.string()));
   }
   if (!def.factory) {
     throw std::invalid_argument(origin + ": controller \"" + def.name +
@@ -90,11 +90,10 @@ const ControllerDefinition& RegisterController(ControllerDefinition def) {
     const GainSpec& g = def.gains[i];
     const std::string problem = GainSpecProblem(g);
     if (!problem.empty()) {
-      throw std::invalid_argument(origin + ": controller \"" + def.name +
-                                  "\": gain " +
-                                  (g.name.empty() ? "#" + std::to_string(i)
-                                                  : "\"" + g.name + "\"") +
-                                  " " + problem);
+      throw std::invalid_argument(
+          origin + ": controller \"" + def.name + "\": gain " +
+          (g.name.empty() ? "#" + std::to_string(i) : "\"" + g.name + "\"") +
+          " " + problem);
     }
     for (size_t j = 0; j < i; ++j) {
       if (def.gains[j].name == g.name) {

@@ -17,8 +17,7 @@ void Regressor(void* ctx, const double* q, const double* qd, const double* v,
 
 void Inertia(void* ctx, const double* q, const double* theta, int clamp,
              double* m) {
-  static_cast<const PlantEquations*>(ctx)->EvalInertia(q, theta, clamp != 0,
-                                                       m);
+  static_cast<const PlantEquations*>(ctx)->EvalInertia(q, theta, clamp != 0, m);
 }
 
 }  // namespace
@@ -29,7 +28,8 @@ PluginController::PluginController(const rfpt_controller_def& def,
     : def_(def),
       n_axes_(plant.axis_count()),
       n_params_(plant.param_count()),
-      theta0_(config.theta0.data(), config.theta0.data() + config.theta0.size()),
+      theta0_(config.theta0.data(),
+              config.theta0.data() + config.theta0.size()),
       force_(static_cast<size_t>(n_axes_)),
       r_(static_cast<size_t>(n_axes_)),
       r_desired_(static_cast<size_t>(n_axes_)),

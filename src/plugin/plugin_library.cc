@@ -85,9 +85,9 @@ std::string LibraryIdentity(const std::filesystem::path& file) {
 
 // The definition's own problems (not the registry's), or "".
 std::string DefinitionProblem(const rfpt_controller_def& d, int index) {
-  const std::string which =
-      d.name != nullptr ? "controller \"" + std::string(d.name) + "\""
-                        : "controller #" + std::to_string(index);
+  const std::string which = d.name != nullptr
+                                ? "controller \"" + std::string(d.name) + "\""
+                                : "controller #" + std::to_string(index);
   if (d.abi != RFPT_PLUGIN_ABI_VERSION) {
     return which + " was built for ABI version " + std::to_string(d.abi) +
            ", this rfptbench has version " +
@@ -99,8 +99,7 @@ std::string DefinitionProblem(const rfpt_controller_def& d, int index) {
            ": a name must be letters, digits, '-' and '_' (and not empty)";
   }
   if (d.create == nullptr || d.destroy == nullptr || d.reset == nullptr ||
-      d.compute == nullptr || d.advance == nullptr ||
-      d.last_error == nullptr) {
+      d.compute == nullptr || d.advance == nullptr || d.last_error == nullptr) {
     return which +
            " lacks a function (create, destroy, reset, compute, advance and "
            "last_error are all required)";
@@ -174,7 +173,8 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& file) {
     ControllerDefinition def;
     def.name = d.name;
     def.description = Text(d.description);
-    for (int g = 0; g < d.n_gains; ++g) def.gains.push_back(FromAbi(d.gains[g]));
+    for (int g = 0; g < d.n_gains; ++g)
+      def.gains.push_back(FromAbi(d.gains[g]));
     def.library = file;
     def.identity = identity;
     const rfpt_controller_def* raw = &d;
@@ -186,15 +186,15 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& file) {
       dlclose(handle);
       throw PluginError(
           Quoted(file) + ": controller \"" + def.name + "\" has the name of " +
-          (other->builtin() ? std::string("a built-in controller")
-                            : "a controller of plug-in " +
-                                  other->library.string()));
+          (other->builtin()
+               ? std::string("a built-in controller")
+               : "a controller of plug-in " + other->library.string()));
     }
     for (const ControllerDefinition& earlier : ready) {
       if (earlier.name == def.name) {
         dlclose(handle);
-        throw PluginError(Quoted(file) + ": defines controller \"" +
-                          def.name + "\" twice");
+        throw PluginError(Quoted(file) + ": defines controller \"" + def.name +
+                          "\" twice");
       }
     }
     for (size_t g = 0; g < def.gains.size(); ++g) {

@@ -85,8 +85,8 @@ void Episode::OnControl(const mjModel*, mjData* d) {
       // Not thrown here: an exception must not cross MuJoCo's C frames. Step
       // throws once mj_step has returned.
       failure_ = "controller \"" + std::string(controller_->name()) +
-                 "\" failed at cycle " + std::to_string(cycle_) + " (t = " +
-                 Short(obs_.t) + " s): " + std::string(why);
+                 "\" failed at cycle " + std::to_string(cycle_) +
+                 " (t = " + Short(obs_.t) + " s): " + std::string(why);
       applied_force_.setZero();
       plant_->SetControl(d, applied_force_);
       return;

@@ -249,7 +249,8 @@ void CheckAxesChangeRuns(const SchemaReader& r, SweepSpec& s) {
                    " is not one of the sweep's controllers");
     }
     if (parts.size() != 2 || parts[0] != "gains") continue;
-    if (FindAnyGain(parts[1]) == nullptr) continue;  // resolving the cells names it
+    if (FindAnyGain(parts[1]) == nullptr)
+      continue;  // resolving the cells names it
     // A controller's own value of the gain wins over the shared one.
     std::string unchanged;
     size_t changed = 0;
@@ -320,8 +321,8 @@ SweepSpec ParseSweepText(std::string_view text,
   const toml::table root = ParseToml(text, file);
   const SchemaReader r(file);
   r.OnlyKeys(root, "",
-             {"description", "plugins", "scenario", "controllers",
-              "replicates", "seed", "duration", "gains", "axis"});
+             {"description", "plugins", "scenario", "controllers", "replicates",
+              "seed", "duration", "gains", "axis"});
   SweepSpec s;
   s.name = file.stem().string();
   s.file = file;

@@ -34,15 +34,15 @@ size_t IndexOfMetric(const std::string& name) {
 
 }  // namespace
 
-std::vector<TuneDimension> DimensionsOf(
-    const ControllerDefinition& controller, const Scenario& scenario) {
+std::vector<TuneDimension> DimensionsOf(const ControllerDefinition& controller,
+                                        const Scenario& scenario) {
   const GainValues start = scenario.GainsFor(controller.name);
   std::vector<TuneDimension> dims;
   for (const GainSpec& spec : controller.gains) {
     if (!spec.tunable) continue;
-    dims.push_back({spec.name, spec.tune_min, spec.tune_max, spec.log_scale,
-                    std::clamp(start[spec.name], spec.tune_min,
-                               spec.tune_max)});
+    dims.push_back(
+        {spec.name, spec.tune_min, spec.tune_max, spec.log_scale,
+         std::clamp(start[spec.name], spec.tune_min, spec.tune_max)});
   }
   return dims;
 }
