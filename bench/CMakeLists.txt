@@ -1,6 +1,15 @@
 add_executable(step_bench step_bench.cc)
 target_link_libraries(step_bench PRIVATE rfpt_core benchmark::benchmark rfpt_warnings)
 
+# ct through the plug-in ABI (plugins/ct_plugin.cc): step_bench loads it, so every
+# per-controller row has a plugin-ct beside the built-in ct (method §12's overhead).
+add_library(bench_ct_plugin MODULE plugins/ct_plugin.cc)
+target_link_libraries(bench_ct_plugin PRIVATE rfpt_plugin_sdk rfpt_warnings)
+set_target_properties(bench_ct_plugin PROPERTIES PREFIX "")
+target_compile_definitions(step_bench PRIVATE
+                           RFPT_BENCH_PLUGIN="$<TARGET_FILE:bench_ct_plugin>")
+add_dependencies(step_bench bench_ct_plugin)
+
 # A smoke run in ctest: every benchmark but the whole episodes, briefly.
 if(BUILD_TESTING)
   add_test(NAME bench_smoke COMMAND step_bench --benchmark_min_time=0.002

@@ -7,6 +7,7 @@
 //
 //   instr_bench CASE CYCLES
 //   CASE: bare | bare_scene | plant | closed/<controller> | trace/<controller>
+//   (a plug-in's controller too, its library in $RFPTBENCH_PLUGINS)
 #include <valgrind/callgrind.h>
 
 #include <cmath>
@@ -23,6 +24,7 @@
 #include "plant/mujoco_errors.h"
 #include "plant/plant_hooks.h"
 #include "plants/registry.h"
+#include "plugin/plugin_library.h"
 #include "sim/episode.h"
 
 namespace rfpt {
@@ -93,6 +95,9 @@ int main(int argc, char** argv) {
                  "trace/<controller>[@<scenario>] CYCLES\n");
     return 2;
   }
+  // Plug-in controllers ($RFPTBENCH_PLUGINS) are cases like the built-ins.
+  for (const std::filesystem::path& lib : PluginsFromEnvironment())
+    LoadPlugin(lib);
   const std::string which = argv[1];
   const long cycles = std::atol(argv[2]);
   if (cycles < 1) {

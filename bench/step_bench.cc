@@ -25,6 +25,7 @@
 #include "plants/registry.h"
 #include "plants/vdp/vdp_model.h"
 #include "plants/vdp/vdp_plant.h"
+#include "plugin/plugin_library.h"
 #include "sim/episode.h"
 #include "sim/metrics.h"
 
@@ -324,6 +325,8 @@ void RegisterPerController() {
 
 int main(int argc, char** argv) {
   rfpt::InstallMujocoErrorHandlers();
+  // ct through the plug-in ABI, benchmarked beside the built-in ct.
+  rfpt::LoadPlugin(RFPT_BENCH_PLUGIN);
   rfpt::RegisterPerController();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

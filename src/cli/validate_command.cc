@@ -62,6 +62,13 @@ int Validate(const ValidateOptions& opt) {
   EnsureWritableDirectory(out);
   const DirectoryLock lock(out);
 
+  // The tuned gains are read before any run: a bad file (or a plug-in's gains
+  // without --plugin) is refused before anything is written.
+  const auto tuned_path = TunedGainsPath(opt, std::string(type->name));
+  const std::optional<TunedGains> tuned =
+      tuned_path ? std::optional<TunedGains>(LoadTunedGainsPath(*tuned_path))
+                 : std::nullopt;
+
   const std::vector<RunSpec> specs = ValidationRuns(nominal, disturbed);
   BatchProgress progress;
   std::vector<EpisodeResult> results;
@@ -103,11 +110,10 @@ int Validate(const ValidateOptions& opt) {
               (out / "validate.md").c_str());
   // Information, not the exit status: the claims again with every controller
   // on its tuned gains (method §11), the same P0.
-  if (const auto tuned_path = TunedGainsPath(opt, std::string(type->name))) {
-    const TunedGains tuned = LoadTunedGainsPath(*tuned_path);
+  if (tuned) {
     Scenario tuned_nominal = nominal, tuned_disturbed = disturbed;
-    ApplyTunedGains(tuned, tuned_nominal);
-    ApplyTunedGains(tuned, tuned_disturbed);
+    ApplyTunedGains(*tuned, tuned_nominal);
+    ApplyTunedGains(*tuned, tuned_disturbed);
     const std::vector<EpisodeResult> tuned_results =
         RunBatch(ValidationRuns(tuned_nominal, tuned_disturbed), opt.jobs);
     const std::vector<ClaimCheck> tuned_checks =

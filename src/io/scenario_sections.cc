@@ -407,8 +407,10 @@ void ReadGainTables(const SchemaReader& r, const toml::table& root,
       const std::string name(k.str());
       const ControllerDefinition* controller = FindController(name);
       if (controller == nullptr) {
-        r.Fail(&v, "gains." + name,
-               "unknown controller (see `rfptbench list`)");
+        r.Fail(
+            &v, "gains." + name,
+            "unknown controller (see `rfptbench list`; a plug-in's needs its "
+            "--plugin)");
       }
       ReadGains(r, *v.as_table(), "gains." + name, controller,
                 s.controller_gains[name]);

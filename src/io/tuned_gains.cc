@@ -22,9 +22,14 @@ TunedGains LoadGainsFile(const std::filesystem::path& file) {
   for (auto&& [k, v] : *gains) {
     const std::string name(k.str());
     const ControllerDefinition* controller = FindController(name);
-    if (!v.is_table() || controller == nullptr) {
+    if (!v.is_table()) {
       r.Fail(&v, "gains." + name,
              "expected a table [gains.<controller>] of a known controller");
+    }
+    if (controller == nullptr) {
+      r.Fail(&v, "gains." + name,
+             "unknown controller \"" + name +
+                 "\" (see `rfptbench list`; a plug-in's needs its --plugin)");
     }
     ReadGains(r, *v.as_table(), "gains." + name, controller, out[name]);
   }

@@ -30,12 +30,7 @@ PluginController::PluginController(const rfpt_controller_def& def,
       n_params_(plant.param_count()),
       theta0_(config.theta0.data(),
               config.theta0.data() + config.theta0.size()),
-      force_(static_cast<size_t>(n_axes_)),
-      r_(static_cast<size_t>(n_axes_)),
-      r_desired_(static_cast<size_t>(n_axes_)),
-      theta_staged_(static_cast<size_t>(n_params_)),
-      record_(n_axes_),
-      theta_committed_(static_cast<size_t>(n_params_), kNaN) {
+      record_(n_axes_) {
   if (static_cast<int>(theta0_.size()) != n_params_) {
     throw std::invalid_argument(
         std::string(def.name) + ": the initial model has " +
@@ -58,10 +53,11 @@ PluginController::PluginController(const rfpt_controller_def& def,
   view_.ctx = const_cast<PlantEquations*>(&plant);
   view_.regressor = &Regressor;
   view_.inertia = &Inertia;
-  out_.force = force_.data();
-  out_.r = r_.data();
-  out_.r_desired = r_desired_.data();
-  out_.theta_hat = theta_staged_.data();
+  for (std::vector<double>& t : theta_) t.assign(theta0_.size(), kNaN);
+  // The record's storage is inline and sized once: its data never moves.
+  out_.force = record_.force.data();
+  out_.r = record_.r.data();
+  out_.r_desired = record_.r_desired.data();
 
   char err[512] = "";
   self_ = def.create(&view_, config.gains.values().data(), err,
@@ -80,8 +76,13 @@ PluginController::~PluginController() {
 
 void PluginController::Reset() {
   def_.reset(self_);
-  std::fill(theta_committed_.begin(), theta_committed_.end(), kNaN);
-  record_ = CycleRecord(n_axes_);
+  for (std::vector<double>& t : theta_) std::fill(t.begin(), t.end(), kNaN);
+  committed_ = 0;
+  record_.e.setZero();
+  record_.ed.setZero();
+  record_.force.setZero();
+  record_.r.setZero();
+  record_.r_desired.setZero();
   failure_.clear();
 }
 
@@ -94,32 +95,35 @@ const CycleRecord& PluginController::Compute(const Observation& o) const {
                              o.q_nominal.data(),
                              o.qd_nominal.data(),
                              o.qdd_nominal.data()};
-  std::fill(force_.begin(), force_.end(), kNaN);
-  std::fill(r_.begin(), r_.end(), kNaN);
-  std::fill(r_desired_.begin(), r_desired_.end(), kNaN);
-  std::fill(theta_staged_.begin(), theta_staged_.end(), kNaN);
+  const int n = n_axes_;
+  double* const force = record_.force.data();
+  double* const r = record_.r.data();
+  double* const r_desired = record_.r_desired.data();
+  double* const e = record_.e.data();
+  double* const ed = record_.ed.data();
+  for (int i = 0; i < n; ++i) {
+    force[i] = r[i] = r_desired[i] = kNaN;
+    e[i] = obs.q_nominal[i] - obs.q[i];
+    ed[i] = obs.qd_nominal[i] - obs.qd[i];
+  }
+  // Θ̂ goes to the buffer that is not the committed one.
+  std::vector<double>& staged = theta_[static_cast<size_t>(committed_ ^ 1)];
+  std::fill(staged.begin(), staged.end(), kNaN);
+  out_.theta_hat = staged.data();
   if (def_.compute(self_, &obs, &out_) != 0) {
     const char* why = def_.last_error(self_);
     failure_ = (why != nullptr && why[0] != '\0') ? why : "(no message)";
-  }
-  record_.e = o.q_nominal - o.q;
-  record_.ed = o.qd_nominal - o.qd;
-  for (int i = 0; i < n_axes_; ++i) {
-    record_.force(i) = force_[i];
-    record_.r(i) = r_[i];
-    record_.r_desired(i) = r_desired_[i];
   }
   return record_;
 }
 
 void PluginController::Advance() {
   def_.advance(self_);
-  std::copy(theta_staged_.begin(), theta_staged_.end(),
-            theta_committed_.begin());
+  committed_ ^= 1;
 }
 
 std::span<const double> PluginController::theta_hat() const {
-  return theta_committed_;
+  return theta_[static_cast<size_t>(committed_)];
 }
 
 }  // namespace rfpt

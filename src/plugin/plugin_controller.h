@@ -4,6 +4,7 @@
 // allocated when the controller is built; a cycle allocates nothing.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,12 +45,14 @@ class PluginController final : public Controller {
   void* self_ = nullptr;
 
   // Compute's outputs; the contract makes them state of the call, not of the
-  // controller (a later Compute of the same cycle gives the same).
-  mutable std::vector<double> force_, r_, r_desired_, theta_staged_;
-  mutable rfpt_output out_{};
+  // controller (a later Compute of the same cycle gives the same). The plug-in
+  // writes F, r and r_d straight into the record, and Θ̂ into the buffer that
+  // Advance then makes the committed one.
   mutable CycleRecord record_;
+  mutable rfpt_output out_{};
+  mutable std::array<std::vector<double>, 2> theta_;
+  int committed_ = 0;
   mutable std::string failure_;  // empty unless the last compute failed
-  std::vector<double> theta_committed_;
 };
 
 }  // namespace rfpt
