@@ -85,7 +85,8 @@ endif()
 
 # Sweeps (method §10): specs, the SQLite store, statistics, reports.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
-rfpt_library(rfpt_sweep sweep/store.cc sweep/stats.cc sweep/sweep_report.cc sweep/run_sweep.cc)
+rfpt_library(rfpt_sweep sweep/store.cc sweep/stats.cc sweep/sweep_report.cc sweep/run_sweep.cc
+  sweep/merge.cc)
 target_link_libraries(rfpt_sweep PUBLIC rfpt_sweep_spec rfpt_experiment rfpt_io rfpt_sim PRIVATE
                       PkgConfig::TOMLPP PkgConfig::SQLITE3)
 target_compile_definitions(rfpt_sweep PRIVATE RFPT_VERSION="${PROJECT_VERSION}")

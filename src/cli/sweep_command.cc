@@ -14,6 +14,7 @@
 #include "io/report.h"
 #include "io/scenario_file.h"
 #include "sim/stop.h"
+#include "sweep/merge.h"
 #include "sweep/run_sweep.h"
 #include "sweep/store.h"
 #include "sweep/sweep.h"
@@ -84,56 +85,13 @@ int Sweep(const SweepOptions& opt) {
 }
 
 int Merge(const std::string& out, const std::vector<std::string>& inputs) {
-  std::vector<std::unique_ptr<SweepStore>> stores;
-  for (const std::string& in : inputs) {
-    // By path, then by device and inode: a hard link is the output too.
-    std::error_code ec;
-    const bool same_path = std::filesystem::weakly_canonical(in, ec) ==
-                           std::filesystem::weakly_canonical(out, ec);
-    if (same_path || std::filesystem::equivalent(in, out, ec)) {
-      throw std::invalid_argument(
-          in + " is the output store itself" +
-          (same_path ? "" : " (a hard link to " + out + ")"));
-    }
-    stores.push_back(std::make_unique<SweepStore>(in));
-    if (stores.back()->header().hash != stores.front()->header().hash) {
-      throw StoreError(in + ": holds another sweep (\"" +
-                       stores.back()->header().name + "\", hash " +
-                       stores.back()->header().hash + ") than " + inputs[0] +
-                       " (\"" + stores.front()->header().name + "\", hash " +
-                       stores.front()->header().hash + ")");
-    }
-  }
-  const std::filesystem::path out_path(out);
-  if (!out_path.parent_path().empty())
-    EnsureWritableDirectory(out_path.parent_path());
-  std::error_code ec;
-  const bool existed = std::filesystem::exists(out_path, ec);
-  long added = 0, offered = 0;
-  size_t total = 0;
-  try {
-    SweepStore merged(out_path, stores.front()->header());
-    std::vector<StoreRun> all;
-    for (const auto& s : stores) {
-      std::vector<StoreRun> runs = s->Runs();
-      offered += static_cast<long>(runs.size());
-      all.insert(all.end(), std::make_move_iterator(runs.begin()),
-                 std::make_move_iterator(runs.end()));
-    }
-    added = merged.InsertAll(all);
-    total = merged.RunIds().size();
-  } catch (...) {
-    if (!existed) {  // no half-made store left behind
-      for (const char* suffix : {"", "-wal", "-shm"})
-        std::filesystem::remove(out + suffix, ec);
-    }
-    throw;
-  }
+  const MergeOutcome m = MergeStores(
+      out, std::vector<std::filesystem::path>(inputs.begin(), inputs.end()));
   std::printf(
       "sweep-merge: %ld runs from %zu stores, %ld new, %ld already in %s; it "
       "holds %zu of the sweep's %ld runs\n",
-      offered, stores.size(), added, offered - added, out.c_str(), total,
-      stores.front()->header().runs_expected);
+      m.offered, m.stores, m.added, m.offered - m.added, out.c_str(), m.total,
+      m.expected);
   return kOk;
 }
 
