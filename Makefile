@@ -59,7 +59,8 @@ bench: build
 
 # Instruction counts per cycle under Callgrind: results/bench-instr.{json,md}.
 bench-instr: build
-	/usr/bin/python3 tools/bench_instr.py $(BUILD)/bin/instr_bench $(RESULTS)
+	RFPTBENCH_PLUGINS=$(BUILD)/bench/bench_ct_plugin.so \
+	  /usr/bin/python3 tools/bench_instr.py $(BUILD)/bin/instr_bench $(RESULTS)
 
 # The README's gain table rewritten from `rfptbench describe --json` (a test checks it and the
 # names of keys, metrics and trace columns in README.md and docs/method.md).
