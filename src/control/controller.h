@@ -80,8 +80,9 @@ class Controller {
   // The last Compute's record.
   virtual const CycleRecord& last() const = 0;
   // Why the last Compute failed, or empty (a plug-in's compute may refuse to
-  // go on, method §12; a built-in never does). The run then stops.
-  virtual std::string_view failure() const { return {}; }
+  // go on, method §12; a built-in never does). The run then stops. Not
+  // virtual: the episode asks every cycle.
+  std::string_view failure() const { return failure_; }
 
   // Compute then Advance: one whole cycle, for callers without an engine.
   const CycleRecord& Step(const Observation& obs) {
@@ -89,6 +90,10 @@ class Controller {
     Advance();
     return rec;
   }
+
+ protected:
+  // Set by a Compute that failed (mutable: Compute is const).
+  mutable std::string failure_;
 };
 
 // A controller stopped the run (Controller::failure()): the controller, the

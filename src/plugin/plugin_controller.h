@@ -32,7 +32,6 @@ class PluginController final : public Controller {
   void Advance() override;
   std::span<const double> theta_hat() const override;
   const CycleRecord& last() const override { return record_; }
-  std::string_view failure() const override { return failure_; }
 
  private:
   const rfpt_controller_def& def_;
@@ -52,7 +51,6 @@ class PluginController final : public Controller {
   mutable rfpt_output out_{};
   mutable std::array<std::vector<double>, 2> theta_;
   int committed_ = 0;
-  mutable std::string failure_;  // empty unless the last compute failed
 };
 
 }  // namespace rfpt
