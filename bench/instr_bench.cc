@@ -18,7 +18,7 @@
 #include <string>
 
 #include "experiment/batch.h"
-#include "io/scenario_file.h"
+#include "experiment/load_scenario.h"
 #include "io/trace.h"
 #include "plant/hooks.h"
 #include "plant/mujoco_errors.h"

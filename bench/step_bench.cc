@@ -17,7 +17,7 @@
 #include "control/controller.h"
 #include "control/registry.h"
 #include "experiment/batch.h"
-#include "io/scenario_file.h"
+#include "experiment/load_scenario.h"
 #include "plant/hooks.h"
 #include "plant/mujoco_errors.h"
 #include "plant/plant.h"

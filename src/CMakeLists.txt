@@ -7,9 +7,13 @@
 #   rfpt_plant       the Plant interface, the MuJoCo callback bridge, MuJoCo error handling
 #   rfpt_plants      the plants (src/plants/<family>/) and the plant registry
 #   rfpt_sim         scenarios, the Episode loop, metrics
-#   rfpt_io          the strict TOML reader, scenario and tuned-gain files, --set, the data
-#                    directory; trace CSV, summaries (JSON/CSV/Markdown), atomic files
-#   rfpt_experiment  run specs, run ids, the one resumable evaluator, batches
+#   rfpt_io          the strict TOML reader, scenario files read without a plant and then
+#                    bound to the one a caller supplies, tuned-gain files, --set, the data
+#                    directory; trace CSV, summaries (JSON/CSV/Markdown), atomic files; it
+#                    does not link the plants (nor compile a model)
+#   rfpt_experiment  a scenario file loaded with its model's plant (the plant registry, a
+#                    process-wide cache), run specs, run ids, the one resumable evaluator,
+#                    batches
 #   rfpt_paper       the paper's claims (validate)
 #   rfpt_sweep_spec  the sweep file and its resolved runs (no SQLite: the fuzz build has it)
 #   rfpt_sweep       sweeps: the SQLite store, statistics, reports (method §10)
@@ -46,21 +50,21 @@ target_link_libraries(rfpt_sim PUBLIC rfpt_plant rfpt_control)
 
 rfpt_library(rfpt_io io/atomic_file.cc io/trace.cc io/report.cc io/json_check.cc
   io/metadata.cc io/toml_parse.cc io/schema_reader.cc io/overrides.cc
-  io/robustness_keys.cc io/scenario_sections.cc io/scenario_file.cc io/plant_cache.cc
-  io/data_dir.cc io/tuned_gains.cc)
+  io/robustness_keys.cc io/scenario_sections.cc io/scenario_file.cc io/data_dir.cc
+  io/tuned_gains.cc)
 if(RFPT_FUZZ)
   # toml++ compiled into this library, instrumented, instead of Debian's shared one.
-  target_link_libraries(rfpt_io PUBLIC rfpt_sim rfpt_plants)
+  target_link_libraries(rfpt_io PUBLIC rfpt_sim)
   target_compile_definitions(rfpt_io PRIVATE TOML_HEADER_ONLY=1)
 else()
-  target_link_libraries(rfpt_io PUBLIC rfpt_sim rfpt_plants PRIVATE PkgConfig::TOMLPP)
+  target_link_libraries(rfpt_io PUBLIC rfpt_sim PRIVATE PkgConfig::TOMLPP)
 endif()
 target_compile_definitions(rfpt_io PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR}"
                            PRIVATE RFPT_INSTALL_DATA_RELATIVE="${RFPT_INSTALL_DATA_RELATIVE}")
 
 rfpt_library(rfpt_experiment experiment/batch.cc experiment/parallel.cc experiment/run_id.cc
-  experiment/evaluate.cc)
-target_link_libraries(rfpt_experiment PUBLIC rfpt_io rfpt_sim)
+  experiment/evaluate.cc experiment/plant_cache.cc experiment/load_scenario.cc)
+target_link_libraries(rfpt_experiment PUBLIC rfpt_io rfpt_sim rfpt_plants)
 
 rfpt_library(rfpt_paper paper/validate.cc)
 target_link_libraries(rfpt_paper PUBLIC rfpt_experiment)

@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "io/scenario_file.h"
+#include "experiment/load_scenario.h"
 #include "test_util.h"
 
 namespace rfpt {
@@ -181,6 +181,46 @@ TEST(ScenarioText, ParsesLikeTheFile) {
   EXPECT_EQ(a.duration, b.duration);
   EXPECT_EQ(a.disturbance.At(5.0), b.disturbance.At(5.0));
   EXPECT_EQ(a.plant, b.plant);  // the shared, cached plant
+}
+
+// The first pass needs no plant: a model file that does not exist is not
+// opened, and what the plant does not decide is checked; the second binds the
+// plant it is given as loading the file does.
+TEST(ScenarioPasses, FirstNeedsNoPlantSecondBindsTheGivenOne) {
+  const std::filesystem::path file = Shipped("disturbed");
+  std::string text = tu::ReadFile(file);
+  const std::string model = "model = \"../models/coupled_vdp.xml\"";
+  ASSERT_NE(text.find(model), std::string::npos);
+  std::string elsewhere = text;
+  elsewhere.replace(elsewhere.find(model), model.size(),
+                    "model = \"no/such/model.xml\"");
+  const ParsedScenario away = ReadScenarioText(elsewhere, file);
+  EXPECT_EQ(away.model(),
+            (file.parent_path() / "no/such/model.xml").lexically_normal());
+  EXPECT_EQ(away.values().plant, nullptr);
+  EXPECT_EQ(away.values().duration, 20.0);
+  EXPECT_THROW(ReadScenarioText(elsewhere, file, {ParseOverride("seed=-1")}),
+               ScenarioError);
+
+  const ParsedScenario parsed = ReadScenarioFile(file);
+  const Scenario loaded = LoadScenarioFile(file);
+  const Scenario bound = BindPlant(parsed, loaded.plant);
+  EXPECT_EQ(bound.plant, loaded.plant);
+  EXPECT_EQ(bound.theta0, loaded.theta0);
+  EXPECT_EQ(bound.disturbance.At(5.0), loaded.disturbance.At(5.0));
+  EXPECT_EQ(bound.nominal.At(3.0).q, loaded.nominal.At(3.0).q);
+  // A second-pass error names the file, line and key as a first-pass one.
+  std::string extra_axis = text;
+  extra_axis.replace(extra_axis.find("[nominal]\n"), 10,
+                     "[nominal]\nx9 = []\n");
+  const ParsedScenario unbound = ReadScenarioText(extra_axis, file);
+  try {
+    BindPlant(unbound, loaded.plant);
+    ADD_FAILURE() << "nominal.x9 was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("disturbed.toml:14: nominal.x9: unknown "
+                                    "key for plant coupled_vdp"));
+  }
 }
 
 TEST(ScenarioErrors, UnknownTopLevelKey) {

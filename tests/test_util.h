@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_file.h"
+#include "experiment/load_scenario.h"
 #include "plants/expectations.h"
 #include "plants/registry.h"
 

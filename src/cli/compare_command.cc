@@ -6,10 +6,10 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "experiment/batch.h"
+#include "experiment/load_scenario.h"
 #include "experiment/parallel.h"
 #include "io/atomic_file.h"
 #include "io/report.h"
-#include "io/scenario_file.h"
 #include "sim/stop.h"
 
 namespace rfpt::cli {

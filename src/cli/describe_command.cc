@@ -11,10 +11,10 @@
 
 #include "cli/commands.h"
 #include "control/registry.h"
+#include "experiment/load_scenario.h"
 #include "io/json.h"
 #include "io/metadata.h"
 #include "io/report.h"
-#include "io/scenario_file.h"
 #include "io/trace.h"
 #include "plants/registry.h"
 #include "util/format.h"

@@ -3,7 +3,7 @@
 
 #include "cli/commands.h"
 #include "control/registry.h"
-#include "io/scenario_file.h"
+#include "experiment/load_scenario.h"
 #include "plants/registry.h"
 #include "sweep/sweep.h"
 

@@ -5,9 +5,9 @@
 #include "cli/commands.h"
 #include "control/registry.h"
 #include "experiment/batch.h"
+#include "experiment/load_scenario.h"
 #include "io/atomic_file.h"
 #include "io/report.h"
-#include "io/scenario_file.h"
 
 namespace rfpt::cli {
 namespace {

@@ -7,10 +7,10 @@
 
 #include "cli/commands.h"
 #include "experiment/hash.h"
+#include "experiment/load_scenario.h"
 #include "experiment/parallel.h"
 #include "io/atomic_file.h"
 #include "io/json.h"
-#include "io/scenario_file.h"
 #include "sweep/store.h"
 #include "tune/tune_report.h"
 #include "tune/tuning.h"

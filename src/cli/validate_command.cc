@@ -7,9 +7,9 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "experiment/load_scenario.h"
 #include "experiment/parallel.h"
 #include "io/atomic_file.h"
-#include "io/scenario_file.h"
 #include "paper/validate.h"
 #include "plants/registry.h"
 

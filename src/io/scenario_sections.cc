@@ -236,19 +236,14 @@ void ReadDisturbance(const SchemaReader& r, const toml::table& root,
   }
 }
 
-// [sensor] and [actuator] (method §9).
-void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
-                           Scenario& s) {
-  const int n = s.plant->dof();
-  const double inf = std::numeric_limits<double>::infinity();
+// [sensor] and [actuator] (method §9): their keys, and the values that are not
+// per axis.
+void ReadSignalModelSettings(const SchemaReader& r, const toml::table& root,
+                             Scenario& s) {
   SensorConfig& c = s.sensor;
-  c.noise_q = c.noise_qd = c.quantum_q = AxisVector::Zero(n);
   if (const toml::table* t = r.Table(root, "", "sensor")) {
-    r.OnlyKeys(*t, "sensor", KeysOf("sensor", n));
+    r.OnlyKeys(*t, "sensor", KeysOf("sensor", 0));
     c.present = true;
-    c.noise_q = r.PerAxis(*t, "sensor", "noise_q", n, 0, 0);
-    c.noise_qd = r.PerAxis(*t, "sensor", "noise_qd", n, 0, 0);
-    c.quantum_q = r.PerAxis(*t, "sensor", "quantum_q", n, 0, 0);
     c.delay =
         static_cast<int>(r.IntegerOr(*t, "sensor", "delay", 0, 0, 100000));
     const std::string qdd = r.String(*t, "qdd", "engine");
@@ -263,12 +258,29 @@ void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
     }
   }
   ActuatorConfig& a = s.actuator;
-  a.rate_limit = a.saturation = AxisVector::Constant(n, inf);
   if (const toml::table* t = r.Table(root, "", "actuator")) {
-    r.OnlyKeys(*t, "actuator", KeysOf("actuator", n));
+    r.OnlyKeys(*t, "actuator", KeysOf("actuator", 0));
     a.present = true;
     a.lag = r.NumberOr(*t, "actuator", "lag", 0);
     if (a.lag < 0) r.Fail(t->get("lag"), "actuator.lag", "must be ≥ 0");
+  }
+}
+
+// [sensor] and [actuator]: the per-axis values.
+void ReadSignalModelAxes(const SchemaReader& r, const toml::table& root,
+                         Scenario& s) {
+  const int n = s.plant->dof();
+  const double inf = std::numeric_limits<double>::infinity();
+  SensorConfig& c = s.sensor;
+  c.noise_q = c.noise_qd = c.quantum_q = AxisVector::Zero(n);
+  if (const toml::table* t = r.Table(root, "", "sensor")) {
+    c.noise_q = r.PerAxis(*t, "sensor", "noise_q", n, 0, 0);
+    c.noise_qd = r.PerAxis(*t, "sensor", "noise_qd", n, 0, 0);
+    c.quantum_q = r.PerAxis(*t, "sensor", "quantum_q", n, 0, 0);
+  }
+  ActuatorConfig& a = s.actuator;
+  a.rate_limit = a.saturation = AxisVector::Constant(n, inf);
+  if (const toml::table* t = r.Table(root, "", "actuator")) {
     a.rate_limit =
         r.PerAxis(*t, "actuator", "rate_limit", n, inf, 0, true, true);
     a.saturation =
@@ -276,8 +288,9 @@ void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
   }
 }
 
-// [plant] (method §9's mismatch): `scale` turns s.plant into its scaled copy.
-void ReadPlantMismatch(const SchemaReader& r, const toml::table& root,
+// [plant] (method §9's mismatch): its keys, initial_model_error, and that
+// `scale` is a table.
+void ReadPlantSettings(const SchemaReader& r, const toml::table& root,
                        Scenario& s) {
   const toml::table* t = r.Table(root, "", "plant");
   if (t == nullptr) return;
@@ -287,6 +300,14 @@ void ReadPlantMismatch(const SchemaReader& r, const toml::table& root,
     r.Fail(t->get("initial_model_error"), "plant.initial_model_error",
            "must be ≥ 0");
   }
+  r.Table(*t, "plant", "scale");
+}
+
+// [plant] scale: turns s.plant into its scaled copy.
+void ReadPlantScale(const SchemaReader& r, const toml::table& root,
+                    Scenario& s) {
+  const toml::table* t = r.Table(root, "", "plant");
+  if (t == nullptr) return;
   const toml::table* scale = r.Table(*t, "plant", "scale");
   if (scale == nullptr) return;
   // "osc1.k" is written osc1 = { k = … } (one axis) or k = … (every axis).

@@ -1,6 +1,8 @@
 // The section readers of a scenario file: each reads one table ([nominal]'s
 // sums of sines, [[disturbance]], [sensor], [actuator], [plant],
-// [initial_model], [gains], [metrics]) strictly into the Scenario.
+// [initial_model], [gains], [metrics]) strictly into the Scenario: those of
+// the first pass without a plant, those of the second with the plant bound
+// (io/scenario_file.h).
 #pragma once
 
 #include <string>
@@ -24,26 +26,37 @@ void ReadGains(const SchemaReader& r, const toml::table& t,
                const std::string& path, const ControllerDefinition* controller,
                GainOverrides& out);
 
-// The sections below need s.plant and s.duration read.
+// The first pass's sections (no plant; s.duration read).
 
-// [disturbance] (method §4's enveloped table) or [[disturbance]] terms
-// (method §9).
-void ReadDisturbance(const SchemaReader& r, const toml::table& root,
-                     Scenario& s);
-// [sensor] and [actuator] (method §9).
-void ReadSensorAndActuator(const SchemaReader& r, const toml::table& root,
-                           Scenario& s);
-// [plant] (method §9's mismatch): `scale` turns s.plant into its scaled copy.
-void ReadPlantMismatch(const SchemaReader& r, const toml::table& root,
+// [plant] (method §9's mismatch): its keys, initial_model_error, and that
+// `scale` is a table.
+void ReadPlantSettings(const SchemaReader& r, const toml::table& root,
                        Scenario& s);
-// [initial_model] over the plant's own Θ̂_0.
-void ReadInitialModel(const SchemaReader& r, const toml::table& root,
-                      Scenario& s);
+// [sensor] and [actuator] (method §9): their keys, and the values that are not
+// per axis.
+void ReadSignalModelSettings(const SchemaReader& r, const toml::table& root,
+                             Scenario& s);
 // [gains] and [gains.<controller>].
 void ReadGainTables(const SchemaReader& r, const toml::table& root,
                     Scenario& s);
 // [metrics]: method §6's time windows.
 void ReadMetricWindows(const SchemaReader& r, const toml::table& root,
                        Scenario& s);
+
+// The second pass's sections: they need s.plant and s.duration read.
+
+// [plant] scale: turns s.plant into its scaled copy.
+void ReadPlantScale(const SchemaReader& r, const toml::table& root,
+                    Scenario& s);
+// [disturbance] (method §4's enveloped table) or [[disturbance]] terms
+// (method §9).
+void ReadDisturbance(const SchemaReader& r, const toml::table& root,
+                     Scenario& s);
+// [sensor] and [actuator]: the per-axis values.
+void ReadSignalModelAxes(const SchemaReader& r, const toml::table& root,
+                         Scenario& s);
+// [initial_model] over the plant's own Θ̂_0.
+void ReadInitialModel(const SchemaReader& r, const toml::table& root,
+                      Scenario& s);
 
 }  // namespace rfpt

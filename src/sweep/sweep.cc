@@ -5,9 +5,9 @@
 #include <charconv>
 #include <map>
 
+#include "experiment/load_scenario.h"
 #include "experiment/run_id.h"
 #include "io/json.h"
-#include "io/scenario_file.h"
 #include "io/toml_parse.h"
 #include "sim/stop.h"
 #include "util/format.h"

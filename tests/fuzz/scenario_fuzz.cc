@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "control/registry.h"
-#include "io/scenario_file.h"
+#include "experiment/load_scenario.h"
 #include "plant/mujoco_errors.h"
 #include "plant/mujoco_util.h"
 #include "sweep/sweep.h"

@@ -1,5 +1,5 @@
 // Plant loading with a process-wide cache (LoadPlantShared).
-#include "io/plant_cache.h"
+#include "experiment/plant_cache.h"
 
 #include <map>
 #include <mutex>
