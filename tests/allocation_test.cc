@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
 #include "control/registry.h"
 #include "experiment/batch.h"
 #include "io/trace.h"
+#include "plants/rigid/rigid_regressor.h"
 #include "sim/episode.h"
 #include "test_util.h"
 
@@ -93,6 +95,28 @@ TEST(RobustnessModels, EpisodeStepsDoNotAllocate) {
     for (int k = 0; k < 1000; ++k) ep.Step();
     EXPECT_EQ(g_allocations.load() - before, 0) << controller;
   }
+}
+
+// Method §13's regressor keeps its workspace from construction.
+TEST(RigidRegressor, EvaluateDoesNotAllocate) {
+  char error[1024] = "";
+  MjModelPtr m(mj_loadXML(testing_util::ShippedModel("arm6.xml").c_str(),
+                          nullptr, error, sizeof(error)));
+  ASSERT_NE(m, nullptr) << error;
+  const RigidTree tree(m.get());
+  RigidRegressor y(tree);
+  std::vector<double> q(m->nv, 0.3), qd(m->nv, -0.7), a(m->nv, 2.0);
+  std::vector<double> row_major(m->nv * tree.param_count());
+  double sink = 0;
+  const long before = g_allocations.load();
+  for (int k = 0; k < 1000; ++k) {
+    q[0] = 1e-3 * k;
+    sink += y.Evaluate(q.data(), qd.data(), qd.data(), a.data())(0, 0);
+    y.EvaluateRowMajor(q.data(), qd.data(), a.data(), a.data(),
+                       row_major.data());
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(sink + row_major[0]));
 }
 
 INSTANTIATE_TEST_SUITE_P(Plants, EveryPlant,

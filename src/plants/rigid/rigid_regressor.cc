@@ -1,0 +1,286 @@
+// Method §13's regressor: a Newton–Euler pass over the engine's body frames and
+// joint axes, every body's force written as a 6 × 10 matrix times π_b.
+#include "plants/rigid/rigid_regressor.h"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace rfpt {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat3 = Eigen::Matrix3d;
+
+constexpr std::array<const char*, kBodyParams> kBodyNames = {
+    "m",    "mc_x", "mc_y", "mc_z", "I_xx",
+    "I_yy", "I_zz", "I_xy", "I_xz", "I_yz"};
+constexpr std::array<const char*, kBodyParams> kBodyUnits = {
+    "kg",    "kg m",  "kg m",  "kg m",  "kg m²",
+    "kg m²", "kg m²", "kg m²", "kg m²", "kg m²"};
+
+std::string NameOf(const mjModel* m, int type, int id, const char* fallback) {
+  const char* name = mj_id2name(m, type, id);
+  if (name != nullptr && name[0] != '\0') return name;
+  return fallback + std::to_string(id);
+}
+
+// Motion cross product [ω; v] × [ω'; v'] = [ω × ω'; ω × v' + v × ω'].
+Vec6 CrossMotion(const Vec6& a, const Vec6& b) {
+  Vec6 out;
+  out.head<3>() = a.head<3>().cross(b.head<3>());
+  out.tail<3>() =
+      a.head<3>().cross(b.tail<3>()) + a.tail<3>().cross(b.head<3>());
+  return out;
+}
+
+// A motion vector about the world origin in world axes, expressed about the
+// point p in the axes of R (body → world): [Rᵀ ω; Rᵀ(v + ω × p)].
+Vec6 MotionToBody(const Vec6& s, const Mat3& r, const Vec3& p) {
+  Vec6 out;
+  out.head<3>() = r.transpose() * s.head<3>();
+  out.tail<3>() = r.transpose() * (s.tail<3>() + s.head<3>().cross(p));
+  return out;
+}
+
+// A force [n; f] about p in the axes of R, about the world origin in world
+// axes: [R n + p × R f; R f].
+Vec6 ForceToWorld(const Vec6& f, const Mat3& r, const Vec3& p) {
+  Vec6 out;
+  out.tail<3>() = r * f.tail<3>();
+  out.head<3>() = r * f.head<3>() + p.cross(out.tail<3>());
+  return out;
+}
+
+// E_k x for the symmetric unit matrix of inertia entry k (I_xx … I_yz).
+Vec3 UnitInertiaTimes(int k, const Vec3& x) {
+  switch (k) {
+    case 0:
+      return {x(0), 0, 0};
+    case 1:
+      return {0, x(1), 0};
+    case 2:
+      return {0, 0, x(2)};
+    case 3:
+      return {x(1), x(0), 0};
+    case 4:
+      return {x(2), 0, x(0)};
+    default:
+      return {0, x(2), x(1)};
+  }
+}
+
+// The body's spatial force I A + V ×* (I W) in body coordinates as K π, for
+// A = [α; a], V = [ω; u], W = [ω_w; u_w] in body coordinates and
+// π = (m, h = m c, Ī about the origin):
+//   n = Ī α + h × a + ω × (Ī ω_w + h × u_w) + u × (m u_w + ω_w × h)
+//   f = m a + α × h + ω × (m u_w + ω_w × h)
+Eigen::Matrix<double, 6, kBodyParams> BodyForceMatrix(const Vec6& acc,
+                                                      const Vec6& vel,
+                                                      const Vec6& velv) {
+  const Vec3 alpha = acc.head<3>(), a = acc.tail<3>();
+  const Vec3 w = vel.head<3>(), u = vel.tail<3>();
+  const Vec3 ww = velv.head<3>(), uw = velv.tail<3>();
+  Eigen::Matrix<double, 6, kBodyParams> k;
+  k.col(kBodyMass).head<3>() = u.cross(uw);
+  k.col(kBodyMass).tail<3>() = a + w.cross(uw);
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 e = Vec3::Unit(i);
+    const Vec3 wwxe = ww.cross(e);
+    k.col(kBodyMcx + i).head<3>() =
+        e.cross(a) + w.cross(e.cross(uw)) + u.cross(wwxe);
+    k.col(kBodyMcx + i).tail<3>() = alpha.cross(e) + w.cross(wwxe);
+  }
+  for (int i = 0; i < 6; ++i) {
+    k.col(kBodyIxx + i).head<3>() =
+        UnitInertiaTimes(i, alpha) + w.cross(UnitInertiaTimes(i, ww));
+    k.col(kBodyIxx + i).tail<3>().setZero();
+  }
+  return k;
+}
+
+}  // namespace
+
+RigidTree::RigidTree(const mjModel* m) : m_(m) {
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
+      throw std::invalid_argument(
+          "joint \"" + NameOf(m, mjOBJ_JOINT, j, "joint") +
+          "\": type must be hinge or slide (free and ball joints are not "
+          "supported)");
+    }
+  }
+  body_block_.assign(m->nbody, -1);
+  last_dof_.assign(m->nbody, -1);
+  for (int b = 1; b < m->nbody; ++b) {
+    last_dof_[b] = m->body_dofnum[b] > 0
+                       ? m->body_dofadr[b] + m->body_dofnum[b] - 1
+                       : last_dof_[m->body_parentid[b]];
+    const double* inertia = m->body_inertia + 3 * b;
+    const bool has_mass = m->body_mass[b] > 0 || inertia[0] > 0 ||
+                          inertia[1] > 0 || inertia[2] > 0;
+    if (has_mass && last_dof_[b] >= 0) {
+      body_block_[b] = static_cast<int>(block_body_.size());
+      block_body_.push_back(b);
+    }
+  }
+  nblocks_ = static_cast<int>(block_body_.size());
+}
+
+Eigen::VectorXd RigidTree::ThetaTrue() const {
+  Eigen::VectorXd theta(param_count());
+  for (int k = 0; k < nblocks_; ++k) {
+    const int b = block_body_[k];
+    const double mass = m_->body_mass[b];
+    const Vec3 c(m_->body_ipos + 3 * b);
+    mjtNum rot[9];
+    mju_quat2Mat(rot, m_->body_iquat + 4 * b);
+    const Mat3 r =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rot);
+    const Vec3 diag(m_->body_inertia + 3 * b);
+    const Mat3 inertia =
+        r * diag.asDiagonal() * r.transpose() +
+        mass * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
+    double* block = theta.data() + kBodyParams * k;
+    block[kBodyMass] = mass;
+    for (int i = 0; i < 3; ++i) block[kBodyMcx + i] = mass * c(i);
+    block[kBodyIxx] = inertia(0, 0);
+    block[kBodyIyy] = inertia(1, 1);
+    block[kBodyIzz] = inertia(2, 2);
+    block[kBodyIxy] = inertia(0, 1);
+    block[kBodyIxz] = inertia(0, 2);
+    block[kBodyIyz] = inertia(1, 2);
+  }
+  for (int i = 0; i < m_->nv; ++i) {
+    theta(damping_column(i)) = m_->dof_damping[i];
+    theta(armature_column(i)) = m_->dof_armature[i];
+  }
+  return theta;
+}
+
+std::vector<std::string> RigidTree::ParamNames() const {
+  std::vector<std::string> names;
+  names.reserve(param_count());
+  for (int k = 0; k < nblocks_; ++k) {
+    const std::string body = NameOf(m_, mjOBJ_BODY, block_body_[k], "body");
+    for (const char* n : kBodyNames) names.push_back(body + "." + n);
+  }
+  for (int i = 0; i < m_->nv; ++i) {
+    const std::string joint =
+        NameOf(m_, mjOBJ_JOINT, m_->dof_jntid[i], "joint");
+    names.push_back(joint + ".damping");
+    names.push_back(joint + ".armature");
+  }
+  return names;
+}
+
+std::vector<std::string> RigidTree::ParamUnits() const {
+  std::vector<std::string> units;
+  units.reserve(param_count());
+  for (int k = 0; k < nblocks_; ++k) {
+    for (const char* u : kBodyUnits) units.push_back(u);
+  }
+  for (int i = 0; i < m_->nv; ++i) {
+    const bool hinge = m_->jnt_type[m_->dof_jntid[i]] == mjJNT_HINGE;
+    units.push_back(hinge ? "N m s/rad" : "N s/m");
+    units.push_back(hinge ? "kg m²" : "kg");
+  }
+  return units;
+}
+
+RigidRegressor::RigidRegressor(const RigidTree& tree)
+    : tree_(tree),
+      data_(mj_makeData(tree.model())),
+      axis_(6, tree.dof_count()),
+      vel_(6, tree.model()->nbody),
+      velv_(6, tree.model()->nbody),
+      acc_(6, tree.model()->nbody),
+      y_(tree.dof_count(), tree.param_count()) {
+  if (data_ == nullptr) throw std::runtime_error("mj_makeData failed");
+}
+
+const Eigen::MatrixXd& RigidRegressor::Evaluate(const double* q,
+                                                const double* qd,
+                                                const double* v,
+                                                const double* a) {
+  const mjModel* m = tree_.model();
+  mjData* d = data_.get();
+  const int nv = m->nv;
+  for (int i = 0; i < nv; ++i) d->qpos[m->jnt_qposadr[m->dof_jntid[i]]] = q[i];
+  mj_kinematics(m, d);
+
+  // The spatial axis of each dof about the world origin: a hinge through the
+  // anchor p along ω is [ω; p × ω], a slide along ω is [0; ω].
+  for (int i = 0; i < nv; ++i) {
+    const int j = m->dof_jntid[i];
+    const Vec3 w(d->xaxis + 3 * j);
+    if (m->jnt_type[j] == mjJNT_HINGE) {
+      axis_.col(i).head<3>() = w;
+      axis_.col(i).tail<3>() = Vec3(d->xanchor + 3 * j).cross(w);
+    } else {
+      axis_.col(i).head<3>().setZero();
+      axis_.col(i).tail<3>() = w;
+    }
+  }
+
+  // Forward pass, parents before children (MuJoCo's body order). The world
+  // accelerates at −gravity; within a body its joints act in order, each
+  // moved by the ones before it (Ṡ_i = V × S_i with V before joint i).
+  vel_.col(0).setZero();
+  velv_.col(0).setZero();
+  acc_.col(0).setZero();
+  if (!(m->opt.disableflags & mjDSBL_GRAVITY))
+    acc_.col(0).tail<3>() = -Vec3(m->opt.gravity);
+  for (int b = 1; b < m->nbody; ++b) {
+    const int parent = m->body_parentid[b];
+    Vec6 vb = vel_.col(parent), wb = velv_.col(parent), ab = acc_.col(parent);
+    for (int i = m->body_dofadr[b]; i < m->body_dofadr[b] + m->body_dofnum[b];
+         ++i) {
+      const Vec6 s = axis_.col(i);
+      ab += CrossMotion(vb, s) * v[i] + s * a[i];
+      vb += s * qd[i];
+      wb += s * v[i];
+    }
+    vel_.col(b) = vb;
+    velv_.col(b) = wb;
+    acc_.col(b) = ab;
+  }
+
+  // Each body's force K π in its own frame, back to world coordinates, onto
+  // the axes of every dof between it and the world.
+  y_.setZero();
+  for (int k = 0; k < tree_.block_count(); ++k) {
+    const int b = tree_.block_body(k);
+    const Mat3 r =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat +
+                                                                       9 * b);
+    const Vec3 p(d->xpos + 3 * b);
+    const Eigen::Matrix<double, 6, kBodyParams> kb = BodyForceMatrix(
+        MotionToBody(acc_.col(b), r, p), MotionToBody(vel_.col(b), r, p),
+        MotionToBody(velv_.col(b), r, p));
+    Eigen::Matrix<double, 6, kBodyParams> kw;
+    for (int c = 0; c < kBodyParams; ++c)
+      kw.col(c) = ForceToWorld(kb.col(c), r, p);
+    for (int i = tree_.last_dof(b); i >= 0; i = m->dof_parentid[i]) {
+      y_.row(i).segment<kBodyParams>(kBodyParams * k) +=
+          axis_.col(i).transpose() * kw;
+    }
+  }
+  for (int i = 0; i < nv; ++i) {
+    y_(i, tree_.damping_column(i)) = v[i];
+    y_(i, tree_.armature_column(i)) = a[i];
+  }
+  return y_;
+}
+
+void RigidRegressor::EvaluateRowMajor(const double* q, const double* qd,
+                                      const double* v, const double* a,
+                                      double* y) {
+  Eigen::Map<
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      y, tree_.dof_count(), tree_.param_count()) = Evaluate(q, qd, v, a);
+}
+
+}  // namespace rfpt
