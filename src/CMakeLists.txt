@@ -37,7 +37,8 @@ rfpt_library(rfpt_plant plant/plant.cc plant/hooks.cc plant/mujoco_errors.cc)
 target_link_libraries(rfpt_plant PUBLIC rfpt_axes rfpt_control mujoco::mujoco Eigen3::Eigen)
 
 rfpt_library(rfpt_plants plants/registry.cc plants/vdp/vdp_plant.cc plants/vdp/eq1_oracle.cc
-  plants/planar_arm2/arm_plant.cc plants/rigid/rigid_regressor.cc)
+  plants/planar_arm2/arm_plant.cc plants/rigid/rigid_regressor.cc
+  plants/rigid/rigid_model_checks.cc)
 target_link_libraries(rfpt_plants PUBLIC rfpt_plant rfpt_control)
 
 rfpt_library(rfpt_sim sim/scenario.cc sim/metrics.cc sim/episode.cc sim/stop.cc

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "plants/rigid/rigid_model_checks.h"
+
 namespace rfpt {
 namespace {
 
@@ -104,14 +106,7 @@ Eigen::Matrix<double, 6, kBodyParams> BodyForceMatrix(const Vec6& acc,
 }  // namespace
 
 RigidTree::RigidTree(const mjModel* m) : m_(m) {
-  for (int j = 0; j < m->njnt; ++j) {
-    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-      throw std::invalid_argument(
-          "joint \"" + NameOf(m, mjOBJ_JOINT, j, "joint") +
-          "\": type must be hinge or slide (free and ball joints are not "
-          "supported)");
-    }
-  }
+  RefuseUnsupportedRigidModel(m);
   body_block_.assign(m->nbody, -1);
   last_dof_.assign(m->nbody, -1);
   for (int b = 1; b < m->nbody; ++b) {

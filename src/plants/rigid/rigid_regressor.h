@@ -50,8 +50,8 @@ inline constexpr int kDofParams = 2;
 // model with its owner, who keeps it alive.
 class RigidTree {
  public:
-  // Throws std::invalid_argument naming the joint for any joint that is not a
-  // hinge or a slide (the other refusals of §13 are RefuseUnsupported's).
+  // Throws std::invalid_argument, one line naming the element and attribute,
+  // for a model §13 refuses (RefuseUnsupportedRigidModel).
   explicit RigidTree(const mjModel* m);
 
   const mjModel* model() const { return m_; }
