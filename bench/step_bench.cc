@@ -23,6 +23,7 @@
 #include "plant/plant.h"
 #include "plant/plant_hooks.h"
 #include "plants/registry.h"
+#include "plants/rigid/rigid_regressor.h"
 #include "plants/vdp/vdp_model.h"
 #include "plants/vdp/vdp_plant.h"
 #include "sim/episode.h"
@@ -116,6 +117,66 @@ BENCHMARK_CAPTURE(BM_BareStepOf, arm, std::string("planar_arm2.xml"))
 BENCHMARK_CAPTURE(BM_BareStepOf, arm_scene,
                   std::string("planar_arm2_scene.xml"))
     ->Name("BM_BareStep/planar_arm2_scene");
+
+// Method §13's generic models (no plant type yet): their bare mj_step, the
+// floor of BM_Regressor/<model>, one Y(q, q̇, v, a) from the engine's
+// kinematics at a moving state.
+MjModelPtr RigidModel(const std::string& file) {
+  char error[1024] = "";
+  MjModelPtr m(mj_loadXML((DataDir() / "models" / file).c_str(), nullptr, error,
+                          sizeof(error)));
+  if (m == nullptr) throw ModelError(file + ": " + error);
+  return m;
+}
+
+void BM_BareStepRigid(benchmark::State& state, std::string file) {
+  const MjModelPtr m = RigidModel(file);
+  MjDataPtr d(mj_makeData(m.get()));
+  UninstallHooksForBenchmark();
+  long steps = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < m->nu; ++i)
+      d->ctrl[i] = 5 * std::sin((1 + i) * d->time);
+    mj_step(m.get(), d.get());
+    if (++steps == 10000) {  // back to the start every simulated second
+      steps = 0;
+      mj_resetData(m.get(), d.get());
+    }
+  }
+  RestoreHooksAfterBenchmark();
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_Regressor(benchmark::State& state, std::string file) {
+  const MjModelPtr m = RigidModel(file);
+  const RigidTree tree(m.get());
+  RigidRegressor y(tree);
+  const int n = m->nv;
+  std::vector<double> q(n), qd(n), v(n), a(n);
+  long k = 0;
+  for (auto _ : state) {
+    const double t = 1e-4 * static_cast<double>(k++);
+    for (int i = 0; i < n; ++i) {
+      q[i] = std::sin(t + i);
+      qd[i] = std::cos(1.3 * t + i);
+      v[i] = qd[i] + 0.1;
+      a[i] = std::sin(2 * t - i);
+    }
+    benchmark::DoNotOptimize(
+        y.Evaluate(q.data(), qd.data(), v.data(), a.data()).data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_BareStepRigid, arm3, std::string("spatial_arm3.xml"))
+    ->Name("BM_BareStep/spatial_arm3");
+BENCHMARK_CAPTURE(BM_BareStepRigid, arm6, std::string("arm6.xml"))
+    ->Name("BM_BareStep/arm6");
+BENCHMARK_CAPTURE(BM_Regressor, arm2, std::string("planar_arm2.xml"))
+    ->Name("BM_Regressor/planar_arm2");
+BENCHMARK_CAPTURE(BM_Regressor, arm3, std::string("spatial_arm3.xml"))
+    ->Name("BM_Regressor/spatial_arm3");
+BENCHMARK_CAPTURE(BM_Regressor, arm6, std::string("arm6.xml"))
+    ->Name("BM_Regressor/arm6");
 
 // mj_step with only the van der Pol passive hook.
 void BM_PlantStep(benchmark::State& state) {

@@ -47,15 +47,6 @@ Vec6 MotionToBody(const Vec6& s, const Mat3& r, const Vec3& p) {
   return out;
 }
 
-// A force [n; f] about p in the axes of R, about the world origin in world
-// axes: [R n + p × R f; R f].
-Vec6 ForceToWorld(const Vec6& f, const Mat3& r, const Vec3& p) {
-  Vec6 out;
-  out.tail<3>() = r * f.tail<3>();
-  out.head<3>() = r * f.head<3>() + p.cross(out.tail<3>());
-  return out;
-}
-
 // E_k x for the symmetric unit matrix of inertia entry k (I_xx … I_yz).
 Vec3 UnitInertiaTimes(int k, const Vec3& x) {
   switch (k) {
@@ -243,8 +234,8 @@ const Eigen::MatrixXd& RigidRegressor::Evaluate(const double* q,
     acc_.col(b) = ab;
   }
 
-  // Each body's force K π in its own frame, back to world coordinates, onto
-  // the axes of every dof between it and the world.
+  // Each body's force K π in its own frame, projected on the axis (taken to
+  // that frame) of every dof between it and the world.
   y_.setZero();
   for (int k = 0; k < tree_.block_count(); ++k) {
     const int b = tree_.block_body(k);
@@ -255,12 +246,12 @@ const Eigen::MatrixXd& RigidRegressor::Evaluate(const double* q,
     const Eigen::Matrix<double, 6, kBodyParams> kb = BodyForceMatrix(
         MotionToBody(acc_.col(b), r, p), MotionToBody(vel_.col(b), r, p),
         MotionToBody(velv_.col(b), r, p));
-    Eigen::Matrix<double, 6, kBodyParams> kw;
-    for (int c = 0; c < kBodyParams; ++c)
-      kw.col(c) = ForceToWorld(kb.col(c), r, p);
+    // Power is frame-invariant: S_iᵀ (X* f) = (X S_i)ᵀ f, so the dof's axis
+    // goes to the body frame (6 numbers) rather than its 10 forces to the
+    // world's.
     for (int i = tree_.last_dof(b); i >= 0; i = m->dof_parentid[i]) {
       y_.row(i).segment<kBodyParams>(kBodyParams * k) +=
-          axis_.col(i).transpose() * kw;
+          MotionToBody(axis_.col(i), r, p).transpose() * kb;
     }
   }
   for (int i = 0; i < nv; ++i) {
