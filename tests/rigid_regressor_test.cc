@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <Eigen/QR>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -327,6 +328,159 @@ TEST(RigidRegressor, FiftyRandomTrees) {
   }
   std::cout << "50 random trees: (i) " << worst.inverse << "  (ii) "
             << worst.inertia << "  (iii) " << worst.skew << "\n";
+}
+
+// Writes Θ into a copy of the model the engine reads (the oracle's own
+// inverse of Θ_true: c = h/m, the inertia about the centre of mass from the
+// one about the origin, its principal axes as body_iquat).
+void SetTheta(mjModel* m, const RigidTree& tree, const VectorXd& theta) {
+  for (int k = 0; k < tree.block_count(); ++k) {
+    const int b = tree.block_body(k);
+    const double* pi = theta.data() + 10 * k;
+    const double mass = pi[0];
+    const Eigen::Vector3d c = Eigen::Vector3d(pi[1], pi[2], pi[3]) / mass;
+    Eigen::Matrix3d origin;
+    origin << pi[4], pi[7], pi[8], pi[7], pi[5], pi[9], pi[8], pi[9], pi[6];
+    const Eigen::Matrix3d com =
+        origin - mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() -
+                         c * c.transpose());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(com);
+    Eigen::Matrix3d r = eig.eigenvectors();
+    if (r.determinant() < 0) r.col(2) *= -1;
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rm = r;
+    mju_mat2Quat(m->body_iquat + 4 * b, rm.data());
+    m->body_mass[b] = mass;
+    for (int i = 0; i < 3; ++i) {
+      m->body_ipos[3 * b + i] = c(i);
+      m->body_inertia[3 * b + i] = eig.eigenvalues()(i);
+    }
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    m->dof_damping[i] = theta(tree.damping_column(i));
+    m->dof_armature[i] = theta(tree.armature_column(i));
+  }
+}
+
+// Column k of Y(q, q̇, q̇, q̈) is the engine's response to Θ_k: the central
+// difference of mj_inverse's force in the model rewritten with Θ_true ± δ e_k
+// (the force is linear in Θ, so the difference is exact up to rounding).
+MatrixXd EngineColumns(const mjModel* model, const RigidTree& tree,
+                       const State& s) {
+  MjModelPtr copy(mj_copyModel(nullptr, model));
+  MjDataPtr data(mj_makeData(copy.get()));
+  const VectorXd theta = tree.ThetaTrue();
+  MatrixXd y(model->nv, tree.param_count());
+  for (int k = 0; k < tree.param_count(); ++k) {
+    const double delta = 1e-4 * std::max(1.0, std::abs(theta(k)));
+    VectorXd plus = theta, minus = theta;
+    plus(k) += delta;
+    minus(k) -= delta;
+    SetTheta(copy.get(), tree, plus);
+    const VectorXd up = EngineInverse(copy.get(), data.get(), s);
+    SetTheta(copy.get(), tree, minus);
+    y.col(k) = (up - EngineInverse(copy.get(), data.get(), s)) / (2 * delta);
+  }
+  return y;
+}
+
+// Every column of Y, not only Y Θ_true: max |Y − Y_engine| / max |Y_engine|.
+double WorstColumnError(const mjModel* m, int states, unsigned seed) {
+  const RigidTree tree(m);
+  RigidRegressor y(tree);
+  std::mt19937 rng(seed);
+  double worst = 0;
+  for (int k = 0; k < states; ++k) {
+    const State s = RandomState(m, rng);
+    const MatrixXd engine = EngineColumns(m, tree, s);
+    const MatrixXd ours =
+        y.Evaluate(s.q.data(), s.qd.data(), s.qd.data(), s.qdd.data());
+    worst = std::max(worst, (ours - engine).cwiseAbs().maxCoeff() /
+                                engine.cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+TEST(RigidRegressor, EveryColumnIsTheEnginesResponse) {
+  for (const char* file : {"planar_arm2.xml", "spatial_arm3.xml", "arm6.xml",
+                           "branched_tree.xml"}) {
+    const MjModelPtr m = LoadFile(tu::ShippedModel(file));
+    const double worst = WorstColumnError(m.get(), 20, 3);
+    EXPECT_LE(worst, 1e-7) << file;
+    std::cout << file << ": columns " << worst << "\n";
+  }
+  double worst = 0;
+  for (unsigned seed = 101; seed <= 110; ++seed) {
+    const MjModelPtr m = LoadText(RandomTree(seed));
+    worst = std::max(worst, WorstColumnError(m.get(), 5, seed));
+  }
+  EXPECT_LE(worst, 1e-7) << "random trees";
+  std::cout << "10 random trees: columns " << worst << "\n";
+}
+
+// The planar arm through the generic path: 9 of 24. Its planar forces see, of
+// each link, m c_x, m c_z (gravity, and link 2's coupling through l1) and the
+// inertia about y, lumped as ZZ1 + terms of link 2 (with the shoulder's
+// armature), MX1, MZ1, ZZ2, MX2, MZ2; then the elbow's armature (M22 only)
+// and the two dampings. The arm's own 7 lumped parameters assume the centres
+// of mass on the links' x axes (no MZ) and keep a2 = m2 l1 lc2 and a5 =
+// g m2 lc2 apart, so its space differs; the oracle is the engine's columns.
+// The rank of the engine's columns stacked over random states.
+int EngineRank(const mjModel* m, const RigidTree& tree, int states) {
+  std::mt19937 rng(2);
+  const int n = m->nv;
+  MatrixXd stacked(n * states, tree.param_count());
+  for (int k = 0; k < states; ++k) {
+    stacked.middleRows(n * k, n) = EngineColumns(m, tree, RandomState(m, rng));
+  }
+  for (int c = 0; c < stacked.cols(); ++c) {
+    const double norm = stacked.col(c).norm();
+    if (norm > 1e-6) {
+      stacked.col(c) /= norm;
+    } else {
+      stacked.col(c).setZero();  // rounding of a parameter no force sees
+    }
+  }
+  Eigen::ColPivHouseholderQR<MatrixXd> qr(stacked);
+  qr.setThreshold(1e-6);
+  return static_cast<int>(qr.rank());
+}
+
+TEST(RigidIdentifiability, PlanarArmHasNineOfTwentyFour) {
+  const MjModelPtr m = LoadFile(tu::ShippedModel("planar_arm2.xml"));
+  const RigidTree tree(m.get());
+  EXPECT_EQ(IdentifiableRank(tree), 9);
+  EXPECT_EQ(EngineRank(m.get(), tree, 40), 9);
+}
+
+// One body on a slide: without gravity only m + armature (both multiply q̈)
+// and the damping show; gravity along the slide tells m from the armature.
+TEST(RigidIdentifiability, SlideSeesMassArmatureAndDamping) {
+  const std::string body =
+      R"(<worldbody><body><joint type="slide" axis="1 0 0" damping="1"
+         armature="0.1"/><geom size="0.1" mass="2"/></body></worldbody>)";
+  const MjModelPtr flat = LoadText(
+      "<mujoco><option gravity=\"0 0 0\"><flag contact=\"disable\"/>"
+      "</option>" +
+      body + "</mujoco>");
+  EXPECT_EQ(IdentifiableRank(RigidTree(flat.get())), 2);
+  const MjModelPtr tilted = LoadText(
+      "<mujoco><option gravity=\"-3 0 -9\"><flag contact=\"disable\"/>"
+      "</option>" +
+      body + "</mujoco>");
+  EXPECT_EQ(IdentifiableRank(RigidTree(tilted.get())), 3);
+}
+
+TEST(RigidIdentifiability, ShippedModels) {
+  for (const char* file :
+       {"spatial_arm3.xml", "arm6.xml", "branched_tree.xml"}) {
+    const MjModelPtr m = LoadFile(tu::ShippedModel(file));
+    const RigidTree tree(m.get());
+    const int rank = IdentifiableRank(tree);
+    EXPECT_EQ(rank, EngineRank(m.get(), tree, 60)) << file;
+    EXPECT_LT(rank, tree.param_count()) << file;
+    std::cout << file << ": identifiable: " << rank << " of "
+              << tree.param_count() << "\n";
+  }
 }
 
 // Not a check: what one Y costs on the six-joint arm (printed).

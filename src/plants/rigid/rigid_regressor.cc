@@ -3,7 +3,10 @@
 #include "plants/rigid/rigid_regressor.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -267,6 +270,55 @@ void RigidRegressor::EvaluateRowMajor(const double* q, const double* qd,
   Eigen::Map<
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
       y, tree_.dof_count(), tree_.param_count()) = Evaluate(q, qd, v, a);
+}
+
+int IdentifiableRank(const RigidTree& tree, int states) {
+  const mjModel* m = tree.model();
+  const int n = tree.dof_count(), p = tree.param_count();
+  RigidRegressor y(tree);
+  // splitmix64: the same states on every platform.
+  uint64_t seed = 0x1dea5eedULL;
+  auto uniform = [&seed](double lo, double hi) {
+    seed += 0x9e3779b97f4a7c15ULL;
+    uint64_t z = seed;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
+  };
+  Eigen::MatrixXd stacked(states * n, p);
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  for (int k = 0; k < states; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const bool hinge = m->jnt_type[m->dof_jntid[i]] == mjJNT_HINGE;
+      q(i) = hinge ? uniform(-M_PI, M_PI) : uniform(-0.5, 0.5);
+      qd(i) = uniform(-3, 3);
+      qdd(i) = uniform(-10, 10);
+    }
+    stacked.middleRows(k * n, n) =
+        y.Evaluate(q.data(), qd.data(), qd.data(), qdd.data());
+  }
+  // A column of rounding only (a parameter no force sees, e.g. the mass of a
+  // body turning about an axis through its origin) would become a random
+  // unit direction if scaled: it is zeroed instead.
+  double largest = 0;
+  for (int c = 0; c < p; ++c)
+    largest = std::max(largest, stacked.col(c).norm());
+  for (int c = 0; c < p; ++c) {
+    const double norm = stacked.col(c).norm();
+    if (norm > 1e-10 * largest) {
+      stacked.col(c) /= norm;
+    } else {
+      stacked.col(c).setZero();
+    }
+  }
+  const Eigen::VectorXd sigma =
+      Eigen::JacobiSVD<Eigen::MatrixXd>(stacked).singularValues();
+  int rank = 0;
+  for (int i = 0; i < sigma.size(); ++i) {
+    if (sigma(i) > 1e-9 * sigma(0)) ++rank;
+  }
+  return rank;
 }
 
 }  // namespace rfpt

@@ -107,4 +107,12 @@ class RigidRegressor {
   Eigen::MatrixXd y_;
 };
 
+// How many of Θ's P entries the forces determine: the rank of Y(q, q̇, q̇, q̈)
+// stacked over `states` random states (fixed seed: hinge angles in [−π, π],
+// slides in [−0.5, 0.5] m, q̇ in [−3, 3], q̈ in [−10, 10]), its columns scaled
+// to unit norm, counting singular values above 1e-9 of the largest. A
+// column below 1e-10 of the largest column's norm (a parameter no force
+// depends on, up to rounding) counts as zero.
+int IdentifiableRank(const RigidTree& tree, int states = 200);
+
 }  // namespace rfpt
