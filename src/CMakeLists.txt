@@ -38,7 +38,7 @@ target_link_libraries(rfpt_plant PUBLIC rfpt_axes rfpt_control mujoco::mujoco Ei
 
 rfpt_library(rfpt_plants plants/registry.cc plants/vdp/vdp_plant.cc plants/vdp/eq1_oracle.cc
   plants/planar_arm2/arm_plant.cc plants/rigid/rigid_regressor.cc
-  plants/rigid/rigid_model_checks.cc)
+  plants/rigid/rigid_model_checks.cc plants/rigid/rigid_plant.cc)
 target_link_libraries(rfpt_plants PUBLIC rfpt_plant rfpt_control)
 
 rfpt_library(rfpt_sim sim/scenario.cc sim/metrics.cc sim/episode.cc sim/stop.cc

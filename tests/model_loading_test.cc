@@ -157,15 +157,18 @@ TEST(ModelLoading, ChainLoadsAsThreeOscillators) {
 }
 
 TEST(ModelLoading, PlantTypeIsNamedByTheFile) {
+  // Without the tag a file is method §13's generic rigid-body plant: here
+  // two bodies on slides, without the van der Pol forces.
+  const auto untagged = LoadPlant(Variant(
+      "no_type", R"(<text name="rfpt_plant" data="coupled_vdp"/>)", ""));
+  EXPECT_EQ(untagged->type_name(), "rigid");
+  EXPECT_EQ(untagged->num_params(), 2 * 10 + 2 * 2);
   EXPECT_THAT(
-      LoadError(Variant("no_type",
-                        R"(<text name="rfpt_plant" data="coupled_vdp"/>)", "")),
-      AllOf(HasSubstr("no_type.xml"), HasSubstr("rfpt_plant"),
-            HasSubstr("known: coupled_vdp, vdp_chain3")));
-  EXPECT_THAT(LoadError(Variant("bad_type", R"(data="coupled_vdp")",
-                                R"(data="coupled_vdq")")),
-              AllOf(HasSubstr("bad_type.xml"),
-                    HasSubstr("unknown plant type \"coupled_vdq\"")));
+      LoadError(Variant("bad_type", R"(data="coupled_vdp")",
+                        R"(data="coupled_vdq")")),
+      AllOf(HasSubstr("bad_type.xml"),
+            HasSubstr("unknown plant type \"coupled_vdq\""),
+            HasSubstr("known: coupled_vdp, vdp_chain3"), HasSubstr("rigid")));
 }
 
 TEST(ModelLoading, UnusableTimestepsAreRejected) {

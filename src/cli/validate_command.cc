@@ -201,6 +201,8 @@ Command AddPlantCheckCommand(CLI::App& app) {
                           unit.c_str(), r.finite ? "" : ", non-finite",
                           r.pass() ? "PASS" : "FAIL");
             }
+            for (const std::string& note : plant->Notes())
+              std::printf("    %s\n", note.c_str());
             const bool pass = AllPass(parts);
             return static_cast<int>(pass ? kOk : kFailed);
           },

@@ -58,6 +58,35 @@ void PlantModel::BindJoints(int n, int joint_type,
   }
 }
 
+void PlantModel::BindDofs(const std::string& ghost_prefix) {
+  const mjModel* m = model_.get();
+  const int n = m->nv;
+  qpos_adr_.assign(n, -1);
+  dof_adr_.assign(n, -1);
+  actuator_.assign(n, -1);
+  ghost_mocap_.assign(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int j = m->dof_jntid[i];
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
+      Fail("joint " + std::to_string(j) + " is neither a hinge nor a slide");
+    qpos_adr_[i] = m->jnt_qposadr[j];
+    dof_adr_[i] = i;
+    for (int a = 0; a < m->nu; ++a) {
+      if (m->actuator_trntype[a] == mjTRN_JOINT &&
+          m->actuator_trnid[2 * a] == j) {
+        actuator_[i] = a;
+      }
+    }
+    if (actuator_[i] < 0) Fail("joint " + std::to_string(j) + " has no motor");
+    if (m->actuator_gear[6 * actuator_[i]] != 1.0) {
+      Fail("the motor of joint " + std::to_string(j) + " must have gear 1");
+    }
+    const std::string ghost = ghost_prefix + std::to_string(i + 1);
+    const int ghost_body = mj_name2id(m, mjOBJ_BODY, ghost.c_str());
+    ghost_mocap_[i] = ghost_body >= 0 ? m->body_mocapid[ghost_body] : -1;
+  }
+}
+
 double PlantModel::ReadNumeric(const std::string& name) const {
   const mjModel* m = model_.get();
   const int id = mj_name2id(m, mjOBJ_NUMERIC, name.c_str());

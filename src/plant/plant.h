@@ -103,6 +103,9 @@ class PlantModel : public PlantEquations {
   // regressor or its passive hook (P0); runs last `duration` simulated
   // seconds. P0 passes when every part passes (AllPass).
   virtual std::vector<PlantCheckResult> SelfCheck(double duration) const = 0;
+  // Facts about the plant its check reports beside P0, one line each (the
+  // generic plant's "identifiable: r of P"); none by default.
+  virtual std::vector<std::string> Notes() const { return {}; }
   // PlantEquations: N, P and the names from axes() and parameters(); the
   // regressor, the inertia and the built-in controllers come from each
   // plant's fixed-size equations.
@@ -145,6 +148,9 @@ class PlantModel : public PlantEquations {
   // one gear-1 motor, and records the addresses; the ghost of axis i is the
   // mocap body named `ghost_prefix` + (i + 1), when present.
   void BindJoints(int n, int joint_type, const std::string& ghost_prefix);
+  // The same for every dof of a model of hinge and slide joints, in dof
+  // order (method §13), each with the one gear-1 motor that drives it.
+  void BindDofs(const std::string& ghost_prefix);
   // A <custom><numeric> entry holding exactly one finite value.
   double ReadNumeric(const std::string& name) const;
   // For Scaled: the index of `name` in PhysicalParameters(); throws

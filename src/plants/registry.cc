@@ -13,6 +13,7 @@
 
 #include "plant/mujoco_errors.h"
 #include "plants/planar_arm2/arm_plant.h"
+#include "plants/rigid/rigid_plant.h"
 #include "plants/vdp/vdp_plant.h"
 
 namespace rfpt {
@@ -37,6 +38,10 @@ const std::array<PlantType, 3> kPlants = {{
        return LoadArmPlant(std::move(m), p);
      }},
 }};
+
+// The generic plant of method §13 is not one of kPlants: it has no shipped
+// scenarios of its own yet, and the suites over kPlants run its controllers.
+constexpr const char* kRigidPlantName = "rigid";
 
 std::string KnownPlants() {
   std::string known;
@@ -176,17 +181,17 @@ std::shared_ptr<const PlantModel> LoadPlant(const std::filesystem::path& path) {
     fail(std::string(text) +
          " is outside [1e-7, 1] s (the control cycle is one step)");
   }
+  // Method §13: a file without the tag, or tagged "rigid", is the generic
+  // rigid-body plant.
   const int id = mj_name2id(m, mjOBJ_TEXT, "rfpt_plant");
-  if (id < 0) {
-    fail(
-        "missing <custom><text name=\"rfpt_plant\" data=\"…\"/> naming the "
-        "plant type (known: " +
-        KnownPlants() + ")");
-  }
+  if (id < 0) return LoadRigidPlant(std::move(model), path);
   const std::string name(m->text_data + m->text_adr[id]);
+  if (name == kRigidPlantName) return LoadRigidPlant(std::move(model), path);
   const PlantType* type = FindPlant(name);
   if (type == nullptr) {
-    fail("unknown plant type \"" + name + "\" (known: " + KnownPlants() + ")");
+    fail("unknown plant type \"" + name + "\" (known: " + KnownPlants() +
+         ", and " + kRigidPlantName +
+         " for any tree of hinge and slide joints)");
   }
   return type->build(std::move(model), path);
 }

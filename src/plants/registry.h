@@ -30,7 +30,8 @@ const PlantType* FindPlant(std::string_view name);
 const PlantType& PlantNamed(std::string_view name);
 
 // Loads and checks an MJCF file: compiles it, reads which plant it is from
-// its <custom><text name="rfpt_plant" data="…"/>, and builds that plant.
+// its <custom><text name="rfpt_plant" data="…"/>, and builds that plant; a
+// file without the tag, or tagged "rigid", is method §13's generic plant.
 // Throws ModelError naming `path` and the problem, on one line.
 std::shared_ptr<const PlantModel> LoadPlant(const std::filesystem::path& path);
 
