@@ -119,6 +119,25 @@ TEST(RigidRegressor, EvaluateDoesNotAllocate) {
   EXPECT_TRUE(std::isfinite(sink + row_major[0]));
 }
 
+// The generic plant's array interface (what a plug-in calls each cycle):
+// its pooled workspace is made on first use, then reused.
+TEST(RigidRegressor, PlantArrayInterfaceDoesNotAllocate) {
+  const auto plant = LoadPlant(testing_util::ShippedModel("spatial_arm3.xml"));
+  const int n = plant->dof();
+  std::vector<double> q(n, 0.3), qd(n, -0.7), a(n, 2.0);
+  std::vector<double> y(n * plant->num_params()), m(n * n);
+  const ParamVector theta = plant->theta_true();
+  plant->EvalRegressor(q.data(), qd.data(), qd.data(), a.data(), y.data());
+  const long before = g_allocations.load();
+  for (int k = 0; k < 1000; ++k) {
+    q[0] = 1e-3 * k;
+    plant->EvalRegressor(q.data(), qd.data(), qd.data(), a.data(), y.data());
+    plant->EvalInertia(q.data(), theta.data(), k % 2 == 0, m.data());
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(y[0] + m[0]));
+}
+
 INSTANTIATE_TEST_SUITE_P(Plants, EveryPlant,
                          ::testing::ValuesIn(testing_util::AllPlantCases()),
                          [](const auto& param_info) {
