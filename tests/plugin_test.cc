@@ -14,6 +14,7 @@
 #include "control/registry.h"
 #include "experiment/batch.h"
 #include "experiment/run_id.h"
+#include "io/report.h"
 #include "plugin/plugin_library.h"
 #include "sim/episode.h"
 #include "test_util.h"
@@ -44,23 +45,11 @@ void LoadReference() {
 
 ::testing::AssertionResult SameMetrics(const Metrics& a, const Metrics& b,
                                        double rel) {
-  const std::pair<const char*, double Metrics::*> fields[] = {
-      {"rms_e", &Metrics::rms_e},
-      {"max_e", &Metrics::max_e},
-      {"rms_e_early", &Metrics::rms_e_early},
-      {"rms_e_late", &Metrics::rms_e_late},
-      {"rms_e_window", &Metrics::rms_e_window},
-      {"rms_def_early", &Metrics::rms_def_early},
-      {"rms_def_late", &Metrics::rms_def_late},
-      {"rms_F", &Metrics::rms_F},
-      {"theta_err", &Metrics::theta_err},
-      {"iae", &Metrics::iae},
-      {"ise", &Metrics::ise},
-      {"itae", &Metrics::itae},
-      {"effort", &Metrics::effort},
-      {"tv_F", &Metrics::tv_F}};
-  for (const auto& [name, field] : fields) {
-    const auto r = Close(name, a.*field, b.*field, rel);
+  // Every metric of the summary, by io/report.h's own list.
+  const std::vector<std::string> names = MetricNames();
+  const std::vector<double> va = MetricValues(a), vb = MetricValues(b);
+  for (size_t k = 0; k < names.size(); ++k) {
+    const auto r = Close(names[k].c_str(), va[k], vb[k], rel);
     if (!r) return r;
   }
   if (a.theta.size() != b.theta.size())
