@@ -98,7 +98,8 @@ target_compile_definitions(rfpt_sweep PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
 
 # Fair tuning (method §11): NLopt's derivative-free search over a controller's gains.
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
-rfpt_library(rfpt_tune tune/tuner.cc tune/tuning.cc tune/tune_report.cc)
+rfpt_library(rfpt_tune tune/tuner.cc tune/tuning.cc tune/tune_report.cc tune/objective.cc
+             tune/pareto.cc)
 target_link_libraries(rfpt_tune PUBLIC rfpt_sweep rfpt_experiment PRIVATE PkgConfig::NLOPT)
 
 add_executable(rfptbench

@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -170,6 +173,144 @@ TEST(TuneCli, AScenarioGivenByPathIsThatFile) {
       "--out " +
       Arg(dir / "x"));
   EXPECT_EQ(x.exit_code, 0) << x.err;
+}
+
+// The number after `"key": ` in `json`, at or after the first `from`.
+double NumberAfter(const std::string& json, const std::string& key,
+                   const std::string& from = "") {
+  const size_t start = from.empty() ? 0 : json.find(from);
+  const size_t at = json.find("\"" + key + "\": ", start);
+  if (start == std::string::npos || at == std::string::npos) {
+    ADD_FAILURE() << "no " << key << " after " << from;
+    return std::nan("");
+  }
+  return std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+}
+
+// Method §10.2's lqr objective, computed from `rfptbench run`'s summaries
+// (the oracle shares no code with tune's objective): ise/T + ρ·effort/T per
+// run, averaged over every run of every training scenario.
+TEST(TuneCli, LqrObjectiveIsIsePlusRhoEffortPerSecondOverEveryScenario) {
+  const auto dir = tu::ScratchDir("tune_cli_lqr");
+  const double rho = 1e-5, duration = 0.5;
+  const tu::CliResult r = tu::RunCli(
+      "tune -c pd -s nominal,disturbed --budget 1 --replicates 2 "
+      "--held-out 1 --duration 0.5 --evaluate none --jobs 2 --objective lqr "
+      "--rho 1e-5 --out " +
+      Arg(dir / "t"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = tu::ReadFile(dir / "t" / "report.json");
+  EXPECT_THAT(report, HasSubstr("\"name\": \"lqr\""));
+  EXPECT_THAT(report, HasSubstr("ise/T + rho * effort/T with rho = 1e-05"));
+  EXPECT_THAT(tu::ReadFile(dir / "t" / "report.md"),
+              HasSubstr("Objective: ise/T + rho * effort/T"));
+  EXPECT_THAT(tu::ReadFile(dir / "t" / "pd.toml"),
+              HasSubstr("# Objective, mean of ise/T + rho * effort/T (rho = "
+                        "1e-05 m²/N²) over the training runs: default "));
+  double sum = 0;
+  int n = 0;
+  for (const char* scenario : {"nominal", "disturbed"}) {
+    for (int replicate = 0; replicate < 2; ++replicate) {
+      const auto out =
+          dir / (std::string(scenario) + std::to_string(replicate));
+      const tu::CliResult run =
+          tu::RunCli(std::string("run -c pd -s ") + scenario +
+                     " --duration 0.5 --replicate " +
+                     std::to_string(replicate) + " --out " + Arg(out));
+      ASSERT_EQ(run.exit_code, 0) << run.err;
+      const std::string summary = tu::ReadFile(out / "summary.json");
+      sum += NumberAfter(summary, "ise") / duration +
+             rho * NumberAfter(summary, "effort") / duration;
+      ++n;
+    }
+  }
+  // Budget 1: the one evaluation is the defaults (pd's lambda is inside its
+  // interval), so default and tuned objectives are both the defaults'.
+  const double expected = sum / n;
+  EXPECT_NEAR(NumberAfter(report, "default", "train_objective"), expected,
+              1e-12 * expected);
+  EXPECT_NEAR(NumberAfter(report, "tuned", "train_objective"), expected,
+              1e-12 * expected);
+}
+
+TEST(TuneCli, RobustnessTrainsOnMethod9sSet) {
+  const auto dir = tu::ScratchDir("tune_cli_set");
+  const tu::CliResult r = tu::RunCli(
+      "tune -c pd -s robustness --budget 1 --replicates 1 --held-out 1 "
+      "--duration 0.2 --evaluate none --jobs 2 --out " +
+      Arg(dir));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("1 evaluations x 7 runs"));
+  const std::string report = tu::ReadFile(dir / "report.json");
+  for (const char* name : {"noise", "delay", "impulse", "coloured",
+                           "saturation", "mismatch", "realistic"}) {
+    EXPECT_THAT(report,
+                HasSubstr(std::string("\"scenario\": \"") + name + "\""));
+  }
+}
+
+// --pareto: one tuning per ρ, each in its folder, and a front whose held-out
+// rms_e is what `compare --gains` gives for that folder's gains.
+TEST(TuneCli, ParetoTunesOncePerRhoAndItsFrontIsWhatCompareGives) {
+  const auto dir = tu::ScratchDir("tune_cli_pareto");
+  const tu::CliResult r = tu::RunCli(
+      "tune -c pd -s disturbed --budget 6 --replicates 1 --held-out 2 "
+      "--duration 0.5 --evaluate none --jobs 2 --pareto 1e-3,1e-9 --out " +
+      Arg(dir / "p"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string json = tu::ReadFile(dir / "p" / "pareto.json");
+  for (const char* rho : {"1e-09", "0.001"}) {
+    const auto folder = dir / "p" / (std::string("rho-") + rho);
+    ASSERT_TRUE(std::filesystem::exists(folder / "pd.toml")) << folder;
+    EXPECT_THAT(tu::ReadFile(folder / "report.json"),
+                HasSubstr("\"name\": \"lqr\""));
+    const std::string point = "\"folder\": \"rho-" + std::string(rho) + "\"";
+    ASSERT_THAT(json, HasSubstr(point));
+    double sum = 0;
+    for (int replicate = 1000; replicate < 1002; ++replicate) {
+      const auto out =
+          dir / ("cmp" + std::string(rho) + std::to_string(replicate));
+      const tu::CliResult cmp = tu::RunCli(
+          "compare -c pd -s disturbed --duration 0.5 --jobs 1 --replicate " +
+          std::to_string(replicate) + " --gains " + Arg(folder) + " --out " +
+          Arg(out));
+      ASSERT_EQ(cmp.exit_code, 0) << cmp.err;
+      sum += NumberAfter(tu::ReadFile(out / "summary.json"), "rms_e");
+    }
+    EXPECT_NEAR(NumberAfter(json, "rms_e", point), sum / 2, 1e-12 * sum);
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "p" / "pareto.csv"));
+  EXPECT_THAT(tu::ReadFile(dir / "p" / "pareto.md"),
+              HasSubstr("| pd | 1e-09 |"));
+}
+
+TEST(TuneCli, BadObjectivesAreRefused) {
+  const auto dir = tu::ScratchDir("tune_cli_bad_objective");
+  const std::string base =
+      "tune -c pd -s nominal --budget 1 --duration 0.1 --out " + Arg(dir) + " ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--objective lqr", "--objective lqr needs --rho"},
+      {"--rho 1e-5", "--rho is the lqr objective's weight"},
+      {"--objective lqr --rho -1", "--rho must be a finite number >= 0"},
+      {"--objective lqr --rho nan", "--rho must be a finite number >= 0"},
+      {"--objective mse", "--objective"},
+      {"--pareto 1e-5", "a front needs at least two rho"},
+      {"--pareto 1e-5,1e-5", "gives a rho twice"},
+      {"--pareto 1e-5,x", "\"x\" in \"1e-5,x\" is not a number"},
+      {"--pareto 0,1e-5", "must be finite and > 0"},
+      {"--pareto log:1e-5:1e-3:1", "must be an integer from 2 to 100"},
+      {"--pareto log:1e-3:1e-5:3", "LO must be < HI"},
+      {"--pareto log:1e-5:1e-3", "a log range is log:LO:HI:N"},
+      {"--pareto 1e-5,1e-3 --rho 1e-5", "give --rho or --pareto, not both"},
+      {"--pareto 1e-5,1e-3 --objective rms_e", "--pareto tunes under"},
+  };
+  for (const auto& [args, message] : cases) {
+    const tu::CliResult r = tu::RunCli(base + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "tune.sqlite"));
 }
 
 }  // namespace

@@ -4,9 +4,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "io/report.h"
+#include "tune/objective.h"
 #include "tune/tuner.h"
 
 namespace rfpt {
@@ -136,6 +139,57 @@ TEST(Tune, BadProblemsAreRefusedByName) {
   EXPECT_THAT(problem({{"lambda", 1, 100, true, 200}}, 10),
               HasSubstr("gain lambda: the start 200"));
   EXPECT_EQ(problem(TwoGains(), 1), "accepted");
+}
+
+// A finished run with these three metrics (the others zero), or a diverged one.
+RunOutcome Finished(double rms_e, double ise, double effort) {
+  const std::vector<std::string> names = MetricNames();
+  RunOutcome o;
+  o.metrics.assign(names.size(), 0.0);
+  auto set = [&](const char* name, double v) {
+    o.metrics[static_cast<size_t>(std::find(names.begin(), names.end(), name) -
+                                  names.begin())] = v;
+  };
+  set("rms_e", rms_e);
+  set("ise", ise);
+  set("effort", effort);
+  return o;
+}
+RunOutcome Diverged() { return {true, {}}; }
+
+// Method §10.2, by its formulas: lqr = ise/T + ρ·effort/T; a diverged run
+// 1e3 × the default gains' objective on its replicate; rms_e as §11 says.
+TEST(Objective, FormulasAndTheDivergencePenalty) {
+  const double T = 2.0, rho = 1e-4;
+  const Objective lqr = Objective::Named("lqr", rho);
+  const std::vector<RunOutcome> defaults = {
+      Finished(0.1, 0.02, 300), Finished(0.2, 0.04, 500), Diverged()};
+  const std::vector<RunOutcome> runs = {Diverged(), Finished(0.3, 0.5, 100),
+                                        Diverged()};
+  const std::vector<double> v = ObjectiveValues(lqr, runs, defaults, T, "x");
+  ASSERT_EQ(v.size(), 3u);
+  const double d0 = 0.02 / T + rho * 300 / T, d1 = 0.04 / T + rho * 500 / T;
+  EXPECT_DOUBLE_EQ(v[0], 1e3 * d0);
+  EXPECT_DOUBLE_EQ(v[1], 0.5 / T + rho * 100 / T);
+  // Its default diverged too: the mean of the finished defaults.
+  EXPECT_DOUBLE_EQ(v[2], 1e3 * (d0 + d1) / 2);
+  // rms_e: §11's 1 m for a diverged run, whatever the defaults did.
+  const std::vector<double> e =
+      ObjectiveValues(Objective::Named("rms_e", 0), runs, {}, T, "x");
+  EXPECT_EQ(e, (std::vector<double>{1.0, 0.3, 1.0}));
+  // Every default diverged: the penalty is undefined, said by name.
+  const std::vector<RunOutcome> all_diverged = {Diverged(), Diverged(),
+                                                Diverged()};
+  try {
+    ObjectiveValues(lqr, runs, all_diverged, T, "pd on delay");
+    ADD_FAILURE() << "no error";
+  } catch (const ObjectiveError& err) {
+    EXPECT_THAT(err.what(),
+                HasSubstr("pd on delay: the default gains diverge"));
+  }
+  EXPECT_THROW(Objective::Named("lqr", -1), ObjectiveError);
+  EXPECT_THROW(Objective::Named("lqr", std::nan("")), ObjectiveError);
+  EXPECT_THROW(Objective::Named("mse", 0), ObjectiveError);
 }
 
 }  // namespace

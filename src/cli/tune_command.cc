@@ -12,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "io/json.h"
 #include "sweep/store.h"
+#include "tune/pareto.h"
 #include "tune/tune_report.h"
 #include "tune/tuning.h"
 #include "util/format.h"
@@ -31,6 +32,9 @@ struct TuneOptions {
   int jobs = DefaultJobs();
   std::string out = "results/tuned";
   long max_cycles = kDefaultMaxCycles;
+  std::string objective;  // empty: rms_e, or lqr with --pareto
+  std::optional<double> rho;
+  std::string pareto;  // a ρ list: tune once per ρ under lqr
 };
 
 std::string CommandLine(const TuneOptions& opt) {
@@ -40,7 +44,45 @@ std::string CommandLine(const TuneOptions& opt) {
                   std::to_string(opt.held_out) + " --seed " +
                   std::to_string(opt.seed);
   if (opt.duration > 0) c += " --duration " + Short(opt.duration);
+  // (rms_e alone adds nothing: the stores of earlier tunings still resume.)
+  if (!opt.pareto.empty()) {
+    c += " --pareto " + opt.pareto;
+  } else if (opt.objective == "lqr") {
+    c += " --objective lqr";
+    if (opt.rho) c += " --rho " + FloatToml(*opt.rho);
+  }
   return c;
+}
+
+// The objective the options ask for; --rho and --pareto only with lqr.
+Objective ObjectiveOf(const TuneOptions& opt) {
+  const std::string name = opt.objective.empty()
+                               ? (opt.pareto.empty() ? "rms_e" : "lqr")
+                               : opt.objective;
+  if (name != "rms_e" && name != "lqr") Objective::Named(name, 0);  // refused
+  if (!opt.pareto.empty()) {
+    if (name != "lqr") {
+      throw std::invalid_argument(
+          "--pareto tunes under --objective lqr (rho weighs effort against "
+          "tracking), not " +
+          name);
+    }
+    if (opt.rho) {
+      throw std::invalid_argument(
+          "--pareto tunes once per rho of its list; give --rho or --pareto, "
+          "not both");
+    }
+    return Objective::Named("lqr", ParseRhoList(opt.pareto).front());
+  }
+  if (name == "lqr" && !opt.rho) {
+    throw std::invalid_argument(
+        "--objective lqr needs --rho R (m²/N², the weight of effort)");
+  }
+  if (name == "rms_e" && opt.rho) {
+    throw std::invalid_argument(
+        "--rho is the lqr objective's weight; give --objective lqr with it");
+  }
+  return Objective::Named(name, opt.rho.value_or(0));
 }
 
 // The plan's scenarios: each by its file (a name resolves to the shipped
@@ -54,6 +96,7 @@ TuningPlan PlanOf(const TuneOptions& opt) {
   plan.seed = static_cast<uint64_t>(opt.seed);
   plan.jobs = opt.jobs;
   plan.command = CommandLine(opt);
+  plan.objective = ObjectiveOf(opt);
   auto load = [&opt](const std::filesystem::path& file) {
     Scenario s = LoadScenarioFile(file);
     ApplyDuration(s, opt.duration, opt.max_cycles);
@@ -66,7 +109,16 @@ TuningPlan PlanOf(const TuneOptions& opt) {
     seen.push_back(key);
     return true;
   };
+  std::vector<std::string> train_names;
   for (const std::string& name : SplitList(opt.train, "scenario")) {
+    const std::vector<std::string> set = ScenarioSet(name);
+    if (set.empty()) {
+      train_names.push_back(name);
+    } else {  // a named set, e.g. "robustness" (method §9)
+      train_names.insert(train_names.end(), set.begin(), set.end());
+    }
+  }
+  for (const std::string& name : train_names) {
     const std::filesystem::path file = ResolveScenario(name);
     if (!first_time(file)) {
       throw std::invalid_argument("-s: scenario \"" + name +
@@ -152,26 +204,53 @@ int TuneAll(const TuneOptions& opt) {
   }
   const size_t runs_per_evaluation =
       plan.train.size() * static_cast<size_t>(plan.replicates);
-  const std::vector<ControllerReport> reports = RunTuning(
-      plan, runs,
-      [&](const ControllerReport& r) {
-        std::printf(
-            "tune: %-12s %d evaluations x %zu runs: objective %s -> %s "
-            "(%.1f s)\n",
-            r.controller.c_str(), plan.budget, runs_per_evaluation,
-            Sci3(r.train_default).c_str(), Sci3(r.train_tuned).c_str(),
-            r.seconds);
-        WriteFileAtomically(out / (r.controller + ".toml"), GainsToml(r, plan));
-      },
-      [](const std::string& name) {
-        std::printf("tune: %s has no tunable gain, skipped\n", name.c_str());
-      });
-  WriteFileAtomically(out / "report.json", TuningReportJson(reports, plan));
-  WriteFileAtomically(out / "report.md", TuningReportMarkdown(reports, plan));
-  std::printf(
-      "wrote %zu gain files, report.json and report.md to %s (%ld runs read "
-      "back from tune.sqlite)\n",
-      reports.size(), out.c_str(), runs.reused());
+  // One tuning under plan.objective, its gain files and reports in `dir`.
+  auto tune_into = [&](const TuningPlan& p, const std::filesystem::path& dir) {
+    std::filesystem::create_directories(dir);
+    const std::vector<ControllerReport> reports = RunTuning(
+        p, runs,
+        [&](const ControllerReport& r) {
+          std::printf(
+              "tune: %-12s %d evaluations x %zu runs: objective %s -> %s "
+              "(%.1f s)\n",
+              r.controller.c_str(), p.budget, runs_per_evaluation,
+              Sci3(r.train_default).c_str(), Sci3(r.train_tuned).c_str(),
+              r.seconds);
+          WriteFileAtomically(dir / (r.controller + ".toml"), GainsToml(r, p));
+        },
+        [](const std::string& name) {
+          std::printf("tune: %s has no tunable gain, skipped\n", name.c_str());
+        });
+    WriteFileAtomically(dir / "report.json", TuningReportJson(reports, p));
+    WriteFileAtomically(dir / "report.md", TuningReportMarkdown(reports, p));
+    std::printf("wrote %zu gain files, report.json and report.md to %s\n",
+                reports.size(), dir.c_str());
+    return reports;
+  };
+  if (opt.pareto.empty()) {
+    tune_into(plan, out);
+  } else {
+    std::vector<ParetoPoint> points;
+    for (const double rho : ParseRhoList(opt.pareto)) {
+      TuningPlan p = plan;
+      p.objective = Objective::Named("lqr", rho);
+      std::printf("tune: rho = %s\n", FloatToml(rho).c_str());
+      const std::vector<ParetoPoint> front =
+          PointsOf(tune_into(p, out / RhoFolder(rho)), rho, plan.train.size());
+      points.insert(points.end(), front.begin(), front.end());
+    }
+    std::stable_sort(points.begin(), points.end(),
+                     [](const ParetoPoint& a, const ParetoPoint& b) {
+                       return a.controller < b.controller;
+                     });
+    MarkDominated(points);
+    WriteFileAtomically(out / "pareto.json", ParetoJson(points, plan));
+    WriteFileAtomically(out / "pareto.csv", ParetoCsv(points));
+    WriteFileAtomically(out / "pareto.md", ParetoMarkdown(points, plan));
+    std::printf("wrote pareto.json, pareto.csv and pareto.md to %s\n",
+                out.c_str());
+  }
+  std::printf("(%ld runs read back from tune.sqlite)\n", runs.reused());
   return kOk;
 }
 
@@ -188,7 +267,9 @@ Command AddTuneCommand(CLI::App& app) {
                   "\"all\" or a comma-separated list")
       ->capture_default_str();
   sub->add_option("-s,--scenarios", opt->train,
-                  "Training scenarios (one plant), comma-separated")
+                  "Training scenarios (one plant), comma-separated; "
+                  "\"robustness\" is method §9's set; with several, each "
+                  "weighs the same")
       ->capture_default_str();
   sub->add_option("--budget", opt->budget,
                   "Objective evaluations per controller, exactly")
@@ -217,6 +298,16 @@ Command AddTuneCommand(CLI::App& app) {
   sub->add_option("-j,--jobs", opt->jobs, "Episodes run in parallel")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
+  sub->add_option("--objective", opt->objective,
+                  "rms_e (method §11; the default) or lqr: ise/T + rho * "
+                  "effort/T (method §10.2; needs --rho)")
+      ->check(CLI::IsMember({"rms_e", "lqr"}));
+  sub->add_option("--rho", opt->rho,
+                  "lqr's weight of effort against tracking, m²/N² (>= 0)");
+  sub->add_option("--pareto", opt->pareto,
+                  "Tune once per rho under lqr and write the Pareto front "
+                  "(held-out rms_e against rms_F): \"R1,R2,...\" or "
+                  "\"log:LO:HI:N\"; gain files in OUT/rho-R/");
   sub->add_option("--out", opt->out, "Output folder")->capture_default_str();
   AddMaxCyclesOption(sub, opt->max_cycles);
   return {sub, [opt] { return TuneAll(*opt); }};

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "experiment/evaluate.h"
@@ -26,10 +27,27 @@ GainOverrides AsOverrides(const std::vector<TuneDimension>& dims,
   return o;
 }
 
-size_t IndexOfMetric(const std::string& name) {
-  const std::vector<std::string> names = MetricNames();
-  return static_cast<size_t>(std::find(names.begin(), names.end(), name) -
-                             names.begin());
+// rms_e per run, a diverged run as method §11's 1 m (the reports' column).
+std::vector<double> RmsE(const std::vector<RunOutcome>& runs) {
+  return ObjectiveValues(Objective{}, runs, {}, 0, "");
+}
+
+// The held-out objective per run; where the penalty of a diverged run is
+// undefined (every default run diverged too) it is NaN (null in report.json).
+std::vector<double> HeldOutObjective(const Objective& objective,
+                                     const std::vector<RunOutcome>& runs,
+                                     const std::vector<RunOutcome>& defaults,
+                                     double duration, const std::string& what) {
+  try {
+    return ObjectiveValues(objective, runs, defaults, duration, what);
+  } catch (const ObjectiveError&) {
+    std::vector<double> v;
+    for (const RunOutcome& o : runs) {
+      v.push_back(o.diverged ? std::nan("")
+                             : objective.OfFinishedRun(o, duration));
+    }
+    return v;
+  }
 }
 
 }  // namespace
@@ -56,11 +74,10 @@ std::string GainsText(const GainOverrides& gains) {
 
 TuningRuns::TuningRuns(SweepStore& store)
     : store_(store),
-      rms_index_(IndexOfMetric("rms_e")),
       next_index_(static_cast<long>(store_.RunIds().size())),
       stored_at_start_(next_index_) {}
 
-std::vector<double> TuningRuns::Values(
+std::vector<RunOutcome> TuningRuns::Outcomes(
     const std::vector<const Scenario*>& bases, const std::string& controller,
     const GainOverrides& gains, uint64_t first, int replicates, int jobs) {
   std::vector<Scenario> runs;
@@ -100,11 +117,7 @@ std::vector<double> TuningRuns::Values(
   options.jobs = jobs;
   std::vector<RunOutcome> outcomes;
   reused_ += Evaluate(planned, ledger, options, &outcomes).reused;
-  std::vector<double> values;
-  values.reserve(outcomes.size());
-  for (const RunOutcome& o : outcomes)
-    values.push_back(o.diverged ? kDivergedObjective : o.metrics[rms_index_]);
-  return values;
+  return outcomes;
 }
 
 std::vector<ControllerReport> RunTuning(
@@ -125,24 +138,59 @@ std::vector<ControllerReport> RunTuning(
       continue;
     }
     const TuneSettings settings{plan.budget, plan.seed};
+    std::vector<double> starts;
+    for (const TuneDimension& d : r.dims) starts.push_back(d.start);
+    const GainOverrides start_gains = AsOverrides(r.dims, starts);
+    const size_t k = static_cast<size_t>(plan.replicates);
+    // Method §10.2's divergence penalty needs the default gains' runs on the
+    // same replicates (the search's first point, so they are made once).
+    std::vector<std::vector<RunOutcome>> train_defaults(train.size());
+    if (plan.objective.needs_defaults()) {
+      const std::vector<RunOutcome> outcomes = runs.Outcomes(
+          train, name, start_gains, 0, plan.replicates, plan.jobs);
+      for (size_t i = 0; i < train.size(); ++i) {
+        train_defaults[i].assign(outcomes.begin() + i * k,
+                                 outcomes.begin() + (i + 1) * k);
+      }
+    }
+    // Equal weight per training scenario: each has plan.replicates runs.
+    // One evaluation's runs go to the evaluator together, scenario-major.
+    auto objective_of = [&](const GainOverrides& gains) {
+      const std::vector<RunOutcome> outcomes =
+          runs.Outcomes(train, name, gains, 0, plan.replicates, plan.jobs);
+      std::vector<double> all;
+      for (size_t i = 0; i < train.size(); ++i) {
+        const std::span<const RunOutcome> mine(outcomes.data() + i * k, k);
+        const std::vector<double> v =
+            ObjectiveValues(plan.objective, mine, train_defaults[i],
+                            train[i]->duration, name + " on " + train[i]->name);
+        all.insert(all.end(), v.begin(), v.end());
+      }
+      return Mean(all);
+    };
     const TuneResult result =
         Tune(r.dims, settings, [&](const std::vector<double>& gains) {
-          return Mean(runs.Values(train, name, AsOverrides(r.dims, gains), 0,
-                                  plan.replicates, plan.jobs));
+          return objective_of(AsOverrides(r.dims, gains));
         });
     r.tuned_gains = result.evaluations[result.best].gains;
     r.train_tuned = result.evaluations[result.best].objective;
     r.train_default = result.evaluations.front().objective;  // the start
     r.best_so_far = result.best_so_far;
-    std::vector<double> defaults;
-    for (const TuneDimension& d : r.dims) defaults.push_back(d.start);
     for (const Scenario* s : evaluate) {
-      Comparison c{s->name, {}, {}};
-      c.by_default =
-          runs.Values({s}, name, AsOverrides(r.dims, defaults),
-                      kHeldOutFirstReplicate, plan.held_out, plan.jobs);
-      c.tuned = runs.Values({s}, name, AsOverrides(r.dims, r.tuned_gains),
-                            kHeldOutFirstReplicate, plan.held_out, plan.jobs);
+      Comparison c{s->name, {}, {}, {}, {}, {}, {}};
+      c.default_runs =
+          runs.Outcomes({s}, name, start_gains, kHeldOutFirstReplicate,
+                        plan.held_out, plan.jobs);
+      c.tuned_runs =
+          runs.Outcomes({s}, name, AsOverrides(r.dims, r.tuned_gains),
+                        kHeldOutFirstReplicate, plan.held_out, plan.jobs);
+      c.by_default = RmsE(c.default_runs);
+      c.tuned = RmsE(c.tuned_runs);
+      const std::string what = name + " on " + s->name + " (held out)";
+      c.objective_default = HeldOutObjective(plan.objective, c.default_runs,
+                                             c.default_runs, s->duration, what);
+      c.objective_tuned = HeldOutObjective(plan.objective, c.tuned_runs,
+                                           c.default_runs, s->duration, what);
       r.held_out.push_back(std::move(c));
     }
     r.seconds =

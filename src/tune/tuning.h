@@ -18,12 +18,11 @@
 #include "control/registry.h"
 #include "sim/scenario.h"
 #include "sweep/store.h"
+#include "tune/objective.h"
 #include "tune/tuner.h"
 
 namespace rfpt {
 
-// Method §11: a diverged run counts as this rms_e.
-inline constexpr double kDivergedObjective = 1.0;
 // The held-out replicates: indices the search never uses.
 inline constexpr uint64_t kHeldOutFirstReplicate = 1000;
 
@@ -33,6 +32,7 @@ struct TuningPlan {
   // report's scenarios start with the training ones.
   std::vector<Scenario> train;
   std::vector<Scenario> evaluate;
+  Objective objective;  // method §10.2; rms_e is §11's
   int budget = 60;
   int replicates = 3;
   int held_out = 3;
@@ -46,9 +46,13 @@ struct TuningPlan {
 std::vector<TuneDimension> DimensionsOf(const ControllerDefinition& controller,
                                         const Scenario& scenario);
 
+// Default against tuned gains on the held-out replicates of one scenario,
+// per replicate.
 struct Comparison {
   std::string scenario;
-  std::vector<double> by_default, tuned;  // rms_e per held-out replicate
+  std::vector<double> by_default, tuned;  // rms_e, a diverged run as 1 m
+  std::vector<double> objective_default, objective_tuned;  // plan.objective
+  std::vector<RunOutcome> default_runs, tuned_runs;        // every metric
 };
 
 struct ControllerReport {
@@ -67,21 +71,19 @@ class TuningRuns {
  public:
   explicit TuningRuns(SweepStore& store);
 
-  // rms_e of `controller` with `gains` (name → value) on `replicates`
-  // replicates (from `first`) of each scenario, a diverged run as
-  // kDivergedObjective; in the order scenario, replicate. Runs already in the
-  // store are read back.
-  std::vector<double> Values(const std::vector<const Scenario*>& bases,
-                             const std::string& controller,
-                             const GainOverrides& gains, uint64_t first,
-                             int replicates, int jobs);
+  // The outcomes of `controller` with `gains` (name → value) on
+  // `replicates` replicates (from `first`) of each scenario, in the order
+  // scenario, replicate. Runs already in the store are read back.
+  std::vector<RunOutcome> Outcomes(const std::vector<const Scenario*>& bases,
+                                   const std::string& controller,
+                                   const GainOverrides& gains, uint64_t first,
+                                   int replicates, int jobs);
 
   long reused() const { return reused_; }
   long stored_at_start() const { return stored_at_start_; }
 
  private:
   SweepStore& store_;
-  size_t rms_index_;
   long next_index_;
   long stored_at_start_;
   long reused_ = 0;
