@@ -5,7 +5,7 @@ FUZZ_BUILD ?= build-fuzz
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build build-compute test run sweep tune asan bench bench-instr fuzz format \
+.PHONY: all deps build build-compute test run sweep tune tune-lqr pareto asan bench bench-instr fuzz format \
         docs check-docs clean
 
 all: build
@@ -46,6 +46,19 @@ tune: build
 	$(BUILD)/bin/rfptbench tune -s disturbed --budget 60 --replicates 3 --duration 5 \
 	  --jobs $(JOBS) --out $(RESULTS)/tuned
 	/usr/bin/python3 tools/tune_figures.py $(RESULTS)/tuned
+
+# Cost-aware tuning (method §10.2): the same search under ise/T + rho effort/T at the shipped
+# rho = 1e-5 m²/N² (scenarios/tuned/README.md says why); scenarios/tuned/lqr/ are its files.
+tune-lqr: build
+	$(BUILD)/bin/rfptbench tune -s disturbed --objective lqr --rho 1e-5 --budget 60 \
+	  --replicates 3 --duration 5 --jobs $(JOBS) --out $(RESULTS)/tuned-lqr
+	/usr/bin/python3 tools/tune_figures.py $(RESULTS)/tuned-lqr
+
+# The Pareto fronts behind that choice: one tuning per rho = 1e-9 … 1e-3, held out on disturbed.
+pareto: build
+	$(BUILD)/bin/rfptbench tune -s disturbed --pareto log:1e-9:1e-3:7 --budget 60 --replicates 3 \
+	  --duration 5 --evaluate none --jobs $(JOBS) --out $(RESULTS)/pareto
+	/usr/bin/python3 tools/pareto_figure.py $(RESULTS)/pareto
 
 asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFPT_SANITIZE=ON

@@ -2,7 +2,7 @@
 """The convergence figure of `rfptbench tune` (method §11).
 
 Reads TUNE_DIR/report.json and writes TUNE_DIR/convergence.{png,svg}: the best objective
-(mean training rms_e, log scale) after each evaluation, one line per controller, each
+(mean training rms_e, or method §10.2's lqr objective, log scale) after each evaluation, one line per controller, each
 controller's default-gains objective as a dotted line of the same colour. Every controller
 had the same budget, so the lines end at the same evaluation.
 """
@@ -64,7 +64,9 @@ def main():
             ax.axhline(default, color=colour, linestyle=":", linewidth=0.9)
     ax.set_yscale("log")
     ax.set_xlabel("evaluation")
-    ax.set_ylabel("best mean training rms_e [m]")
+    objective = doc.get("objective", {}).get("name", "rms_e")
+    ax.set_ylabel("best mean training rms_e [m]" if objective == "rms_e"
+                  else "best mean training ise/T + ρ·effort/T")
     ax.set_title(f"Tuning convergence: {doc.get('optimiser', '?')}, budget "
                  f"{doc.get('budget', '?')} per controller (dotted: default gains)")
     ax.legend(loc="upper right", ncol=2)

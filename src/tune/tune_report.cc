@@ -70,11 +70,12 @@ std::string ObjectiveWords(const Objective& o) {
 }  // namespace
 
 std::string GainsToml(const ControllerReport& r, const TuningPlan& plan) {
+  const bool lqr = plan.objective.kind == Objective::Kind::kLqr;
   std::string t =
-      "# Tuned gains of " + r.controller +
-      " (method §11), loadable with `compare --gains DIR`.\n"
-      "# Made by: " +
-      plan.command + "\n# Objective, " + ObjectiveWords(plan.objective) +
+      "# Tuned gains of " + r.controller + " (method §11" +
+      (lqr ? ", objective §10.2" : "") +
+      "), loadable with `compare --gains DIR`.\n# Made by: " + plan.command +
+      "\n# Objective, " + ObjectiveWords(plan.objective) +
       " over the training runs: default " + Sci3(r.train_default) + ", tuned " +
       Sci3(r.train_tuned) + "\n[gains." + r.controller + "]\n";
   for (size_t i = 0; i < r.dims.size(); ++i)
