@@ -17,6 +17,7 @@ option(RFPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 # Every dependency from Debian's packages, found the normal way.
 find_package(mujoco 2.2.2 CONFIG REQUIRED)  # needs libqhull-dev installed too
 find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)  # libhdf5-dev: trace = "hdf5"
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 if(RFPT_FUZZ)

@@ -12,6 +12,7 @@ packages=(
   libpcg-cpp-dev                      # random streams of the robustness models (method §9)
   libsqlite3-dev                      # the sweep store (method §10)
   libnlopt-cxx-dev                    # the fair tuner's search (method §11)
+  libhdf5-dev python3-h5py            # trace = "hdf5" and the tools that read it
   slurmctld slurmd slurm-client munge # the one-node Slurm cluster of tests/slurm (make test)
   libosmesa6-dev                      # off-screen rendering
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev

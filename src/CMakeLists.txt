@@ -52,7 +52,8 @@ target_link_libraries(rfpt_sim PUBLIC rfpt_plant rfpt_control)
 rfpt_library(rfpt_io io/atomic_file.cc io/trace.cc io/report.cc io/json_check.cc
   io/metadata.cc io/toml_parse.cc io/schema_reader.cc io/overrides.cc
   io/robustness_keys.cc io/scenario_sections.cc io/scenario_file.cc io/data_dir.cc
-  io/tuned_gains.cc)
+  io/tuned_gains.cc io/hdf5_trace.cc)
+target_link_libraries(rfpt_io PRIVATE HDF5::HDF5)  # trace = "hdf5" (io/hdf5_trace.*)
 if(RFPT_FUZZ)
   # toml++ compiled into this library, instrumented, instead of Debian's shared one.
   target_link_libraries(rfpt_io PUBLIC rfpt_sim)

@@ -72,6 +72,11 @@ add_test(NAME doc_tables_test
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/doc_tables.py --check
                  --rfptbench $<TARGET_FILE:rfptbench> ${PROJECT_SOURCE_DIR})
 
+# trace = "hdf5" against trace.csv of the same runs, bit for bit (h5py, no C++ shared).
+add_test(NAME hdf5_trace_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_hdf5_trace.py
+                 $<TARGET_FILE:rfptbench>)
+
 # make check-docs: no comment or document names a file or section that is not there.
 add_test(NAME docs_refs_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_docs_refs.py)

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -104,6 +105,11 @@ TEST(Reliability, SetErrorsNameTheOption) {
            // A newline used to drop the rest of the value silently.
            {"run -c pd -s nominal --set 'duration=3\ntrace_every=0'" + out,
             "--set duration: contains a line break"},
+           {"run -c pd -s nominal --set 'trace=\"parquet\"'" + out,
+            "--set trace: expected \"csv\", \"hdf5\" or \"none\""},
+           {"run -c pd -s nominal --set trace=5" + out,
+            "--set trace: expected \"csv\", \"hdf5\" or \"none\""},
+           {"run -c pd -s nominal --trace parquet" + out, "--trace"},
        }) {
     ExpectBadInput(c);
   }
@@ -217,6 +223,24 @@ TEST(Reliability, AFullDiskLeavesNeitherTraceNorSummary) {
   EXPECT_THAT(tu::ReadFile(dir / "err"),
               HasSubstr("cannot write " + (dir / "out/trace.csv").string()));
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "trace.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+  EXPECT_TRUE(TempFilesUnder(dir).empty());
+}
+
+TEST(Reliability, AFullDiskLeavesNeitherHdf5TraceNorSummary) {
+  const auto dir = tu::ScratchDir("rel_full_h5");
+  // As above: the HDF5 trace of 1 s is 1000 rows × 41 doubles, 328 kB.
+  const std::string cmd =
+      "trap '' XFSZ; ulimit -f 200; exec " + std::string(RFPTBENCH_BIN) +
+      " run -c pd -s nominal --duration 1 --trace hdf5 --out " +
+      (dir / "out").string() + " 2> " + (dir / "err").string() + " > /dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string err = tu::ReadFile(dir / "err");
+  EXPECT_THAT(err,
+              HasSubstr("cannot write " + (dir / "out/trace.h5").string()));
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "trace.h5"));
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
   EXPECT_TRUE(TempFilesUnder(dir).empty());
 }

@@ -78,6 +78,15 @@ TEST(TuneCli, KilledThenResumedGivesTheUninterruptedGains) {
   for (const int ms : {300, 500, 700}) {
     tu::RunAndKill(args, std::chrono::milliseconds(ms));
   }
+  // On a loaded machine all three kills can come before the first run is
+  // stored: kill later until one is, so that the last run has some to resume.
+  auto stored = [&] {
+    const auto db = dir / "killed" / "tune.sqlite";
+    return std::filesystem::exists(db) ? SweepStore(db).Runs().size() : 0u;
+  };
+  for (int ms = 1000; ms <= 16000 && stored() == 0; ms *= 2) {
+    tu::RunAndKill(args, std::chrono::milliseconds(ms));
+  }
   const tu::CliResult r = tu::RunCli("tune " + opts + Arg(dir / "killed"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("tune: resuming:"));

@@ -99,17 +99,35 @@ class Results:
         return self.plants[self.scenarios[scenario]["model"]]
 
 
+def read_trace(path):
+    """(header, rows × columns array) of a run's trace: trace.csv, or trace.h5 (trace =
+    "hdf5": one table "trace" with its column names as the attribute "columns") when
+    `path` names a trace.csv that is not there but a trace.h5 beside it is."""
+    h5 = os.path.join(os.path.dirname(path), "trace.h5")
+    if not os.path.exists(path) and os.path.exists(h5):
+        import h5py  # only runs traced as HDF5 need it (python3-h5py)
+        try:
+            with h5py.File(h5, "r") as f:
+                table = f["trace"]
+                header = [c.decode() if isinstance(c, bytes) else str(c)
+                          for c in table.attrs["columns"]]
+                return header, np.asarray(table[()], dtype=float)
+        except (OSError, KeyError) as e:
+            raise ValueError(f"not a trace table ({e})")
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
 class Trace:
-    """One trace.csv as named numpy columns: tr["e1_m"], tr.t."""
+    """One trace (trace.csv or trace.h5) as named numpy columns: tr["e1_m"], tr.t."""
 
     def __init__(self, path, plant, time_column):
         try:
-            with open(path) as f:
-                header = f.readline().strip().split(",")
+            header, data = read_trace(path)
             missing = [c for c in plant["trace_columns"] if c not in header]
             if missing:
                 raise ValueError(f"header lacks {', '.join(missing[:4])}")
-            data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
             if data.shape[0] < 2 or data.shape[1] != len(header):
                 raise ValueError(f"needs >= 2 rows of {len(header)} values, got {data.shape}")
         except FileNotFoundError:

@@ -61,6 +61,10 @@ struct SeedOptions {
 void AddSeedOptions(CLI::App* sub, SeedOptions& seeds);
 void ApplySeed(Scenario& scenario, const SeedOptions& seeds);
 
+// --trace csv|hdf5|none over the scenarios' `trace` key (empty: theirs).
+void AddTraceOption(CLI::App* sub, std::string& trace);
+void ApplyTrace(Scenario& scenario, const std::string& trace);
+
 // "all" or "a,b,c" → controller names, each checked against the registry.
 std::vector<std::string> ParseControllerList(const std::string& list);
 // "a,b" → items (empty items rejected).

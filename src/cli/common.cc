@@ -2,10 +2,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "cli/commands.h"
 #include "control/registry.h"
+#include "io/trace.h"
 
 namespace rfpt::cli {
 
@@ -53,6 +55,24 @@ void AddSeedOptions(CLI::App* sub, SeedOptions& seeds) {
                   "random stream for the same seed")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+}
+
+void AddTraceOption(CLI::App* sub, std::string& trace) {
+  sub->add_option("--trace", trace,
+                  "Trace format of each run folder: csv (trace.csv), hdf5 "
+                  "(trace.h5) or none [default: the scenario's `trace`, "
+                  "else csv]")
+      ->check(CLI::IsMember({"csv", "hdf5", "none"}));
+}
+
+void ApplyTrace(Scenario& scenario, const std::string& trace) {
+  if (trace.empty()) return;
+  if (const std::optional<TraceFormat> f = TraceFormatNamed(trace)) {
+    scenario.trace = *f;
+  } else {
+    throw std::invalid_argument("--trace: expected csv, hdf5 or none, got " +
+                                trace);
+  }
 }
 
 void ApplySeed(Scenario& scenario, const SeedOptions& seeds) {

@@ -25,6 +25,7 @@ struct CompareOptions {
   long max_cycles = kDefaultMaxCycles;
   SeedOptions seeds;
   std::string gains;  // a tuned-gains file or a folder of them (tune --out)
+  std::string trace;
 };
 
 int Compare(const CompareOptions& opt) {
@@ -50,6 +51,7 @@ int Compare(const CompareOptions& opt) {
     scenarios.push_back(LoadScenarioFile(ResolveScenario(s), overrides));
     ApplyDuration(scenarios.back(), opt.duration, opt.max_cycles);
     ApplySeed(scenarios.back(), opt.seeds);
+    ApplyTrace(scenarios.back(), opt.trace);
     ApplyTunedGains(tuned, scenarios.back());
     if (!names.insert(scenarios.back().name).second) {
       throw ScenarioError("two scenarios are named \"" + scenarios.back().name +
@@ -94,8 +96,9 @@ int Compare(const CompareOptions& opt) {
   WriteFileAtomically(out / "summary.md", CompareTable(results, true));
   const std::string table = CompareTable(results, false);
   std::fputs(table.c_str(), stdout);
-  std::printf("wrote %s/summary.{json,csv,md} and %zu traces under %s/runs/\n",
-              out.c_str(), results.size(), out.c_str());
+  std::printf(
+      "wrote %s/summary.{json,csv,md} and %zu run folders under %s/runs/\n",
+      out.c_str(), results.size(), out.c_str());
   int diverged = 0;
   for (const EpisodeResult& r : results) {
     if (r.diverged_at) {
@@ -140,6 +143,7 @@ Command AddCompareCommand(CLI::App& app) {
                   "of `rfptbench tune`)");
   AddMaxCyclesOption(sub, opt->max_cycles);
   AddSeedOptions(sub, opt->seeds);
+  AddTraceOption(sub, opt->trace);
   return {sub, [opt] { return Compare(*opt); }};
 }
 

@@ -1,5 +1,5 @@
 // rfptbench run: one episode; prints the summary, writes summary.json and
-// trace.csv.
+// the trace (trace.csv, trace.h5 or none).
 #include <cstdio>
 
 #include "cli/commands.h"
@@ -8,6 +8,7 @@
 #include "experiment/load_scenario.h"
 #include "io/atomic_file.h"
 #include "io/report.h"
+#include "io/trace.h"
 
 namespace rfpt::cli {
 namespace {
@@ -20,6 +21,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   long max_cycles = kDefaultMaxCycles;
   SeedOptions seeds;
+  std::string trace;
 };
 
 }  // namespace
@@ -39,13 +41,14 @@ Command AddRunCommand(CLI::App& app) {
                   "Run only the first T seconds of the scenario")
       ->check(PositiveSeconds());
   sub->add_option("--out", opt->out,
-                  "Output folder for summary.json and trace.csv "
+                  "Output folder for summary.json and the trace "
                   "[default: results/runs/<scenario>/<controller>]");
   sub->add_option(
       "--set", opt->sets,
       "Override a scenario key, e.g. --set gains.lambda=12 (repeatable)");
   AddMaxCyclesOption(sub, opt->max_cycles);
   AddSeedOptions(sub, opt->seeds);
+  AddTraceOption(sub, opt->trace);
   return {
       sub, [opt] {
         std::vector<ScenarioOverride> overrides;
@@ -56,6 +59,7 @@ Command AddRunCommand(CLI::App& app) {
             LoadScenarioFile(ResolveScenario(opt->scenario), overrides);
         ApplyDuration(scenario, opt->duration, opt->max_cycles);
         ApplySeed(scenario, opt->seeds);
+        ApplyTrace(scenario, opt->trace);
         const std::filesystem::path out =
             opt->out.empty() ? std::filesystem::path("results/runs") /
                                    scenario.name / opt->controller
@@ -66,8 +70,10 @@ Command AddRunCommand(CLI::App& app) {
         const DirectoryLock lock(out);
         const EpisodeResult r = RunOne({opt->controller, &scenario, out});
         std::fputs(RunSummaryText(r).c_str(), stdout);
-        std::printf("  wrote          %s, %s\n", (out / "summary.json").c_str(),
-                    (out / "trace.csv").c_str());
+        const std::string trace_file = TraceFileName(scenario.trace);
+        std::printf("  wrote          %s%s%s\n", (out / "summary.json").c_str(),
+                    trace_file.empty() ? "" : ", ",
+                    trace_file.empty() ? "" : (out / trace_file).c_str());
         if (r.diverged_at) {
           std::fprintf(stderr, "rfptbench: run diverged at t = %.4f s (%s)\n",
                        *r.diverged_at, r.diverged_reason.c_str());

@@ -29,19 +29,20 @@ EpisodeResult RunOne(const RunSpec& spec, std::atomic<long>* cycles_done) {
     return episode.Run(cycles_done);
   }
   EnsureWritableDirectory(spec.out_dir);
-  TraceWriter trace(spec.out_dir / "trace.csv", *s.plant);
+  const std::unique_ptr<TraceFile> trace =
+      OpenTrace(s.trace, spec.out_dir, *s.plant);
   EpisodeResult result;
   {
-    Episode episode(s, std::move(controller), &trace);
+    Episode episode(s, std::move(controller), trace.get());
     result = episode.Run(cycles_done);
   }
   // A run folder gets both files or neither new one: both are written in full
   // under temporary names before either is renamed (renames need no space).
-  trace.Close();
+  if (trace) trace->Close();
   AtomicFile summary(spec.out_dir / "summary.json");
   summary.Write(RunSummaryJson(result));
   summary.Close();
-  trace.Commit();
+  if (trace) trace->Commit();
   summary.Commit();
   return result;
 }

@@ -18,8 +18,8 @@ namespace rfpt {
 struct RunSpec {
   std::string controller;
   const Scenario* scenario = nullptr;
-  // When non-empty, the run writes <out_dir>/trace.csv and
-  // <out_dir>/summary.json.
+  // When non-empty, the run writes <out_dir>/summary.json and its trace as
+  // the scenario's `trace` says (trace.csv, trace.h5 or none).
   std::filesystem::path out_dir;
 };
 

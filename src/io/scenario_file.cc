@@ -40,8 +40,8 @@ ParsedScenario ReadScenarioText(
   const toml::table& root = source->root;
   const SchemaReader r(file, source->overridden);
   r.OnlyKeys(root, "",
-             {"description", "model", "duration", "trace_every", "seed",
-              "nominal", "disturbance", "sensor", "actuator", "plant",
+             {"description", "model", "duration", "trace_every", "trace",
+              "seed", "nominal", "disturbance", "sensor", "actuator", "plant",
               "initial_model", "gains", "metrics"});
 
   Scenario s;
@@ -68,6 +68,13 @@ ParsedScenario ReadScenarioText(
       r.Fail(n, "trace_every", "expected a whole number of cycles ≥ 1");
     }
     s.trace_every = static_cast<int>(n->value<int64_t>().value());
+  }
+  if (const toml::node* n = root.get("trace")) {
+    const std::optional<TraceFormat> f =
+        n->is_string() ? TraceFormatNamed(n->value<std::string>().value())
+                       : std::nullopt;
+    if (!f) r.Fail(n, "trace", "expected \"csv\", \"hdf5\" or \"none\"");
+    s.trace = *f;
   }
   if (r.Table(root, "", "nominal") == nullptr)
     r.Fail(&root, "nominal", "missing (the nominal trajectory of every axis)");

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/hdf5_trace.h"
+
 namespace rfpt {
 namespace {
 
@@ -24,19 +26,29 @@ std::string Compact(const std::string& unit) {
 }  // namespace
 
 std::vector<TraceColumnGroup> TraceColumnGroups(const PlantModel& plant) {
-  std::vector<TraceColumnGroup> groups = {{"t", {"t_s"}}};
+  std::vector<TraceColumnGroup> groups = {{"t", {"t_s"}, {"s"}}};
   const auto axes = plant.axes();
-  auto group = [&](const std::string& prefix, auto unit_of) {
-    TraceColumnGroup& g = groups.emplace_back(TraceColumnGroup{prefix, {}});
+  // A unit kind: its compact form in the column's name and its SI text.
+  struct Unit {
+    std::string (*compact)(const AxisInfo&);
+    std::string (*si)(const AxisInfo&);
+  };
+  auto group = [&](const std::string& prefix, const Unit& unit) {
+    TraceColumnGroup& g = groups.emplace_back(TraceColumnGroup{prefix, {}, {}});
     for (size_t i = 0; i < axes.size(); ++i) {
       g.columns.push_back(prefix + std::to_string(i + 1) + "_" +
-                          unit_of(axes[i]));
+                          unit.compact(axes[i]));
+      g.units.push_back(unit.si(axes[i]));
     }
   };
-  auto pos = [](const AxisInfo& a) { return Compact(a.unit); };
-  auto vel = [](const AxisInfo& a) { return Compact(a.unit) + "ps"; };
-  auto acc = [](const AxisInfo& a) { return Compact(a.unit) + "ps2"; };
-  auto force = [](const AxisInfo& a) { return Compact(a.force_unit); };
+  const Unit pos{[](const AxisInfo& a) { return Compact(a.unit); },
+                 [](const AxisInfo& a) { return a.unit; }};
+  const Unit vel{[](const AxisInfo& a) { return Compact(a.unit) + "ps"; },
+                 [](const AxisInfo& a) { return a.unit + "/s"; }};
+  const Unit acc{[](const AxisInfo& a) { return Compact(a.unit) + "ps2"; },
+                 [](const AxisInfo& a) { return a.unit + "/s²"; }};
+  const Unit force{[](const AxisInfo& a) { return Compact(a.force_unit); },
+                   [](const AxisInfo& a) { return a.force_unit; }};
   group("qN", pos);
   group("qdN", vel);
   group("q", pos);
@@ -53,9 +65,11 @@ std::vector<TraceColumnGroup> TraceColumnGroups(const PlantModel& plant) {
   group("qdm", vel);
   group("qddm", acc);
   group("Fa", force);
-  TraceColumnGroup& theta = groups.emplace_back(TraceColumnGroup{"theta", {}});
+  TraceColumnGroup& theta =
+      groups.emplace_back(TraceColumnGroup{"theta", {}, {}});
   for (const ParameterInfo& p : plant.parameters()) {
     theta.columns.push_back("theta_" + p.symbol);
+    theta.units.push_back(p.unit);
   }
   return groups;
 }
@@ -66,6 +80,41 @@ std::vector<std::string> TraceColumns(const PlantModel& plant) {
     cols.insert(cols.end(), g.columns.begin(), g.columns.end());
   }
   return cols;
+}
+
+std::vector<std::string> TraceUnits(const PlantModel& plant) {
+  std::vector<std::string> units;
+  for (const TraceColumnGroup& g : TraceColumnGroups(plant)) {
+    units.insert(units.end(), g.units.begin(), g.units.end());
+  }
+  return units;
+}
+
+std::string TraceFileName(TraceFormat format) {
+  switch (format) {
+    case TraceFormat::kCsv:
+      return "trace.csv";
+    case TraceFormat::kHdf5:
+      return "trace.h5";
+    case TraceFormat::kNone:
+      break;
+  }
+  return "";
+}
+
+std::unique_ptr<TraceFile> OpenTrace(TraceFormat format,
+                                     const std::filesystem::path& dir,
+                                     const PlantModel& plant) {
+  switch (format) {
+    case TraceFormat::kCsv:
+      return std::make_unique<TraceWriter>(dir / TraceFileName(format), plant);
+    case TraceFormat::kHdf5:
+      return std::make_unique<Hdf5TraceWriter>(dir / TraceFileName(format),
+                                               plant);
+    case TraceFormat::kNone:
+      break;
+  }
+  return nullptr;
 }
 
 TraceWriter::TraceWriter(const std::filesystem::path& path,

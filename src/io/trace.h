@@ -1,16 +1,21 @@
 // The decimated trace of an episode as CSV: a header line with SI units in the
-// column names, per plant (q1…qN, its Θ's symbols), then one row per sample.
+// column names, per plant (q1…qN, its Θ's symbols), then one row per sample;
+// or as HDF5 (io/hdf5_trace.h), the same columns as one table.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/atomic_file.h"
 #include "plant/plant.h"
 #include "sim/cycle_sink.h"
+#include "sim/scenario.h"
 
 namespace rfpt {
 
@@ -21,13 +26,35 @@ namespace rfpt {
 struct TraceColumnGroup {
   std::string name;
   std::vector<std::string> columns;
+  std::vector<std::string> units;  // each column's SI unit ("m/s", "N s/m")
 };
 std::vector<TraceColumnGroup> TraceColumnGroups(const PlantModel& plant);
 // The groups' columns in row order: t_s, qN1_m, …, theta_lambda2 for the
 // paper's plant.
 std::vector<std::string> TraceColumns(const PlantModel& plant);
 
-class TraceWriter final : public CycleSink {
+// The trace's units, one per column of TraceColumns().
+std::vector<std::string> TraceUnits(const PlantModel& plant);
+
+// The file a run folder's trace goes to: "trace.csv", "trace.h5" (empty for
+// none).
+std::string TraceFileName(TraceFormat format);
+
+// A trace being written: a sink the episode writes rows to, then Close()
+// (errors such as a full disk surface here) and Commit() (the file gets its
+// name; until then nothing appears under it).
+class TraceFile : public CycleSink {
+ public:
+  virtual void Close() = 0;
+  virtual void Commit() = 0;
+};
+
+// Opens the trace of `format` in `dir` (nullptr for none).
+std::unique_ptr<TraceFile> OpenTrace(TraceFormat format,
+                                     const std::filesystem::path& dir,
+                                     const PlantModel& plant);
+
+class TraceWriter final : public TraceFile {
  public:
   // Writes to `path` atomically: nothing appears under that name until
   // Commit().
@@ -35,8 +62,8 @@ class TraceWriter final : public CycleSink {
   void Write(const CycleSample& row) override;
   // Close() ends writing (errors such as a full disk surface here); Commit()
   // gives the file its name.
-  void Close() { file_.Close(); }
-  void Commit() { file_.Commit(); }
+  void Close() override { file_.Close(); }
+  void Commit() override { file_.Commit(); }
 
  private:
   AtomicFile file_;

@@ -110,4 +110,23 @@ Scenario BuiltinScenario(bool disturbed,
   return s;
 }
 
+std::optional<TraceFormat> TraceFormatNamed(std::string_view name) {
+  if (name == "csv") return TraceFormat::kCsv;
+  if (name == "hdf5") return TraceFormat::kHdf5;
+  if (name == "none") return TraceFormat::kNone;
+  return std::nullopt;
+}
+
+std::string_view TraceFormatName(TraceFormat format) {
+  switch (format) {
+    case TraceFormat::kCsv:
+      return "csv";
+    case TraceFormat::kHdf5:
+      return "hdf5";
+    case TraceFormat::kNone:
+      break;
+  }
+  return "none";
+}
+
 }  // namespace rfpt

@@ -6,7 +6,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "control/registry.h"
 #include "plant/plant.h"
@@ -33,6 +35,13 @@ inline constexpr long kDefaultMaxCycles = 1'000'000'000;
 // The smallest mass an initial model drawn with initial_model_error gets.
 inline constexpr double kMinModelMass = 1e-6;
 
+// How a run with an output folder writes its trace: trace.csv (text, the
+// default), trace.h5 (HDF5, one chunked table) or none (summary only).
+enum class TraceFormat { kCsv, kHdf5, kNone };
+// "csv", "hdf5", "none" (nullopt for anything else), and back.
+std::optional<TraceFormat> TraceFormatNamed(std::string_view name);
+std::string_view TraceFormatName(TraceFormat format);
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -58,6 +67,7 @@ struct Scenario {
       controller_gains;  // ... unless overridden per controller
   MetricWindows windows;
   int trace_every = 10;  // trace decimation [cycles]
+  TraceFormat trace = TraceFormat::kCsv;
 
   // The Θ̂_0 the controllers start from: theta0, or with initial_model_error
   // σ > 0, theta0 ∘ (1 + σ ξ), ξ ~ N(0, I) from the stream
