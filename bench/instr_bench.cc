@@ -7,7 +7,9 @@
 //
 //   instr_bench CASE CYCLES
 //   CASE: bare | bare_scene | plant | closed/<controller> | trace/<controller>
+//         | trace_hdf5/<controller>
 //   (a plug-in's controller too, its library in $RFPTBENCH_PLUGINS)
+#include <unistd.h>
 #include <valgrind/callgrind.h>
 
 #include <cmath>
@@ -63,24 +65,25 @@ void EngineLoop(bool passive, long cycles, const char* model) {
   if (!passive) RestoreHooksAfterBenchmark();
 }
 
-// Control cycles of an episode on `scenario` (trace on or off).
+// Control cycles of an episode on `scenario` with a trace of `format`.
 void EpisodeLoop(const std::string& controller, const std::string& scenario,
-                 bool trace, long cycles) {
+                 TraceFormat format, long cycles) {
   Scenario s = LoadScenarioFile(ResolveScenario(scenario));
   const double needed =
       static_cast<double>(cycles + kWarmUp + 1) * s.plant->timestep();
   s.duration = std::max(s.duration, needed);
-  std::unique_ptr<TraceWriter> writer;
-  if (trace) {
-    writer = std::make_unique<TraceWriter>(
-        std::filesystem::temp_directory_path() / "rfptbench_instr_trace.csv",
-        *s.plant);
-  }
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("rfptbench_instr_" + std::to_string(::getpid()));
+  if (format != TraceFormat::kNone) std::filesystem::create_directories(dir);
+  const std::unique_ptr<TraceFile> writer = OpenTrace(format, dir, *s.plant);
   Episode episode(s, MakeController(s, controller), writer.get());
   for (long n = 0; n < kWarmUp; ++n) episode.Step();
   CALLGRIND_TOGGLE_COLLECT;
   for (long n = 0; n < cycles; ++n) episode.Step();
   CALLGRIND_TOGGLE_COLLECT;
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);  // uncommitted: only the folder is left
 }
 
 }  // namespace
@@ -92,7 +95,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: instr_bench bare|bare_scene|plant|"
                  "closed/<controller>[@<scenario>]|"
-                 "trace/<controller>[@<scenario>] CYCLES\n");
+                 "trace/<controller>[@<scenario>]|"
+                 "trace_hdf5/<controller>[@<scenario>] CYCLES\n");
     return 2;
   }
   // Plug-in controllers ($RFPTBENCH_PLUGINS) are cases like the built-ins.
@@ -111,16 +115,22 @@ int main(int argc, char** argv) {
     } else if (which == "bare_scene") {
       EngineLoop(false, cycles, "coupled_vdp_scene.xml");
     } else if (which.rfind("closed/", 0) == 0 ||
-               which.rfind("trace/", 0) == 0) {
-      // closed/<controller>[@<scenario>], default the paper's `disturbed`.
-      const bool trace = which[0] == 't';
-      std::string controller = which.substr(trace ? 6 : 7);
+               which.rfind("trace/", 0) == 0 ||
+               which.rfind("trace_hdf5/", 0) == 0) {
+      // closed/<controller>[@<scenario>], default the paper's `disturbed`;
+      // trace/ with trace.csv, trace_hdf5/ with trace.h5.
+      const size_t slash = which.find('/');
+      const std::string mode = which.substr(0, slash);
+      const TraceFormat format = mode == "closed"  ? TraceFormat::kNone
+                                 : mode == "trace" ? TraceFormat::kCsv
+                                                   : TraceFormat::kHdf5;
+      std::string controller = which.substr(slash + 1);
       std::string scenario = "disturbed";
       if (const size_t at = controller.find('@'); at != std::string::npos) {
         scenario = controller.substr(at + 1);
         controller.resize(at);
       }
-      EpisodeLoop(controller, scenario, trace, cycles);
+      EpisodeLoop(controller, scenario, format, cycles);
     } else {
       std::fprintf(stderr, "instr_bench: unknown case \"%s\"\n", which.c_str());
       return 2;

@@ -25,9 +25,10 @@ REPEATED = ["bare", "closed/rfpt-maidcr"]
 
 
 def all_cases(controllers):
-    """Every case: the engine alone, each controller's closed loop, one loop with a trace."""
+    """Every case: the engine alone, each controller's closed loop, one loop with each trace
+    format (trace.csv, trace.h5)."""
     return (["bare", "bare_scene", "plant"] + [f"closed/{c}" for c in controllers] +
-            ["trace/rfpt-maidcr"])
+            ["trace/rfpt-maidcr", "trace_hdf5/rfpt-maidcr"])
 
 
 def count(binary, case, cycles, work):
@@ -51,7 +52,8 @@ def main():
     p.add_argument("out_dir")
     p.add_argument("--cycles", type=int, default=20000)
     p.add_argument("--cases", help="comma-separated subset of: bare, bare_scene, plant, "
-                   "closed/<controller>, trace/rfpt-maidcr (default: all, every controller)")
+                   "closed/<controller>, trace/rfpt-maidcr, trace_hdf5/rfpt-maidcr (default: all, "
+                   "every controller)")
     p.add_argument("--max-repeat-deviation", type=float,
                    help="exit 1 when a repeated case differs by more (e.g. 0.005)")
     rfpt_describe.add_arguments(p)
