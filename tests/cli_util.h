@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -83,6 +84,26 @@ inline pid_t Spawn(const std::string& args, const std::filesystem::path& err) {
     _exit(127);
   }
   return pid;
+}
+
+// Waits (up to `limit`) until process `pid` catches `signal` (its handler is
+// installed: /proc/<pid>/status's SigCgt mask), so that a signal sent after
+// this reaches the program's handler, not the default action, however slowly
+// the machine started it. False when it did not within `limit`.
+inline bool WaitForHandler(
+    pid_t pid, int signal,
+    std::chrono::milliseconds limit = std::chrono::milliseconds(20000)) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < end) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("SigCgt:", 0) != 0) continue;
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      if ((mask >> (signal - 1)) & 1ull) return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
 }
 
 // Waits for `pid`: its exit status, or 128 + the signal that ended it.

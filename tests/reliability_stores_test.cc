@@ -125,7 +125,8 @@ TEST(Signals, ATuningOfShortRunsStopsOnTheFirstSignal) {
 TEST(Signals, TheFirstSignalEndsACommandThatDoesNotPoll) {
   const auto dir = tu::ScratchDir("rel24_plant_check");
   const pid_t pid = tu::Spawn("plant-check --duration 200", dir / "err");
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(tu::WaitForHandler(pid, SIGTERM));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // in its loop
   kill(pid, SIGTERM);
   EXPECT_EQ(tu::WaitExit(pid), 143);
   EXPECT_THAT(tu::ReadFile(dir / "err"), HasSubstr("interrupted by SIGTERM"));
