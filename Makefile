@@ -5,13 +5,17 @@ FUZZ_BUILD ?= build-fuzz
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build build-compute test run sweep tune tune-lqr pareto asan bench bench-instr fuzz format \
+.PHONY: all deps deps-peers bench-peers build build-compute test run sweep tune tune-lqr pareto asan bench bench-instr fuzz format \
         docs check-docs clean
 
 all: build
 
 deps:
 	@bash scripts/deps.sh
+
+# Scilab (scilab-cli) and GNU Octave for `make bench-peers`; not part of `make deps`/`make test`.
+deps-peers:
+	@bash scripts/deps-peers.sh
 
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -69,6 +73,11 @@ asan: deps
 
 bench: build
 	@bash scripts/bench.sh $(BUILD) $(RESULTS)
+
+# The paper's kind of Scilab loop and an Octave one (bench/peers/) beside `rfptbench run`, same
+# scenario, interleaved: results/bench-peers.{json,md}. Needs `make deps-peers`.
+bench-peers: build
+	/usr/bin/python3 tools/bench_peers.py --rfptbench $(BUILD)/bin/rfptbench --out $(RESULTS)
 
 # Instruction counts per cycle under Callgrind: results/bench-instr.{json,md}.
 bench-instr: build
