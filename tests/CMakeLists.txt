@@ -66,6 +66,17 @@ set_tests_properties(coupled_vdp_regression PROPERTIES TIMEOUT 120)
 add_test(NAME bench_table_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_table.py)
 
+# make bench-peers: tools/bench_peers.py on recorded tool outputs (no Scilab or Octave needed).
+add_test(NAME bench_peers_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_peers.py)
+
+# bench/peers/'s Scilab and Octave loops against `rfptbench run` (0.2 s nominal, 4.1 s
+# disturbed in Scilab); skipped unless make deps-peers has installed scilab-cli and octave.
+add_test(NAME peers_agree_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_peers_agree.py
+                 $<TARGET_FILE:rfptbench>)
+set_tests_properties(peers_agree_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # The README's gain table, robustness keys, metrics and trace columns against describe --json
 # (make docs rewrites the gain table).
 add_test(NAME doc_tables_test
