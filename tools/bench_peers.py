@@ -214,7 +214,7 @@ def spread(values):
 def summarise(runs, controllers, tools):
     """Per controller and tool: the spread of the loop's per-cycle time and of the process
     time over the repetitions; per peer, its per-cycle time over rfptbench's, pairing the
-    runs of one repetition."""
+    runs of one repetition, and its fastest run over rfptbench's fastest."""
     out = {}
     for c in controllers:
         by_tool = {t: [r for r in runs if r["controller"] == c and r["tool"] == t]
@@ -229,6 +229,9 @@ def summarise(runs, controllers, tools):
             if t != "rfptbench":
                 entry[t]["times_rfptbench"] = spread(
                     [r["loop_ns_per_cycle"] / ref[r["repetition"]] for r in by_tool[t]])
+                entry[t]["times_rfptbench_fastest"] = (
+                    entry[t]["loop_ns_per_cycle"]["min"] /
+                    entry["rfptbench"]["loop_ns_per_cycle"]["min"])
         out[c] = entry
     return out
 
@@ -281,12 +284,16 @@ def markdown(report):
         "`ns_per_step` from summary.json (its episode loop, with the default trace). Whole "
         "process: start to exit, start-up included. Median (min – max) over the repetitions.",
         "",
+        "The ratio column divides a peer's per-cycle time by rfptbench's in the same "
+        "repetition (median, min – max) and, last, its fastest run by rfptbench's fastest.",
+        "",
         "| controller | tool | per cycle | whole process | × rfptbench per cycle | rms_e |",
         "|---|---|---:|---:|---:|---:|",
     ]
     for c, entry in report["summary"].items():
         for t, s in entry.items():
-            ratio = (fmt_spread(s["times_rfptbench"], lambda x: f"{x:.1f}×")
+            ratio = (fmt_spread(s["times_rfptbench"], lambda x: f"{x:.1f}×") +
+                     f"; {s['times_rfptbench_fastest']:.1f}×"
                      if "times_rfptbench" in s else "1")
             name = LABELS[t] + (f" ({report['tools'][t]})" if report["tools"].get(t) else "")
             lines.append(f"| {c} | {name} | {fmt_spread(s['loop_ns_per_cycle'], fmt_time_ns)} "
@@ -301,7 +308,8 @@ def markdown(report):
         lines += ["", f"Target (issue 27): `rfptbench run` ≥ {tg['ratio']:g}× faster per cycle "
                   f"than the Scilab loop on {tg['controller']}: {tg['measured']['median']:.1f}× "
                   f"(median; {tg['measured']['min']:.1f}× – {tg['measured']['max']:.1f}× over "
-                  f"the repetitions): **{verdict}**."]
+                  f"the repetitions; fastest over fastest {tg['fastest']:.1f}×): "
+                  f"**{verdict}**."]
     return "\n".join(lines) + "\n"
 
 
@@ -346,7 +354,8 @@ def measure(args, cfg):
     if TARGET_CONTROLLER in summary and "scilab" in summary[TARGET_CONTROLLER]:
         measured = summary[TARGET_CONTROLLER]["scilab"]["times_rfptbench"]
         target = {"controller": TARGET_CONTROLLER, "ratio": TARGET_RATIO,
-                  "measured": measured, "met": measured["median"] >= TARGET_RATIO}
+                  "measured": measured, "met": measured["median"] >= TARGET_RATIO,
+                  "fastest": summary[TARGET_CONTROLLER]["scilab"]["times_rfptbench_fastest"]}
     return {
         "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "config": {"scenario": args.scenario, "duration_s": args.duration,

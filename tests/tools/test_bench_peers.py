@@ -7,11 +7,11 @@ Stand-ins for scilab-cli, octave-cli and rfptbench replay what the real tools pr
 wrote for 0.2 s of `nominal` (bench/peers/closed_loop.{sci,m} and `rfptbench run`,
 2026-12-18), and log each call. Checks: --help; the runs interleaved (each repetition runs
 every tool for every controller, the tools' order rotating); per-cycle times from the peers'
-loop_s and rfptbench's ns_per_step, with their spread and the ratio per repetition; the
-target's verdict; both reports written and no temporary file left; an rms_e 2e-9 away
-(relative) is refused with exit 1 and one line and leaves the old reports as they were,
-5e-10 away passes; a failing peer and a cycle count that differs are exit 1; bad input is
-exit 2 with one line and writes nothing.  Exits 1 on any failure.
+loop_s and rfptbench's ns_per_step, with their spread, the ratio per repetition and
+fastest over fastest; the target's verdict; both reports written and no temporary file
+left; an rms_e 2e-9 away (relative) is refused with exit 1 and one line and leaves the old
+reports as they were, 5e-10 away passes; a failing peer and a cycle count that differs are
+exit 1; bad input is exit 2 with one line and writes nothing.  Exits 1 on any failure.
 """
 import json
 import os
@@ -136,6 +136,8 @@ def main() -> int:
               "rfptbench per cycle: its ns_per_step")
         check(sc.get("times_rfptbench") == {"min": 62.5, "median": 125.0, "max": 187.5},
               f"ratio per repetition (got {sc.get('times_rfptbench')})")
+        check(sc.get("times_rfptbench_fastest") == 62.5,
+              f"fastest over fastest (got {sc.get('times_rfptbench_fastest')})")
         tg = report.get("target") or {}
         check(tg.get("met") is True and tg.get("controller") == "rfpt-maidcr",
               f"125x meets the 100x target on rfpt-maidcr (got {tg})")
