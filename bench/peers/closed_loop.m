@@ -107,14 +107,14 @@ function closed_loop(controller, scenario, duration)
           Y(i, 6*(i-1)+(1:6)) = [qdd(i), qdp(i)*rr, -qdp(i), qp(i), q3, q3*qp(i)*qp(i)];
         end
         b = theta([1; 7]) .* (r - qdd);
-        for i = 2:2           % Gram-Schmidt over the rows, b carried along
+        for i = 2:size(Y, 1)  % Gram-Schmidt over the rows in order, b carried along
           for j = 1:i-1
             cij = (Y(j, :)*Y(i, :)') / (Y(j, :)*Y(j, :)' + epsilon);
             Y(i, :) = Y(i, :) - cij*Y(j, :);
             b(i) = b(i) - cij*b(j);
           end
         end
-        for i = 1:2
+        for i = 1:size(Y, 1)
           theta = theta + (h*alpha*b(i)/(Y(i, :)*Y(i, :)' + epsilon)) * Y(i, :)';
         end
       end
