@@ -220,6 +220,14 @@ TEST(Cli, ValidatePassesOnTheDefaults) {
       tu::RunCli("validate --jobs 2 --tuned none --out " + none.string());
   EXPECT_EQ(n.exit_code, 0) << n.err;
   EXPECT_FALSE(std::filesystem::exists(none / "validate-tuned.md"));
+  // A bad --tuned is refused before the output folder is made.
+  const auto bad = tu::ScratchDir("cli_validate_bad") / "out";
+  const tu::CliResult b =
+      tu::RunCli("validate --tuned " + (bad.parent_path() / "nosuch").string() +
+                 " --out " + bad.string());
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_THAT(b.err, HasSubstr("no such gains file"));
+  EXPECT_FALSE(std::filesystem::exists(bad));
 }
 
 TEST(Cli, BadInputExitsTwoWithOneLine) {

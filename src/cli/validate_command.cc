@@ -58,16 +58,16 @@ int Validate(const ValidateOptions& opt) {
   // The paper's claims are asserted on the paper's plant only; elsewhere they
   // are measured and reported.
   const bool assert_claims = type->name == "coupled_vdp";
-  const std::filesystem::path out(opt.out);
-  EnsureWritableDirectory(out);
-  const DirectoryLock lock(out);
-
-  // The tuned gains are read before any run: a bad file (or a plug-in's gains
-  // without --plugin) is refused before anything is written.
+  // The tuned gains are read before any run and before the output folder is
+  // made: a bad file (or a plug-in's gains without --plugin) is refused
+  // before anything is written, an empty folder included.
   const auto tuned_path = TunedGainsPath(opt, std::string(type->name));
   const std::optional<TunedGains> tuned =
       tuned_path ? std::optional<TunedGains>(LoadTunedGainsPath(*tuned_path))
                  : std::nullopt;
+  const std::filesystem::path out(opt.out);
+  EnsureWritableDirectory(out);
+  const DirectoryLock lock(out);
 
   const std::vector<RunSpec> specs = ValidationRuns(nominal, disturbed);
   BatchProgress progress;
