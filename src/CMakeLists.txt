@@ -12,8 +12,9 @@
 #                    directory; trace CSV, summaries (JSON/CSV/Markdown), atomic files; it
 #                    does not link the plants (nor compile a model)
 #   rfpt_experiment  a scenario file loaded with its model's plant (the plant registry, a
-#                    process-wide cache), run specs, run ids, the one resumable evaluator,
-#                    batches
+#                    process-wide cache), run specs and set-up (duration, seeds, lists of
+#                    scenarios), run ids, the one resumable evaluator, batches, the
+#                    describe document
 #   rfpt_paper       the paper's claims (validate)
 #   rfpt_sweep_spec  the sweep file and its resolved runs (no SQLite: the fuzz build has it)
 #   rfpt_sweep       sweeps: the SQLite store, statistics, reports (method §10)
@@ -64,7 +65,8 @@ target_compile_definitions(rfpt_io PUBLIC RFPT_DEFAULT_DATA_DIR="${RFPT_DATA_DIR
                            PRIVATE RFPT_INSTALL_DATA_RELATIVE="${RFPT_INSTALL_DATA_RELATIVE}")
 
 rfpt_library(rfpt_experiment experiment/batch.cc experiment/parallel.cc experiment/run_id.cc
-  experiment/evaluate.cc experiment/plant_cache.cc experiment/load_scenario.cc)
+  experiment/evaluate.cc experiment/plant_cache.cc experiment/load_scenario.cc
+  experiment/run_setup.cc experiment/describe.cc)
 target_link_libraries(rfpt_experiment PUBLIC rfpt_io rfpt_sim rfpt_plants)
 
 rfpt_library(rfpt_paper paper/validate.cc)
@@ -91,7 +93,7 @@ endif()
 # Sweeps (method §10): specs, the SQLite store, statistics, reports.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 rfpt_library(rfpt_sweep sweep/store.cc sweep/stats.cc sweep/sweep_report.cc sweep/run_sweep.cc
-  sweep/merge.cc)
+  sweep/merge.cc sweep/input_errors.cc)
 target_link_libraries(rfpt_sweep PUBLIC rfpt_sweep_spec rfpt_experiment rfpt_io rfpt_sim PRIVATE
                       PkgConfig::TOMLPP PkgConfig::SQLITE3)
 target_compile_definitions(rfpt_sweep PRIVATE RFPT_VERSION="${PROJECT_VERSION}")

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/run_setup.h"
 #include "sim/scenario.h"
 
 namespace rfpt::cli {
@@ -44,22 +45,13 @@ Command AddTuneCommand(CLI::App& app);
 // A duration option's check: a finite number > 0 (CLI11's own prints DBL_MAX).
 CLI::Validator PositiveSeconds();
 
-// --duration T on a loaded scenario: only its first T seconds (refused when T
-// is longer than the scenario, whose windows and disturbance were written for
-// its own length; `--set duration=T` lengthens it). T = 0 keeps the
-// scenario's. Then checks 1 ≤ N ≤ max_cycles.
-void ApplyDuration(Scenario& scenario, double duration, long max_cycles);
+// ApplyDuration, SeedOptions and ApplySeed are experiment/run_setup.h's.
 // Adds --max-cycles (default kDefaultMaxCycles) to `sub`.
 void AddMaxCyclesOption(CLI::App* sub, long& max_cycles);
 
 // --seed N (instead of the scenario's `seed`) and --replicate R (default 0):
 // the keys of every random stream (method §9).
-struct SeedOptions {
-  long long seed = -1;  // -1: the scenario's
-  long long replicate = 0;
-};
 void AddSeedOptions(CLI::App* sub, SeedOptions& seeds);
-void ApplySeed(Scenario& scenario, const SeedOptions& seeds);
 
 // "all" or "a,b,c" → controller names, each checked against the registry.
 std::vector<std::string> ParseControllerList(const std::string& list);

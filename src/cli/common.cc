@@ -22,18 +22,6 @@ CLI::Validator PositiveSeconds() {
       "SECONDS>0");
 }
 
-void ApplyDuration(Scenario& scenario, double duration, long max_cycles) {
-  ShortenRun(scenario, duration, max_cycles, [&] {
-    char msg[400];
-    std::snprintf(msg, sizeof(msg),
-                  "--duration %g s is longer than scenario %s (%g s): it "
-                  "runs only the first T seconds; use --set duration=%g to "
-                  "lengthen the scenario itself",
-                  duration, scenario.name.c_str(), scenario.duration, duration);
-    return std::string(msg);
-  });
-}
-
 void AddMaxCyclesOption(CLI::App* sub, long& max_cycles) {
   max_cycles = kDefaultMaxCycles;
   sub->add_option("--max-cycles", max_cycles,
@@ -53,11 +41,6 @@ void AddSeedOptions(CLI::App* sub, SeedOptions& seeds) {
                   "random stream for the same seed")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-}
-
-void ApplySeed(Scenario& scenario, const SeedOptions& seeds) {
-  if (seeds.seed >= 0) scenario.seed = static_cast<uint64_t>(seeds.seed);
-  scenario.replicate = static_cast<uint64_t>(seeds.replicate);
 }
 
 std::vector<std::string> SplitList(const std::string& list,

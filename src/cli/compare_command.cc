@@ -1,13 +1,12 @@
 // rfptbench compare: every controller × scenario on a thread pool, one table.
 #include <algorithm>
 #include <cstdio>
-#include <set>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "experiment/batch.h"
-#include "experiment/load_scenario.h"
 #include "experiment/parallel.h"
+#include "experiment/run_setup.h"
 #include "io/atomic_file.h"
 #include "io/report.h"
 #include "sim/stop.h"
@@ -30,32 +29,17 @@ struct CompareOptions {
 int Compare(const CompareOptions& opt) {
   const std::vector<std::string> controllers =
       ParseControllerList(opt.controllers);
-  std::vector<ScenarioOverride> overrides;
-  for (const std::string& s : opt.sets) overrides.push_back(ParseOverride(s));
+  RunSetup setup;
+  for (const std::string& s : opt.sets)
+    setup.overrides.push_back(ParseOverride(s));
+  setup.duration = opt.duration;
+  setup.max_cycles = opt.max_cycles;
+  setup.seeds = opt.seeds;
 
   const TunedGains tuned =
       opt.gains.empty() ? TunedGains{} : LoadTunedGainsPath(opt.gains);
-  std::vector<Scenario> scenarios;
-  std::set<std::string> names;
-  std::vector<std::string> requested;  // a named set stands for its members
-  for (const std::string& s : SplitList(opt.scenarios, "scenario")) {
-    const std::vector<std::string> set = ScenarioSet(s);
-    if (set.empty()) {
-      requested.push_back(s);
-    } else {
-      requested.insert(requested.end(), set.begin(), set.end());
-    }
-  }
-  for (const std::string& s : requested) {
-    scenarios.push_back(LoadScenarioFile(ResolveScenario(s), overrides));
-    ApplyDuration(scenarios.back(), opt.duration, opt.max_cycles);
-    ApplySeed(scenarios.back(), opt.seeds);
-    ApplyTunedGains(tuned, scenarios.back());
-    if (!names.insert(scenarios.back().name).second) {
-      throw ScenarioError("two scenarios are named \"" + scenarios.back().name +
-                          "\"");
-    }
-  }
+  const std::vector<Scenario> scenarios =
+      LoadRunScenarios(SplitList(opt.scenarios, "scenario"), setup, tuned);
   const std::filesystem::path out(opt.out);
   EnsureWritableDirectory(out);
   const DirectoryLock lock(out);

@@ -16,6 +16,7 @@
 #include "plant/mujoco_util.h"
 #include "plugin/plugin_library.h"
 #include "sim/stop.h"
+#include "sweep/input_errors.h"
 #include "sweep/store.h"
 #if RFPT_WITH_RENDER
 #include "render/render_error.h"
@@ -23,18 +24,13 @@
 
 namespace {
 
-// The errors that mean the user's input (a name, a file, an option, a folder)
-// is wrong.
+// The library's bad-input errors and the renderer's.
 bool IsBadInput(const std::exception& e) {
-  return dynamic_cast<const rfpt::ModelError*>(&e) != nullptr ||
-         dynamic_cast<const rfpt::ScenarioError*>(&e) != nullptr ||
-         dynamic_cast<const rfpt::OutputError*>(&e) != nullptr ||
-         dynamic_cast<const rfpt::StoreError*>(&e) != nullptr ||
 #if RFPT_WITH_RENDER
-         dynamic_cast<const rfpt::render::RenderError*>(&e) != nullptr ||
+  if (dynamic_cast<const rfpt::render::RenderError*>(&e) != nullptr)
+    return true;
 #endif
-         dynamic_cast<const rfpt::ControllerFailure*>(&e) != nullptr ||
-         dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+  return rfpt::IsBadInput(e);
 }
 
 }  // namespace

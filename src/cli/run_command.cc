@@ -5,7 +5,7 @@
 #include "cli/commands.h"
 #include "control/registry.h"
 #include "experiment/batch.h"
-#include "experiment/load_scenario.h"
+#include "experiment/run_setup.h"
 #include "io/atomic_file.h"
 #include "io/report.h"
 
@@ -48,14 +48,14 @@ Command AddRunCommand(CLI::App& app) {
   AddSeedOptions(sub, opt->seeds);
   return {
       sub, [opt] {
-        std::vector<ScenarioOverride> overrides;
+        RunSetup setup;
         for (const std::string& s : opt->sets)
-          overrides.push_back(ParseOverride(s));
+          setup.overrides.push_back(ParseOverride(s));
+        setup.duration = opt->duration;
+        setup.max_cycles = opt->max_cycles;
+        setup.seeds = opt->seeds;
         ControllerNamed(opt->controller);  // fails early on an unknown name
-        Scenario scenario =
-            LoadScenarioFile(ResolveScenario(opt->scenario), overrides);
-        ApplyDuration(scenario, opt->duration, opt->max_cycles);
-        ApplySeed(scenario, opt->seeds);
+        Scenario scenario = LoadRunScenario(opt->scenario, setup);
         const std::filesystem::path out =
             opt->out.empty() ? std::filesystem::path("results/runs") /
                                    scenario.name / opt->controller

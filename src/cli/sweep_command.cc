@@ -33,54 +33,52 @@ struct SweepOptions {
 };
 
 int Sweep(const SweepOptions& opt) {
-  const auto [shard, shards] = ParseShard(opt.shard);
-  SweepSpec parsed = LoadSweepFile(ResolveSweepFile(opt.sweep));
-  for (const std::string& w : parsed.warnings)
-    std::fprintf(stderr, "rfptbench: warning: %s\n", w.c_str());
-  const ResolvedSweep sweep(std::move(parsed), opt.max_cycles);
-  const SweepSpec& spec = sweep.spec();
-  const std::filesystem::path db = opt.db.empty()
-                                       ? std::filesystem::path("results") /
-                                             "sweeps" / (spec.name + ".sqlite")
-                                       : std::filesystem::path(opt.db);
-  if (!db.parent_path().empty()) EnsureWritableDirectory(db.parent_path());
-  SweepStore store(db, StoreHeaderOf(sweep), opt.resume);
-
-  // The evaluator skips the runs already stored; counted here to be said.
-  const std::set<std::string> stored = store.RunIds();
-  const std::vector<const SweepRun*> mine = sweep.Shard(shard, shards);
-  const size_t todo = static_cast<size_t>(std::count_if(
-      mine.begin(), mine.end(),
-      [&](const SweepRun* r) { return stored.count(r->id) == 0; }));
-  std::printf(
-      "sweep %s: %ld cells × %zu controllers × %d replicates = %zu runs; "
-      "shard %d/%d: %zu runs, %zu already in %s, %zu to run on %d threads\n",
-      spec.name.c_str(), spec.cells(), spec.controllers.size(), spec.replicates,
-      sweep.runs().size(), shard, shards, mine.size(), mine.size() - todo,
-      db.string().c_str(), todo,
-      std::max(1, std::min<int>(opt.jobs, static_cast<int>(todo))));
-  std::fflush(stdout);
-
+  SweepShardOptions options;
+  options.sweep = opt.sweep;
+  options.db = opt.db;
+  options.jobs = opt.jobs;
+  options.shard = opt.shard;
+  options.resume = opt.resume;
+  options.max_cycles = opt.max_cycles;
+  std::filesystem::path db;
   BatchProgress progress;
-  EvaluationStats stats;
+  SweepShardOutcome outcome;
   try {
-    Progress bar("sweep", progress, false);
-    stats = RunSweepRuns(sweep, mine, store, opt.jobs, &progress,
-                         [&](const EpisodeResult& r) { bar.RunDone(r); });
+    std::unique_ptr<Progress> bar;
+    outcome = RunSweepShard(
+        options,
+        [&](const SweepShardPlan& plan) {
+          for (const std::string& w : plan.warnings)
+            std::fprintf(stderr, "rfptbench: warning: %s\n", w.c_str());
+          db = plan.db;
+          const SweepSpec& spec = plan.sweep->spec();
+          std::printf(
+              "sweep %s: %ld cells × %zu controllers × %d replicates = %zu "
+              "runs; shard %d/%d: %zu runs, %zu already in %s, %zu to run on "
+              "%d threads\n",
+              spec.name.c_str(), spec.cells(), spec.controllers.size(),
+              spec.replicates, plan.sweep->runs().size(), plan.shard,
+              plan.shards, plan.runs, plan.stored, db.string().c_str(),
+              plan.runs - plan.stored, plan.threads);
+          std::fflush(stdout);
+          bar = std::make_unique<Progress>("sweep", progress, false);
+        },
+        &progress, [&](const EpisodeResult& r) { bar->RunDone(r); });
   } catch (const Interrupted& e) {
     throw Interrupted(e.signal(), std::to_string(progress.runs_done.load()) +
                                       " runs of this shard are in " +
                                       db.string() +
                                       "; run the same command again to resume");
   }
+  const EvaluationStats& stats = outcome.stats;
   const double wall = stats.wall_s;
   std::printf(
       "sweep %s: %ld runs stored (%ld diverged) in %.1f s: %.2f runs/s, "
       "%.3g cycles/s; %s holds %zu of the sweep's %zu runs\n",
-      spec.name.c_str(), stats.runs, stats.diverged, wall,
+      outcome.name.c_str(), stats.runs, stats.diverged, wall,
       wall > 0 ? static_cast<double>(stats.runs) / wall : 0.0,
       wall > 0 ? static_cast<double>(stats.cycles) / wall : 0.0,
-      db.string().c_str(), store.RunIds().size(), sweep.runs().size());
+      outcome.db.string().c_str(), outcome.stored_total, outcome.sweep_runs);
   return kOk;
 }
 

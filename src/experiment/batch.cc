@@ -25,7 +25,7 @@ EpisodeResult RunOne(const RunSpec& spec, std::atomic<long>* cycles_done) {
   const Scenario& s = *spec.scenario;
   std::unique_ptr<Controller> controller = MakeController(s, spec.controller);
   if (spec.out_dir.empty()) {
-    Episode episode(s, std::move(controller));
+    Episode episode(s, std::move(controller), spec.trace);
     return episode.Run(cycles_done);
   }
   EnsureWritableDirectory(spec.out_dir);

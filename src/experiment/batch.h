@@ -21,6 +21,9 @@ struct RunSpec {
   // When non-empty, the run writes <out_dir>/trace.csv and
   // <out_dir>/summary.json.
   std::filesystem::path out_dir;
+  // Without an out_dir: where the trace goes (null: nowhere), e.g. the Python
+  // module's arrays. One sink per run.
+  CycleSink* trace = nullptr;
 };
 
 struct BatchProgress {

@@ -68,6 +68,26 @@ std::vector<std::string> TraceColumns(const PlantModel& plant) {
   return cols;
 }
 
+void TraceRow(const CycleSample& row, std::span<double> out) {
+  const size_t n = static_cast<size_t>(row.q->size());
+  if (out.size() != 1 + 14 * n + row.theta_hat.size()) {
+    throw std::logic_error("trace: a row of " + std::to_string(out.size()) +
+                           " columns for " + std::to_string(n) + " axes and " +
+                           std::to_string(row.theta_hat.size()) +
+                           " parameters");
+  }
+  double* p = out.data();
+  *p++ = row.t;
+  for (const AxisVector* v :
+       {&row.observed->q_nominal, &row.observed->qd_nominal, row.q, row.qd,
+        row.e, &row.record->r_desired, &row.record->r, row.qdd_realised,
+        &row.record->force, row.disturbance, &row.observed->q,
+        &row.observed->qd, &row.observed->qdd_prev, row.applied}) {
+    p = std::copy_n(v->data(), n, p);
+  }
+  std::copy(row.theta_hat.begin(), row.theta_hat.end(), p);
+}
+
 TraceWriter::TraceWriter(const std::filesystem::path& path,
                          const PlantModel& plant)
     : file_(path) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ std::vector<TraceColumnGroup> TraceColumnGroups(const PlantModel& plant);
 // The groups' columns in row order: t_s, qN1_m, …, theta_lambda2 for the
 // paper's plant.
 std::vector<std::string> TraceColumns(const PlantModel& plant);
+
+// One sample's values in TraceColumns' order, the numbers TraceWriter writes
+// as text; `out` has one entry per column (else std::logic_error).
+void TraceRow(const CycleSample& row, std::span<double> out);
 
 class TraceWriter final : public CycleSink {
  public:

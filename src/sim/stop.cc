@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <iterator>
 #include <string>
 #include <utility>
 
@@ -16,6 +17,11 @@ namespace {
 std::atomic<int> g_stop_signal{0};
 std::atomic<int> g_polling_scopes{0};
 static_assert(std::atomic<int>::is_always_lock_free);
+
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+// A host's handlers while HostedStopScopes are alive (the outermost's).
+int g_hosted_scopes = 0;
+struct sigaction g_host_actions[std::size(kStopSignals)];
 
 // Only async-signal-safe calls here.
 extern "C" void OnStopSignal(int signal) {
@@ -48,11 +54,26 @@ void InstallStopHandlers() {
   action.sa_handler = OnStopSignal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &action, nullptr);
+  for (int s : kStopSignals) sigaction(s, &action, nullptr);
 }
 
 StopPolling::StopPolling() { g_polling_scopes.fetch_add(1); }
 StopPolling::~StopPolling() { g_polling_scopes.fetch_sub(1); }
+
+HostedStopScope::HostedStopScope() {
+  if (g_hosted_scopes++ > 0) return;
+  for (size_t i = 0; i < std::size(kStopSignals); ++i)
+    sigaction(kStopSignals[i], nullptr, &g_host_actions[i]);
+  g_stop_signal.store(0);
+  InstallStopHandlers();
+}
+
+HostedStopScope::~HostedStopScope() {
+  if (--g_hosted_scopes > 0) return;
+  for (size_t i = 0; i < std::size(kStopSignals); ++i)
+    sigaction(kStopSignals[i], &g_host_actions[i], nullptr);
+  g_stop_signal.store(0);
+}
 
 int StopSignal() { return g_stop_signal.load(std::memory_order_relaxed); }
 

@@ -38,6 +38,20 @@ class StopPolling {
   StopPolling(const StopPolling&) = delete;
   StopPolling& operator=(const StopPolling&) = delete;
 };
+// For a host with signal handlers of its own (the Python module): while
+// alive, InstallStopHandlers()'s handlers are in place and a signal is only
+// recorded (as under StopPolling); at its end the host's handlers are back
+// and the recorded signal is cleared. Nested scopes share the outermost's.
+class HostedStopScope {
+ public:
+  HostedStopScope();
+  ~HostedStopScope();
+  HostedStopScope(const HostedStopScope&) = delete;
+  HostedStopScope& operator=(const HostedStopScope&) = delete;
+
+ private:
+  StopPolling polling_;
+};
 // The signal received, or 0.
 int StopSignal();
 inline void ThrowIfStopRequested() {

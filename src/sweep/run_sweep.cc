@@ -1,7 +1,13 @@
 // A sweep's runs through the one evaluator into its store.
 #include "sweep/run_sweep.h"
 
+#include <algorithm>
+#include <set>
+#include <tuple>
+
+#include "io/atomic_file.h"
 #include "io/report.h"
+#include "sweep/sweep_file.h"
 
 namespace rfpt {
 
@@ -76,6 +82,47 @@ EvaluationStats RunSweepRuns(
   options.read_back = false;
   options.on_done = on_done;
   return Evaluate(planned, ledger, options);
+}
+
+SweepShardOutcome RunSweepShard(
+    const SweepShardOptions& options,
+    const std::function<void(const SweepShardPlan&)>& on_plan,
+    BatchProgress* progress,
+    const std::function<void(const EpisodeResult&)>& on_done) {
+  SweepShardPlan plan;
+  std::tie(plan.shard, plan.shards) = ParseShard(options.shard);
+  SweepSpec parsed = LoadSweepFile(ResolveSweepFile(options.sweep));
+  plan.warnings = parsed.warnings;
+  const ResolvedSweep sweep(std::move(parsed), options.max_cycles);
+  plan.sweep = &sweep;
+  plan.db = options.db.empty() ? std::filesystem::path("results") / "sweeps" /
+                                     (sweep.spec().name + ".sqlite")
+                               : options.db;
+  if (!plan.db.parent_path().empty())
+    EnsureWritableDirectory(plan.db.parent_path());
+  SweepStore store(plan.db, StoreHeaderOf(sweep), options.resume);
+
+  // The evaluator skips the runs already stored; counted here to be said.
+  const std::set<std::string> stored = store.RunIds();
+  const std::vector<const SweepRun*> mine =
+      sweep.Shard(plan.shard, plan.shards);
+  plan.runs = mine.size();
+  plan.stored = static_cast<size_t>(std::count_if(
+      mine.begin(), mine.end(),
+      [&](const SweepRun* r) { return stored.count(r->id) != 0; }));
+  plan.threads = std::max(
+      1,
+      std::min<int>(options.jobs, static_cast<int>(plan.runs - plan.stored)));
+  if (on_plan) on_plan(plan);
+
+  SweepShardOutcome outcome;
+  outcome.name = sweep.spec().name;
+  outcome.db = plan.db;
+  outcome.stats =
+      RunSweepRuns(sweep, mine, store, options.jobs, progress, on_done);
+  outcome.stored_total = store.RunIds().size();
+  outcome.sweep_runs = sweep.runs().size();
+  return outcome;
 }
 
 }  // namespace rfpt

@@ -3,7 +3,9 @@
 // share.
 #pragma once
 
+#include <filesystem>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "experiment/evaluate.h"
@@ -50,6 +52,46 @@ StoreRun StoreRowOf(const ResolvedSweep& sweep, const SweepRun& run,
 EvaluationStats RunSweepRuns(
     const ResolvedSweep& sweep, const std::vector<const SweepRun*>& runs,
     SweepStore& store, int jobs, BatchProgress* progress = nullptr,
+    const std::function<void(const EpisodeResult&)>& on_done = {});
+
+// What `rfptbench sweep` (and the Python module's sweep()) runs: one shard
+// of a sweep file into its store.
+struct SweepShardOptions {
+  std::string sweep;         // a shipped sweep's name or a .toml path
+  std::filesystem::path db;  // empty: results/sweeps/<sweep>.sqlite
+  int jobs = 1;
+  std::string shard = "0/1";  // "K/N"
+  bool resume = false;        // the store must exist
+  long max_cycles = kDefaultMaxCycles;
+};
+
+// The shard as planned, before any run starts.
+struct SweepShardPlan {
+  const ResolvedSweep* sweep = nullptr;
+  std::vector<std::string> warnings;  // the sweep file's
+  std::filesystem::path db;
+  int shard = 0, shards = 1;
+  size_t runs = 0;    // of the shard
+  size_t stored = 0;  // of those, already in the store
+  int threads = 1;    // that the runs to make get
+};
+
+struct SweepShardOutcome {
+  std::string name;  // the sweep's
+  std::filesystem::path db;
+  EvaluationStats stats;
+  size_t stored_total = 0;  // runs in the store afterwards
+  size_t sweep_runs = 0;    // of the whole sweep (every shard)
+};
+
+// Resolves the sweep file (ScenarioError), opens or creates the store
+// (StoreError; its folder is made), tells `on_plan` (may be empty) what it is
+// about to do, then runs the shard's runs that the store lacks (RunSweepRuns;
+// Interrupted on a signal, the runs stored so far stay).
+SweepShardOutcome RunSweepShard(
+    const SweepShardOptions& options,
+    const std::function<void(const SweepShardPlan&)>& on_plan = {},
+    BatchProgress* progress = nullptr,
     const std::function<void(const EpisodeResult&)>& on_done = {});
 
 }  // namespace rfpt
