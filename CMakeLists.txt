@@ -13,6 +13,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(RFPT_WITH_RENDER "Build render/ (OSMesa, FFmpeg) and rfptbench render" ON)
 option(RFPT_FUZZ "Build only the libFuzzer targets (clang; see tests/fuzz/README.md)" OFF)
 option(RFPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RFPT_WITH_PYTHON "Build the Python module rfptbench (python/; pybind11, /usr/bin/python3)"
+       ON)
 
 # Every dependency from Debian's packages, found the normal way.
 find_package(mujoco 2.2.2 CONFIG REQUIRED)  # needs libqhull-dev installed too
@@ -34,6 +36,20 @@ else()
   find_package(GTest CONFIG REQUIRED)
   find_package(benchmark CONFIG REQUIRED)
   find_package(CLI11 CONFIG REQUIRED)
+endif()
+if(RFPT_FUZZ)
+  set(RFPT_WITH_PYTHON OFF)
+endif()
+if(RFPT_WITH_PYTHON)
+  # Debian's pybind11 for Debian's interpreter (not whichever python3 comes first in PATH).
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the module is for")
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  # The module is a shared object holding the static rfpt_* libraries, so they are compiled
+  # as position-independent code; without semantic interposition their calls stay direct
+  # and inlinable as in the executable's code.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
 endif()
 if(RFPT_WITH_RENDER)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -81,6 +97,9 @@ add_subdirectory(bench)
 if(RFPT_WITH_RENDER)
   add_subdirectory(render)
 endif()
+if(RFPT_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
@@ -120,6 +139,7 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "RFPT/AIDCR controllers against baselines on MuJoCo plants: benchmarks, sweeps, videos")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends: from the libraries the binary links
 # ... and what the installed tools (figures, page, sweep and tune figures) import.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib")
+# The Python module (python/) needs NumPy and pandas.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, python3-numpy, python3-pandas")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 include(CPack)

@@ -18,6 +18,8 @@ packages=(
   clang libfuzzer-14-dev              # make fuzz (and its short run in make test)
   valgrind                            # make bench-instr (Callgrind instruction counts)
   python3-matplotlib                  # figures (tools/figures.py)
+  pybind11-dev python3-numpy          # the Python module rfptbench (python/)
+  python3-pandas python3-pytest       # its runs() DataFrame; its tests
   chromium                            # headless check of results/index.html
   chromium-driver python3-selenium    # drives chromium in tests/page/test_page.py
 )

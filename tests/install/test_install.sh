@@ -31,6 +31,8 @@ unset RFPTBENCH_DATA_DIR
 "$bin" list > list.txt
 "$bin" sweep noise-qd-quick --shard 0/21 --jobs 2 --db s.sqlite > sweep.txt
 "$bin" sweep-report s.sqlite --metrics rms_e > /dev/null
+PYTHONPATH="$work/moved/lib/python3/dist-packages" /usr/bin/python3 -c \
+  'import rfptbench; r = rfptbench.run("nominal", "pd", duration=0.01); print(rfptbench._rfptbench.data_dir(), r.summary["cycles"])' > python.txt
 STEPS
 hidden=no
 if [ "$(id -u)" -eq 0 ] && unshare --mount true 2> /dev/null; then
@@ -44,6 +46,9 @@ grep -q "scenarios ($share/scenarios)" "$work/run/list.txt" ||
   fail "the installed binary does not use $share: $(grep scenarios "$work/run/list.txt")"
 grep -q "shard 0/21: 3 runs" "$work/run/sweep.txt" || fail "sweep: $(cat "$work/run/sweep.txt")"
 [ -f "$work/run/s/report.md" ] || fail "no report written"
+# The Python module from the prefix, on the prefix's data (python/rfptbench/__init__.py).
+[ "$(cat "$work/run/python.txt")" = "$share 100" ] ||
+  fail "the installed Python module: $(cat "$work/run/python.txt")"
 
 # The Debian package.
 if command -v dpkg-shlibdeps > /dev/null; then
@@ -54,6 +59,10 @@ if command -v dpkg-shlibdeps > /dev/null; then
   grep -q "usr/bin/rfptbench" "$work/contents.txt" || fail "$deb has no usr/bin/rfptbench"
   grep -q "usr/share/rfptbench/sweeps/noise.toml" "$work/contents.txt" ||
     fail "$deb has no sweeps"
+  grep -q "usr/lib/python3/dist-packages/rfptbench/__init__.py" "$work/contents.txt" ||
+    fail "$deb has no Python module"
+  grep -q "usr/lib/python3/dist-packages/rfptbench/_rfptbench.*\.so" "$work/contents.txt" ||
+    fail "$deb has no compiled Python module"
   for f in usr/include/rfptbench/plugin.h usr/include/rfptbench/plugin.hpp \
            usr/share/cmake/rfptbench/rfptbenchConfig.cmake \
            usr/share/cmake/rfptbench/rfptbenchTargets.cmake; do
@@ -63,6 +72,8 @@ if command -v dpkg-shlibdeps > /dev/null; then
   case "$depends" in *libmujoco*) ;; *) fail "$deb Depends lacks MuJoCo: $depends" ;; esac
   case "$depends" in *python3-matplotlib*) ;; *)
     fail "$deb Depends lacks the tools' python3-matplotlib: $depends" ;; esac
+  case "$depends" in *python3-numpy*python3-pandas*) ;; *)
+    fail "$deb Depends lacks the Python module's python3-numpy, python3-pandas: $depends" ;; esac
   echo "test_install: $(basename "$deb"), Depends: $depends"
 fi
 echo "test_install: PASS (source tree hidden: $hidden)"

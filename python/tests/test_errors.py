@@ -1,0 +1,185 @@
+"""Every error path raises, with the CLI's one-line message where the CLI has one."""
+import _thread
+import os
+import signal
+import threading
+
+import numpy as np
+import pytest
+
+import rfptbench
+from conftest import cli_error
+from test_python_controller import PythonPD
+
+
+@pytest.mark.parametrize("cli_args,call", [
+    (["run", "-s", "no-such-scenario", "-c", "pd"],
+     lambda: rfptbench.run("no-such-scenario", "pd")),
+    (["run", "-s", "nominal", "-c", "no-such-controller"],
+     lambda: rfptbench.run("nominal", "no-such-controller")),
+    (["run", "-s", "nominal", "-c", "pd", "--set", "no_such_key=1"],
+     lambda: rfptbench.run("nominal", "pd", set={"no_such_key": 1})),
+    (["run", "-s", "nominal", "-c", "pd", "--set", "gains.pd.lambda=-1"],
+     lambda: rfptbench.run("nominal", "pd", gains={"lambda": -1})),
+    (["run", "-s", "nominal", "-c", "pd", "--set", "gains.pd.no_such_gain=1"],
+     lambda: rfptbench.run("nominal", "pd", gains={"no_such_gain": 1})),
+    (["run", "-s", "nominal", "-c", "pd", "--duration", "30"],
+     lambda: rfptbench.run("nominal", "pd", duration=30)),
+    (["compare", "-s", "nominal,nominal", "-c", "pd"],
+     lambda: rfptbench.compare(["nominal", "nominal"], ["pd"])),
+    (["sweep", "noise-qd-quick", "--db", "/proc/no/such/dir/s.sqlite"],
+     lambda: rfptbench.sweep("noise-qd-quick", db="/proc/no/such/dir/s.sqlite")),
+    (["sweep", "noise-qd-quick", "--shard", "3/2"],
+     lambda: rfptbench.sweep("noise-qd-quick", shard="3/2")),
+])
+def test_bad_input_is_value_error_with_the_cli_message(cli, tmp_path, cli_args, call):
+    status, _, err = cli(*cli_args)
+    assert status == 2, err
+    with pytest.raises(ValueError) as info:
+        call()
+    assert str(info.value) == cli_error(err)
+
+
+def test_bad_arguments():
+    with pytest.raises(ValueError, match="duration"):
+        rfptbench.run("nominal", "pd", duration=-1)
+    with pytest.raises(ValueError, match="seed"):
+        rfptbench.run("nominal", "pd", seed=-3)
+    with pytest.raises(ValueError, match="jobs"):
+        rfptbench.compare("nominal", ["pd"], jobs=0)
+    with pytest.raises(ValueError, match="listed twice"):
+        rfptbench.compare("nominal", ["pd", "pd"])
+    with pytest.raises(ValueError, match="no such sweep store"):
+        rfptbench.runs("/nonexistent/store.sqlite")
+    with pytest.raises(ValueError):
+        rfptbench.runs(os.path.abspath(__file__))  # not a store
+
+
+def test_python_controller_definitions_are_checked():
+    class Bad(PythonPD):
+        name = "pd"  # a built-in's
+
+    with pytest.raises(ValueError, match="built-in"):
+        rfptbench.run("nominal", Bad(), duration=0.01)
+    Bad.name = "has space"
+    with pytest.raises(ValueError, match="letters, digits"):
+        rfptbench.run("nominal", Bad(), duration=0.01)
+    Bad.name = "py-bad-gain"
+    Bad.gains = [{"name": "k", "default_value": -1, "min": 0}]
+    with pytest.raises(ValueError, match='gain "k"'):
+        rfptbench.run("nominal", Bad(), duration=0.01)
+    Bad.name = "py-bad-field"
+    Bad.gains = [{"name": "k", "default_value": 1, "maximum": 3}]
+    with pytest.raises(ValueError, match='unknown gain field "maximum"'):
+        rfptbench.run("nominal", Bad(), duration=0.01)
+    with pytest.raises(ValueError, match="rfptbench.Controller"):
+        rfptbench.run("nominal", object())
+
+
+def test_a_python_exception_names_controller_and_cycle():
+    class Raising(PythonPD):
+        name = "py-raising"
+
+        def compute(self, obs, out):
+            if obs.cycle == 123:
+                1 / 0
+            super().compute(obs, out)
+
+    with pytest.raises(rfptbench.ControllerError) as info:
+        rfptbench.run("nominal", Raising(), duration=0.1)
+    e = info.value
+    assert isinstance(e, ValueError)
+    assert str(e) == ('controller "py-raising" failed at cycle 123 (t = 0.0123 s): '
+                      "ZeroDivisionError: division by zero")
+    assert isinstance(e.__cause__, ZeroDivisionError)
+    # in compare too, on a worker thread
+    with pytest.raises(rfptbench.ControllerError, match="cycle 123"):
+        rfptbench.compare(["nominal", "disturbed"], [Raising()], jobs=2, duration=0.1)
+
+
+def test_exceptions_in_reset_and_advance():
+    class ResetRaises(PythonPD):
+        name = "py-reset-raises"
+
+        def reset(self, plant, gains):
+            raise RuntimeError("no plant for me")
+
+    with pytest.raises(rfptbench.ControllerError) as info:
+        rfptbench.run("nominal", ResetRaises(), duration=0.01)
+    assert 'controller "py-reset-raises" raised in reset(): RuntimeError: no plant for me' \
+        == str(info.value)
+    assert isinstance(info.value.__cause__, RuntimeError)
+
+    class AdvanceRaises(PythonPD):
+        name = "py-advance-raises"
+
+        def advance(self):
+            raise KeyError("k")
+
+    with pytest.raises(rfptbench.ControllerError, match=r"advance\(\) at cycle 0: KeyError"):
+        rfptbench.run("nominal", AdvanceRaises(), duration=0.01)
+
+
+def test_nan_force_is_a_divergence_with_t():
+    class GoesNaN(PythonPD):
+        name = "py-nan"
+
+        def compute(self, obs, out):
+            super().compute(obs, out)
+            if obs.cycle >= 250:
+                out.force[0] = np.nan
+
+    with pytest.raises(rfptbench.Diverged) as info:
+        rfptbench.run("nominal", GoesNaN(), duration=0.1)
+    assert info.value.t == pytest.approx(250 * 1e-4, abs=1e-12)
+    assert info.value.result.summary["cycles_run"] == 250
+    # compare keeps it as a result
+    [r] = rfptbench.compare("nominal", [GoesNaN()], duration=0.1)
+    assert r.diverged_at == pytest.approx(0.025, abs=1e-12)
+
+
+class Interrupting(PythonPD):
+    """Interrupts itself at cycle `at` by `how`; remembers the last cycle computed."""
+    name = "py-interrupting"
+
+    def __init__(self, at, how):
+        self.at, self.how, self.last = at, how, None
+
+    def compute(self, obs, out):
+        self.last = obs.cycle
+        if obs.cycle == self.at:
+            self.how()
+        super().compute(obs, out)
+
+
+@pytest.mark.parametrize("how", [lambda: signal.raise_signal(signal.SIGINT),
+                                 _thread.interrupt_main])
+def test_keyboard_interrupt_stops_a_run_within_0_1_s_of_simulated_work(how):
+    c = Interrupting(1000, how)
+    with pytest.raises(KeyboardInterrupt):
+        rfptbench.run("disturbed", c, trace=False)  # 20 s: 200 000 cycles
+    assert 1000 <= c.last <= 1000 + 1000  # 0.1 s at h = 1e-4 s
+    # Python's own handler is back, and the next run is not interrupted.
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    rfptbench.run("nominal", "pd", duration=0.01)
+
+
+def test_keyboard_interrupt_stops_a_builtin_run_and_a_sweep(tmp_path):
+    # A signal from another thread while the C++ loop runs without the GIL.
+    def interrupt_soon():
+        threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+
+    interrupt_soon()
+    with pytest.raises(KeyboardInterrupt):
+        rfptbench.run("disturbed", "rfpt-maidcr", set={"duration": 2000}, trace=False)
+    file = tmp_path / "long.toml"
+    file.write_text('description = "long"\nscenario = "disturbed"\n'
+                    'controllers = ["rfpt-maidcr"]\nreplicates = 100\nseed = 0\n'
+                    'duration = 2.0\n[[axis]]\nkey = "gains.lambda"\nvalues = [10]\n')
+    db = tmp_path / "s.sqlite"
+    interrupt_soon()
+    with pytest.raises(KeyboardInterrupt):
+        rfptbench.sweep(file, db=db, jobs=1)
+    kept = rfptbench.runs(db)
+    assert len(kept) < 100 and set(kept["status"]) <= {"finished"}
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

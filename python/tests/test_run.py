@@ -1,0 +1,105 @@
+"""run(), compare() and describe() against the CLI: the same numbers, bit for bit."""
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import rfptbench
+from conftest import read_summary, read_trace, without_timing
+
+
+@pytest.mark.parametrize("scenario,controller,args,kwargs", [
+    ("disturbed", "rfpt-maidcr", ["--duration", "0.5"], {"duration": 0.5}),
+    # seeds, replicates and --set keys on a scenario with random streams
+    ("noise", "slotine-li",
+     ["--duration", "0.3", "--seed", "7", "--replicate", "2",
+      "--set", "gains.lambda=8", "--set", "sensor.noise_q=2e-5"],
+     {"duration": 0.3, "seed": 7, "replicate": 2,
+      "set": {"gains.lambda": 8, "sensor.noise_q": 2e-5}}),
+    # a controller's own gains; the arm (N = 2 coupled through M̂)
+    ("arm-disturbed", "maidcr", ["--duration", "0.4", "--set", "gains.maidcr.lambda=6"],
+     {"duration": 0.4, "gains": {"lambda": 6}}),
+])
+def test_run_equals_cli(cli, tmp_path, scenario, controller, args, kwargs):
+    status, _, err = cli("run", "-s", scenario, "-c", controller, *args, "--out", tmp_path)
+    assert status == 0, err
+    result = rfptbench.run(scenario, controller, **kwargs)
+
+    assert without_timing(result.summary) == without_timing(read_summary(tmp_path))
+    assert set(result.summary["timing"]) == {"wall_s", "ns_per_step", "realtime_factor"}
+
+    names, columns = read_trace(tmp_path)
+    assert list(result.trace) == names
+    for name in names:
+        got = result.trace[name]
+        assert got.dtype == np.float64
+        # The CSV holds the shortest text that reads back as the same double.
+        np.testing.assert_array_equal(got, columns[name], err_msg=name)
+
+
+def test_trace_is_optional_and_decimated():
+    r = rfptbench.run("nominal", "pd", duration=0.05, trace=False)
+    assert r.trace is None
+    r = rfptbench.run("nominal", "pd", duration=0.05)
+    cycles = r.summary["cycles"]
+    assert len(r.trace["t_s"]) == (cycles + 9) // 10
+    np.testing.assert_allclose(np.diff(r.trace["t_s"]), 10 * 1e-4, rtol=1e-9)
+
+
+def test_compare_equals_run():
+    results = rfptbench.compare(["nominal", "disturbed"], ["pd", "rfpt-maidcr"], jobs=2,
+                                duration=0.2)
+    assert [(r.controller, r.scenario) for r in results] == [
+        ("pd", "nominal"), ("pd", "disturbed"),
+        ("rfpt-maidcr", "nominal"), ("rfpt-maidcr", "disturbed")]
+    for r in results:
+        alone = rfptbench.run(r.scenario, r.controller, duration=0.2)
+        assert without_timing(r.summary) == without_timing(alone.summary)
+        for name, column in alone.trace.items():
+            np.testing.assert_array_equal(r.trace[name], column, err_msg=name)
+
+
+def test_compare_all_is_the_registry_and_a_named_set_expands(cli, tmp_path):
+    status, _, err = cli("compare", "-s", "robustness", "-c", "ct", "--duration", "0.01",
+                         "--out", tmp_path)
+    assert status == 0, err
+    expected = [r["scenario"] for r in read_summary(tmp_path)["runs"]]
+    results = rfptbench.compare("robustness", ["ct"], duration=0.01, trace=False)
+    assert len(expected) > 1
+    assert [r.scenario for r in results] == expected
+    status, _, err = cli("compare", "-s", "nominal", "-c", "all", "--duration", "0.01",
+                         "--out", tmp_path / "all")
+    assert status == 0, err
+    expected = [r["controller"] for r in read_summary(tmp_path / "all")["runs"]]
+    results = rfptbench.compare("nominal", duration=0.01, trace=False)
+    assert [r.controller for r in results] == expected
+
+
+def test_describe_equals_cli(cli):
+    status, out, err = cli("describe", "--json")
+    assert status == 0, err
+    # In a fresh interpreter: this one may have registered Python controllers.
+    fresh = subprocess.run([sys.executable, "-c", "import json, rfptbench; "
+                            "print(json.dumps(rfptbench.describe()))"],
+                           capture_output=True, text=True, check=True)
+    assert json.loads(fresh.stdout) == json.loads(out)
+    d = rfptbench.describe()
+    assert all(c["origin"].startswith("python:") for c in d["controllers"][7:])
+    assert rfptbench.plants() == [p["name"] for p in d["plants"]]
+    assert set(rfptbench.scenarios()) >= {"nominal", "disturbed", "noise"}
+    assert rfptbench.controllers()[:7] == [c["name"] for c in d["controllers"]][:7]
+
+
+def test_diverged_raises_with_t():
+    # A huge RFPT gain makes the paper's pair blow up within the first second.
+    with pytest.raises(rfptbench.Diverged) as info:
+        rfptbench.run("disturbed", "rfpt-maidcr", duration=2,
+                      set={"gains.rfpt-maidcr.rfpt_Kc": -1e12})
+    e = info.value
+    assert isinstance(e.t, float) and 0 <= e.t < 2
+    assert e.result.diverged_at == e.t
+    assert f"t = {e.t:.4f} s" in str(e)
+    assert math.isfinite(e.t)
