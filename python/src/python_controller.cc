@@ -218,7 +218,12 @@ const CycleRecord& PythonController::Compute(const Observation& o) const {
   std::fill_n(theta_data_[staged], p_, kNaN);
   out_view_->theta_hat = theta_[staged];
   try {
-    compute_(obs_, out_);
+    // A vectorcall: no argument tuple per cycle.
+    PyObject* const args[] = {obs_.ptr(), out_.ptr()};
+    PyObject* const result =
+        PyObject_Vectorcall(compute_.ptr(), args, 2, nullptr);
+    if (result == nullptr) throw py::error_already_set();
+    Py_DECREF(result);
   } catch (py::error_already_set& e) {
     const std::string why = DescribeException(e);
     PendingErrors::Keep(why, e);
@@ -237,7 +242,9 @@ const CycleRecord& PythonController::Compute(const Observation& o) const {
 void PythonController::Advance() {
   py::gil_scoped_acquire gil;
   try {
-    advance_();
+    PyObject* const result = PyObject_CallNoArgs(advance_.ptr());
+    if (result == nullptr) throw py::error_already_set();
+    Py_DECREF(result);
   } catch (py::error_already_set& e) {
     const std::string why = DescribeException(e);
     PendingErrors::Keep(why, e);

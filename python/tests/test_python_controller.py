@@ -1,4 +1,4 @@
-"""Controllers written in Python: SPEC §12's semantics through rfptbench.Controller."""
+"""Controllers written in Python: method §12's semantics through rfptbench.Controller."""
 import math
 
 import numpy as np
@@ -13,7 +13,7 @@ LAMBDA = {"name": "lambda", "unit": "1/s", "meaning": "Λ: K1 = Λ², K2 = 2Λ",
 
 
 class PythonPD(rfptbench.Controller):
-    """pd from SPEC §5/§8: F = M̂(q_n; Θ̂_0)(K1 e + K2 ė), r = r_d = q̈N + K1 e + K2 ė."""
+    """pd from method §5 and §8: F = M̂(q_n; Θ̂_0)(K1 e + K2 ė), r = r_d = q̈N + K1 e + K2 ė."""
     name = "py-pd"
     gains = [LAMBDA]
 
