@@ -139,7 +139,13 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "RFPT/AIDCR controllers against baselines on MuJoCo plants: benchmarks, sweeps, videos")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends: from the libraries the binary links
 # ... and what the installed tools (figures, page, sweep and tune figures) import.
-# The Python module (python/) needs NumPy and pandas.
+# The Python module (python/) needs NumPy, pandas and the interpreter it was compiled for.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, python3-numpy, python3-pandas")
+if(RFPT_WITH_PYTHON)
+  string(REGEX MATCH "^[0-9]+\\.[0-9]+" RFPT_PY_MINOR "${Python_VERSION}")
+  math(EXPR RFPT_PY_NEXT "${Python_VERSION_MINOR} + 1")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
+         ", python3 (>= ${RFPT_PY_MINOR}), python3 (<< ${Python_VERSION_MAJOR}.${RFPT_PY_NEXT})")
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 include(CPack)
