@@ -103,3 +103,33 @@ def test_diverged_raises_with_t():
     assert e.result.diverged_at == e.t
     assert f"t = {e.t:.4f} s" in str(e)
     assert math.isfinite(e.t)
+
+
+def test_compare_releases_the_gil():
+    # Another Python thread runs while the episode does (it could not, were
+    # the GIL held).
+    import threading
+    import time
+    ticks, stop = [], threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.001)
+
+    t = threading.Thread(target=tick)
+    t.start()
+    try:
+        start = time.monotonic()
+        [r] = rfptbench.compare("disturbed", ["rfpt-maidcr"], jobs=1, duration=20,
+                                trace=False)
+        end = time.monotonic()
+    finally:
+        stop.set()
+        t.join()
+    # The episode's loop (its own wall time) lies within the call; what of the
+    # call is not the loop (slack) may be before or after it, so the loop
+    # covers at least [start + slack, end - slack].
+    slack = (end - start) - r.summary["timing"]["wall_s"]
+    assert slack < (end - start) / 2
+    assert any(start + slack < x < end - slack for x in ticks)
