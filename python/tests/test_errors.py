@@ -3,6 +3,7 @@ import _thread
 import os
 import signal
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -177,7 +178,13 @@ def test_keyboard_interrupt_stops_a_builtin_run_and_a_sweep(tmp_path):
                     'controllers = ["rfpt-maidcr"]\nreplicates = 100\nseed = 0\n'
                     'duration = 2.0\n[[axis]]\nkey = "gains.lambda"\nvalues = [10]\n')
     db = tmp_path / "s.sqlite"
-    interrupt_soon()
+
+    def interrupt_once_the_store_exists():  # made inside the call, before any run
+        while not db.exists():
+            time.sleep(0.005)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Thread(target=interrupt_once_the_store_exists).start()
     with pytest.raises(KeyboardInterrupt):
         rfptbench.sweep(file, db=db, jobs=1)
     kept = rfptbench.runs(db)
