@@ -24,18 +24,6 @@ CLI::Validator PositiveSeconds() {
       "SECONDS>0");
 }
 
-void ApplyDuration(Scenario& scenario, double duration, long max_cycles) {
-  ShortenRun(scenario, duration, max_cycles, [&] {
-    char msg[400];
-    std::snprintf(msg, sizeof(msg),
-                  "--duration %g s is longer than scenario %s (%g s): it "
-                  "runs only the first T seconds; use --set duration=%g to "
-                  "lengthen the scenario itself",
-                  duration, scenario.name.c_str(), scenario.duration, duration);
-    return std::string(msg);
-  });
-}
-
 void AddMaxCyclesOption(CLI::App* sub, long& max_cycles) {
   max_cycles = kDefaultMaxCycles;
   sub->add_option("--max-cycles", max_cycles,
@@ -65,19 +53,14 @@ void AddTraceOption(CLI::App* sub, std::string& trace) {
       ->check(CLI::IsMember({"csv", "hdf5", "none"}));
 }
 
-void ApplyTrace(Scenario& scenario, const std::string& trace) {
-  if (trace.empty()) return;
-  if (const std::optional<TraceFormat> f = TraceFormatNamed(trace)) {
-    scenario.trace = *f;
-  } else {
+std::optional<TraceFormat> TraceOption(const std::string& trace) {
+  if (trace.empty()) return std::nullopt;
+  const std::optional<TraceFormat> f = TraceFormatNamed(trace);
+  if (!f) {
     throw std::invalid_argument("--trace: expected csv, hdf5 or none, got " +
                                 trace);
   }
-}
-
-void ApplySeed(Scenario& scenario, const SeedOptions& seeds) {
-  if (seeds.seed >= 0) scenario.seed = static_cast<uint64_t>(seeds.seed);
-  scenario.replicate = static_cast<uint64_t>(seeds.replicate);
+  return f;
 }
 
 std::vector<std::string> SplitList(const std::string& list,

@@ -21,6 +21,9 @@ struct RunSpec {
   // When non-empty, the run writes <out_dir>/summary.json and its trace as
   // the scenario's `trace` says (trace.csv, trace.h5 or none).
   std::filesystem::path out_dir;
+  // Without an out_dir: where the trace goes (null: nowhere), e.g. the Python
+  // module's arrays. One sink per run.
+  CycleSink* trace = nullptr;
 };
 
 struct BatchProgress {

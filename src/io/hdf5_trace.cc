@@ -45,7 +45,6 @@ Hdf5TraceWriter::Hdf5TraceWriter(const std::filesystem::path& path,
            std::to_string(g_temp_counter++);
   const std::vector<std::string> columns = TraceColumns(plant);
   columns_ = columns.size();
-  theta_size_ = plant.parameters().size();
   block_.resize(kBlockRows * columns_);
   // Once per process, before HDF5 starts: no atexit handler. After a failed
   // write (a full disk) HDF5 1.10 cannot close the file, and its handler
@@ -96,33 +95,9 @@ void Hdf5TraceWriter::CloseHandles() {
 }
 
 void Hdf5TraceWriter::Write(const CycleSample& row) {
-  if (row.theta_hat.size() != theta_size_) {
-    throw std::logic_error("trace: the controller's Θ̂ has " +
-                           std::to_string(row.theta_hat.size()) +
-                           " entries, the plant's header " +
-                           std::to_string(theta_size_));
-  }
-  double* p = block_.data() + rows_in_block_ * columns_;
-  auto put_all = [&](const AxisVector& v) {
-    p = std::copy(v.data(), v.data() + v.size(), p);
-  };
-  // The order of trace.csv's columns (io/trace.cc).
-  *p++ = row.t;
-  put_all(row.observed->q_nominal);
-  put_all(row.observed->qd_nominal);
-  put_all(*row.q);
-  put_all(*row.qd);
-  put_all(*row.e);
-  put_all(row.record->r_desired);
-  put_all(row.record->r);
-  put_all(*row.qdd_realised);
-  put_all(row.record->force);
-  put_all(*row.disturbance);
-  put_all(row.observed->q);
-  put_all(row.observed->qd);
-  put_all(row.observed->qdd_prev);
-  put_all(*row.applied);
-  std::copy(row.theta_hat.begin(), row.theta_hat.end(), p);
+  // The columns of trace.csv, in its order (io/trace.h's TraceRow).
+  TraceRow(row, std::span<double>(block_.data() + rows_in_block_ * columns_,
+                                  columns_));
   if (++rows_in_block_ == kBlockRows) Flush();
 }
 

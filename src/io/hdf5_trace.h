@@ -44,7 +44,6 @@ class Hdf5TraceWriter final : public TraceFile {
   hsize_t rows_written_ = 0;
   hsize_t rows_in_block_ = 0;
   std::vector<double> block_;  // kBlockRows × columns_, allocated once
-  size_t theta_size_ = 0;
   bool failed_ = false;
   bool committed_ = false;
 };

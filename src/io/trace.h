@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,6 +54,10 @@ class TraceFile : public CycleSink {
 std::unique_ptr<TraceFile> OpenTrace(TraceFormat format,
                                      const std::filesystem::path& dir,
                                      const PlantModel& plant);
+
+// One sample's values in TraceColumns' order, the numbers TraceWriter writes
+// as text; `out` has one entry per column (else std::logic_error).
+void TraceRow(const CycleSample& row, std::span<double> out);
 
 class TraceWriter final : public TraceFile {
  public:
