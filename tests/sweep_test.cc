@@ -11,8 +11,10 @@
 #include <set>
 
 #include "experiment/hash.h"
+#include "io/data_dir.h"
 #include "io/report.h"
 #include "sim/stop.h"
+#include "sweep/run_sweep.h"
 #include "sweep/stats.h"
 #include "sweep/store.h"
 #include "sweep/sweep_report.h"
@@ -508,6 +510,113 @@ StoreRun Row(const std::string& id, long index, double rms) {
   r.metrics[1] = std::nan("");  // stored as NULL, read back as NaN
   r.wall_s = 0.5;
   return r;
+}
+
+// A list of scenarios is the first axis: cells scenario-major, each cell's
+// runs those of a sweep of that scenario alone (the same ids), so a store of
+// a one-scenario sweep is the part of the list's store it covers.
+TEST(SweepScenarios, AListIsTheFirstAxisWithTheRunsOfEachScenarioAlone) {
+  constexpr const char* kAxis = R"(
+controllers = ["pd", "rfpt"]
+replicates = 2
+seed = 4
+duration = 0.2
+[[axis]]
+key = "sensor.noise_q"
+values = [0.0, 1e-5]
+)";
+  const ResolvedSweep list(
+      LoadSweepFile(
+          WriteSweep("scenario_list", std::string("scenario = [\"nominal\", "
+                                                  "\"noise\"]\n") +
+                                          kAxis)),
+      kDefaultMaxCycles);
+  const SweepSpec& spec = list.spec();
+  ASSERT_TRUE(spec.scenario_axis);
+  ASSERT_EQ(spec.axes.size(), 2u);
+  EXPECT_EQ(spec.axes[0].key, "scenario");
+  EXPECT_EQ(spec.axes[0].values[1].toml, "noise");
+  EXPECT_FALSE(spec.axes[0].values[1].number.has_value());
+  EXPECT_EQ(spec.scenario, "nominal, noise");
+  EXPECT_EQ(spec.cells(), 4);
+  ASSERT_EQ(list.runs().size(), 16u);
+  EXPECT_EQ(list.CellValues(2), (std::vector<int>{1, 0}));
+  EXPECT_EQ(list.runs()[0].scenario->name, "nominal");
+  EXPECT_EQ(list.runs()[15].scenario->name, "noise");
+  EXPECT_EQ(list.runs()[15].scenario->sensor.noise_q(0), 1e-5);
+  EXPECT_EQ(StoreHeaderOf(list).axis_keys,
+            (std::vector<std::string>{"scenario", "sensor.noise_q"}));
+  EXPECT_THAT(list.Json(), AllOf(HasSubstr("\"scenario\": \"nominal, noise\""),
+                                 HasSubstr("\"scenarios\": [")));
+  for (const char* name : {"nominal", "noise"}) {
+    const ResolvedSweep alone(
+        LoadSweepFile(
+            WriteSweep(std::string("scenario_alone_") + name,
+                       std::string("scenario = \"") + name + "\"\n" + kAxis)),
+        kDefaultMaxCycles);
+    EXPECT_FALSE(alone.spec().scenario_axis);
+    ASSERT_EQ(alone.spec().axes.size(), 1u);  // a single name: no axis
+    ASSERT_EQ(alone.runs().size(), 8u);
+    const size_t offset = name == std::string("noise") ? 8 : 0;
+    for (size_t i = 0; i < 8; ++i) {
+      EXPECT_EQ(alone.runs()[i].id, list.runs()[offset + i].id) << name << i;
+      EXPECT_EQ(alone.runs()[i].seed, list.runs()[offset + i].seed);
+    }
+  }
+}
+
+TEST(SweepScenarios, NamedSetsExpandAndRepeatsAreRefused) {
+  const SweepSpec set = LoadSweepFile(WriteSweep(
+      "scenario_set", "scenario = \"robustness\"\ncontrollers = [\"pd\"]\n"));
+  EXPECT_TRUE(set.scenario_axis);
+  EXPECT_EQ(set.scenarios, ScenarioSet("robustness"));
+  EXPECT_EQ(set.cells(), static_cast<long>(ScenarioSet("robustness").size()));
+  const SweepSpec mixed = LoadSweepFile(WriteSweep(
+      "scenario_mixed",
+      "scenario = [\"disturbed\", \"robustness\"]\ncontrollers = [\"pd\"]\n"));
+  ASSERT_EQ(mixed.scenarios.size(), ScenarioSet("robustness").size() + 1);
+  EXPECT_EQ(mixed.scenarios[0], "disturbed");
+  EXPECT_EQ(mixed.scenarios[1], ScenarioSet("robustness")[0]);
+
+  struct Case {
+    std::string scenario, message;
+  } cases[] = {
+      {"[\"noise\", \"noise\"]",
+       "scenario: \"noise\" is there twice (by name and by name)"},
+      {"[\"noise\", \"robustness\"]",
+       "\"noise\" is there twice (by name and through \"robustness\")"},
+      {"[]",
+       "scenario: expected a scenario name or .toml path, or a "
+       "non-empty array"},
+      {"[\"nominal\", \"windy\"]", "scenario: unknown scenario \"windy\""},
+      {"[\"nominal\", 3]", "scenario[1]: expected a string"},
+  };
+  for (const Case& c : cases) {
+    const auto file =
+        WriteSweep("scenario_bad",
+                   "scenario = " + c.scenario + "\ncontrollers = [\"pd\"]\n");
+    try {
+      LoadSweepFile(file);
+      ADD_FAILURE() << "parsed: " << c.scenario;
+    } catch (const ScenarioError& e) {
+      EXPECT_THAT(e.what(), AllOf(HasSubstr("scenario_bad.toml:1:"),
+                                  HasSubstr(c.message)))
+          << c.scenario;
+    }
+  }
+  const auto axis = WriteSweep("scenario_axis_key", R"(scenario = "nominal"
+controllers = ["pd"]
+[[axis]]
+key = "scenario"
+values = ["noise"]
+)");
+  try {
+    LoadSweepFile(axis);
+    ADD_FAILURE() << "parsed an axis of key scenario";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("axis[0].key: \"scenario\" is not a scenario key"));
+  }
 }
 
 TEST(SweepStore, InsertsReadsBackAndRefusesConflicts) {

@@ -42,15 +42,18 @@ ResolvedSweep::ResolvedSweep(SweepSpec spec, long max_cycles)
     for (size_t a = 0; a < spec_.axes.size(); ++a) {
       const SweepValue& v =
           spec_.axes[a].values[static_cast<size_t>(values[a])];
-      overrides.push_back({spec_.axes[a].key, v.toml});
+      // The scenario axis chooses the file; the others override its keys.
+      if (a > 0 || !spec_.scenario_axis)
+        overrides.push_back({spec_.axes[a].key, v.toml});
       where += (where.empty() ? "" : ", ") + spec_.axes[a].key + " = " + v.toml;
     }
+    const std::filesystem::path& scenario_file = spec_.ScenarioFileOf(values);
     Scenario base;
     std::string resolved_text;
     const std::string* model_bytes = nullptr;
     try {
-      base = LoadScenarioFile(spec_.scenario_file, overrides);
-      resolved_text = ResolvedScenarioText(spec_.scenario_file, overrides);
+      base = LoadScenarioFile(scenario_file, overrides);
+      resolved_text = ResolvedScenarioText(scenario_file, overrides);
       ShortenRun(base, spec_.duration, max_cycles, [&] {
         return "duration " + FloatToml(spec_.duration) +
                " s is longer than the scenario's " + FloatToml(base.duration) +
@@ -113,6 +116,11 @@ std::string ResolvedSweep::Json() const {
   w.Key("name").Value(spec_.name);
   w.Key("description").Value(spec_.description);
   w.Key("scenario").Value(spec_.scenario);
+  if (spec_.scenario_axis) {  // the first axis's values
+    w.Key("scenarios").BeginArray();
+    for (const std::string& s : spec_.scenarios) w.Value(s);
+    w.EndArray();
+  }
   w.Key("controllers").BeginArray();
   for (const std::string& c : spec_.controllers) w.Value(c);
   w.EndArray();

@@ -265,8 +265,22 @@ void CheckAxesChangeRuns(const SchemaReader& r, SweepSpec& s) {
                  it != keys.end()) {
         why = "axis[" + std::to_string(it - keys.begin()) + "] sets " + per;
       } else {
-        if (!own) own = OwnControllerGains(s.scenario_file);
-        if (own->count(per) != 0) why = "the scenario sets " + per;
+        if (!own) {
+          // Set by every scenario of the sweep: in one only, the other
+          // scenarios' cells still change.
+          own = OwnControllerGains(s.scenario_files.front());
+          for (size_t f = 1; f < s.scenario_files.size(); ++f) {
+            const std::set<std::string> other =
+                OwnControllerGains(s.scenario_files[f]);
+            std::erase_if(*own, [&](const std::string& k) {
+              return other.count(k) == 0;
+            });
+          }
+        }
+        if (own->count(per) != 0)
+          why = (s.scenarios.size() > 1 ? "every scenario sets "
+                                        : "the scenario sets ") +
+                per;
       }
       if (why.empty()) {
         ++changed;
@@ -286,6 +300,86 @@ void CheckAxesChangeRuns(const SchemaReader& r, SweepSpec& s) {
   }
 }
 
+// The scenarios of a named set (ScenarioSet) when `name` is one (a path never
+// is), else none.
+std::vector<std::string> SetMembers(const std::string& name) {
+  if (name.ends_with(".toml") || name.find('/') != std::string::npos) return {};
+  return ScenarioSet(name);
+}
+
+// `scenario = "name"` (one scenario, no axis), or a list / a named set (the
+// scenario axis); each name resolved (relative to the sweep file), none twice.
+void ReadScenarios(const SchemaReader& r, const toml::node& node,
+                   const std::filesystem::path& file, SweepSpec& s) {
+  // (name, the node it came from, the set it came through or "").
+  struct Entry {
+    std::string name;
+    const toml::node* node;
+    std::string set;
+  };
+  std::vector<Entry> entries;
+  const auto add = [&](const toml::node& n, const std::string& where) {
+    const std::string name = r.String(n, where);
+    const std::vector<std::string> members = SetMembers(name);
+    if (members.empty()) {
+      entries.push_back({name, &n, ""});
+    } else {
+      for (const std::string& m : members) entries.push_back({m, &n, name});
+    }
+    return !members.empty();
+  };
+  if (node.is_string()) {
+    s.scenario_axis = add(node, "scenario");
+  } else if (node.is_array() && !node.as_array()->empty()) {
+    s.scenario_axis = true;
+    const toml::array& a = *node.as_array();
+    for (size_t i = 0; i < a.size(); ++i)
+      add(*a.get(i), "scenario[" + std::to_string(i) + "]");
+  } else {
+    r.Fail(&node, "scenario",
+           "expected a scenario name or .toml path, or a non-empty array of "
+           "them (or a set such as \"robustness\")");
+  }
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const Entry& e = entries[i];
+    for (size_t j = 0; j < i; ++j) {
+      if (entries[j].name != e.name) continue;
+      const auto via = [](const Entry& x) {
+        return x.set.empty() ? std::string("by name")
+                             : "through \"" + x.set + "\"";
+      };
+      r.Fail(e.node, "scenario",
+             "\"" + e.name + "\" is there twice (" + via(entries[j]) + " and " +
+                 via(e) + "): two cells would be one run under one id");
+    }
+    try {
+      s.scenario_files.push_back(
+          ResolveDataFile("scenarios", "scenario", e.name, file.parent_path()));
+    } catch (const ScenarioError& err) {
+      r.Fail(e.node, "scenario", err.what());
+    }
+    s.scenarios.push_back(e.name);
+  }
+  s.scenario_file = s.scenario_files.front();
+  if (!s.scenario_axis) {
+    s.scenario = s.scenarios.front();
+    return;
+  }
+  for (const std::string& name : s.scenarios)
+    s.scenario += (s.scenario.empty() ? "" : ", ") + name;
+}
+
+// The scenario axis of a list of scenarios (put before the [[axis]] tables
+// once they are checked, whose messages count [[axis]] tables only).
+SweepAxis ScenarioAxis(const SweepSpec& s, int line) {
+  SweepAxis axis;
+  axis.key = kScenarioAxisKey;
+  axis.line = line;
+  for (const std::string& name : s.scenarios)
+    axis.values.push_back({name, std::nullopt});
+  return axis;
+}
+
 }  // namespace
 
 std::vector<std::string> ShippedSweepNames() { return ShippedNames("sweeps"); }
@@ -301,6 +395,12 @@ long SweepSpec::cells() const {
       return std::numeric_limits<long>::max();
   }
   return n;
+}
+
+const std::filesystem::path& SweepSpec::ScenarioFileOf(
+    const std::vector<int>& values) const {
+  if (!scenario_axis) return scenario_file;
+  return scenario_files.at(static_cast<size_t>(values.at(0)));
 }
 
 long SweepSpec::runs() const {
@@ -348,13 +448,7 @@ SweepSpec ParseSweepText(std::string_view text,
   const toml::node* scenario = root.get("scenario");
   if (scenario == nullptr)
     r.Fail(&root, "scenario", "missing (a scenario name or .toml path)");
-  s.scenario = r.String(*scenario, "scenario");
-  try {
-    s.scenario_file = ResolveDataFile("scenarios", "scenario", s.scenario,
-                                      file.parent_path());
-  } catch (const ScenarioError& e) {
-    r.Fail(scenario, "scenario", e.what());
-  }
+  ReadScenarios(r, *scenario, file, s);
 
   const toml::node* controllers = root.get("controllers");
   if (controllers == nullptr)
@@ -412,6 +506,12 @@ SweepSpec ParseSweepText(std::string_view text,
       s.axes.push_back(
           ReadAxis(r, *a.get(i), "axis[" + std::to_string(i) + "]"));
       const std::string key = CanonicalKey(s.axes.back().key);
+      if (key == kScenarioAxisKey) {
+        r.Fail(a.get(i), "axis[" + std::to_string(i) + "].key",
+               "\"scenario\" is not a scenario key: give the scenarios as "
+               "scenario = [\"nominal\", \"noise\", …] (they are then the "
+               "first axis)");
+      }
       for (size_t j = 0; j + 1 < s.axes.size(); ++j) {
         if (CanonicalKey(s.axes[j].key) != key) continue;
         r.Fail(a.get(i), "axis[" + std::to_string(i) + "].key",
@@ -424,8 +524,11 @@ SweepSpec ParseSweepText(std::string_view text,
       }
     }
   }
-  CheckSize(r, root, s);
   CheckAxesChangeRuns(r, s);
+  if (s.scenario_axis)
+    s.axes.insert(s.axes.begin(),
+                  ScenarioAxis(s, scenario->source().begin.line));
+  CheckSize(r, root, s);
   return s;
 }
 

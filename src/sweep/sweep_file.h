@@ -5,7 +5,10 @@
 //
 //   description = "…"
 //   scenario = "noise"            # a shipped name or a .toml path (relative
-//                                 # to the sweep file)
+//                                 # to the sweep file); or a list of them,
+//                                 # ["nominal", "noise", …], or a named set
+//                                 # ("robustness", also inside a list): the
+//                                 # scenarios are then the first axis
 //   controllers = "all"           # or ["pd", "rfpt-maidcr", …]
 //   replicates = 10               # R; replicate r runs with seed = seed + r
 //   seed = 0                      # optional; default the scenario's seed
@@ -16,12 +19,16 @@
 //                                 #   spacing = "lin" | "log" }
 //
 // Cells are the Cartesian product of the axes (the first axis varies
-// slowest); run index = (cell · R + r) · C + c for controller c of C.
+// slowest); run index = (cell · R + r) · C + c for controller c of C. A list
+// of scenarios is the axis "scenario" before the [[axis]] tables; a single
+// name (not a set) is no axis, so a sweep file written before scenario lists
+// has the cells, run ids and store it had.
 //
 // Refused when parsed (ScenarioError naming the file): more than
 // kMaxSweepRuns runs, kMaxSweepCells cells or kMaxSweepScenarios
 // cells × replicates (the count in the message, e.g. "3.1e+20 runs"); a value
-// twice in an axis; one key as two axes (also spelled differently:
+// twice in an axis (a scenario twice in the list, also through a set); an
+// [[axis]] of key "scenario"; one key as two axes (also spelled differently:
 // disturbance.1.t0 and disturbance.01.t0); an axis that changes no run (seed
 // or duration when the sweep sets them, gains.<g> that every controller of the
 // sweep ignores or sets per controller, gains.<c>.<g> of a controller not in
@@ -71,8 +78,16 @@ struct SweepSpec {
   // `plugins = [...]`: plug-in libraries, relative to the sweep file, loaded
   // as the file is read (method §12).
   std::vector<std::filesystem::path> plugins;
-  std::string scenario;  // as written
-  std::filesystem::path scenario_file;
+  std::string scenario;  // as written (a list: its names joined by ", ")
+  std::filesystem::path scenario_file;  // the first scenario's
+  // Every scenario of the sweep, in order (one unless scenario_axis), and
+  // their files.
+  std::vector<std::string> scenarios;
+  std::vector<std::filesystem::path> scenario_files;
+  // `scenario` is a list or a set: axes[0] is the axis "scenario" whose values
+  // are `scenarios` (strings), and a cell's scenario file is
+  // scenario_files[its value index on axes[0]].
+  bool scenario_axis = false;
   std::vector<std::string> controllers;
   int replicates = 1;
   std::optional<uint64_t> seed;  // absent: the scenario's
@@ -90,7 +105,13 @@ struct SweepSpec {
   // kMaxSweepRuns).
   long cells() const;
   long runs() const;
+  // The scenario file of a cell, given its value indices on every axis.
+  const std::filesystem::path& ScenarioFileOf(
+      const std::vector<int>& values) const;
 };
+
+// The key of the scenario axis in the store and reports.
+inline constexpr const char* kScenarioAxisKey = "scenario";
 
 // The shipped sweeps' names (sorted), from DataDir()/sweeps/*.toml.
 std::vector<std::string> ShippedSweepNames();
