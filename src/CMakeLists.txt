@@ -91,7 +91,7 @@ endif()
 # Sweeps (method §10): specs, the SQLite store, statistics, reports.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 rfpt_library(rfpt_sweep sweep/store.cc sweep/stats.cc sweep/sweep_report.cc sweep/run_sweep.cc
-  sweep/merge.cc)
+  sweep/merge.cc sweep/leaderboard.cc)
 target_link_libraries(rfpt_sweep PUBLIC rfpt_sweep_spec rfpt_experiment rfpt_io rfpt_sim PRIVATE
                       PkgConfig::TOMLPP PkgConfig::SQLITE3)
 target_compile_definitions(rfpt_sweep PRIVATE RFPT_VERSION="${PROJECT_VERSION}")
@@ -112,6 +112,7 @@ add_executable(rfptbench
   cli/describe_command.cc
   cli/sweep_command.cc
   cli/tune_command.cc
+  cli/leaderboard_command.cc
   $<IF:$<BOOL:${RFPT_WITH_RENDER}>,cli/render_command.cc,cli/render_unavailable.cc>
 )
 target_link_libraries(rfptbench PRIVATE rfpt_core rfpt_sweep rfpt_tune CLI11::CLI11 rfpt_warnings)

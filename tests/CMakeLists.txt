@@ -41,6 +41,15 @@ rfpt_test(sweep_cli_test sweep_cli_test.cc)
 target_link_libraries(sweep_cli_test PRIVATE rfpt_sweep)
 target_compile_definitions(sweep_cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
 add_dependencies(sweep_cli_test rfptbench)
+rfpt_test(leaderboard_test leaderboard_test.cc)
+target_link_libraries(leaderboard_test PRIVATE rfpt_sweep)
+target_compile_definitions(leaderboard_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
+add_dependencies(leaderboard_test rfptbench)
+# Every number of a leaderboard.json recomputed from its stores in Python (method §10.1).
+add_test(NAME leaderboard_check
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/leaderboard/check_leaderboard.py
+                 $<TARGET_FILE:rfptbench> ${CMAKE_CURRENT_BINARY_DIR}/tmp/leaderboard_check)
+set_tests_properties(leaderboard_check PROPERTIES TIMEOUT 300)
 rfpt_test(tune_cli_test tune_cli_test.cc)
 target_compile_definitions(tune_cli_test PRIVATE RFPTBENCH_BIN="$<TARGET_FILE:rfptbench>")
 target_link_libraries(tune_cli_test PRIVATE rfpt_sweep)

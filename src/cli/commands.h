@@ -40,6 +40,7 @@ Command AddSweepCommand(CLI::App& app);
 Command AddSweepMergeCommand(CLI::App& app);
 Command AddSweepReportCommand(CLI::App& app);
 Command AddTuneCommand(CLI::App& app);
+Command AddLeaderboardCommand(CLI::App& app);
 
 // A duration option's check: a finite number > 0 (CLI11's own prints DBL_MAX).
 CLI::Validator PositiveSeconds();

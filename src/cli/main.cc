@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       AddRenderCommand(app),     AddPlantCheckCommand(app),
       AddDescribeCommand(app),   AddSweepCommand(app),
       AddSweepMergeCommand(app), AddSweepReportCommand(app),
-      AddTuneCommand(app)};
+      AddTuneCommand(app),       AddLeaderboardCommand(app)};
   // Plug-in controllers (method §12): --plugin before the subcommand or on
   // any subcommand that names controllers, and $RFPTBENCH_PLUGINS.
   const std::string plugin_help =

@@ -366,6 +366,29 @@ StoreRun ReadRun(const Statement& q, const StoreHeader& h) {
 
 }  // namespace
 
+void SweepStore::CheckColumns() const {
+  std::set<std::string> have;
+  {
+    Statement q(db_, "PRAGMA table_info(runs)", *this);
+    while (q.Step(*this)) have.insert(q.Text(1));
+  }
+  std::vector<std::string> want = {"run_id",     "run_index", "cell",
+                                   "controller", "replicate", "seed"};
+  for (const std::string& k : header_.axis_keys) want.push_back(AxisColumn(k));
+  want.insert(want.end(), {"status", "diverged_at"});
+  for (const std::string& m : MetricNames()) want.push_back(m);
+  want.insert(want.end(), {"wall_s", "ns_per_step"});
+  for (const std::string& c : want) {
+    if (have.count(c) == 0) {
+      Fail(
+          "not a store of this rfptbench's schema: its runs table has no "
+          "column \"" +
+          c + "\" (" + std::to_string(have.size()) +
+          " columns); run its sweep again with this version");
+    }
+  }
+}
+
 std::optional<StoreRun> SweepStore::Find(const std::string& run_id) const {
   Statement q(db_, SelectRuns(header_) + " WHERE run_id = ?", *this);
   q.Bind(1, run_id);

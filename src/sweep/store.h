@@ -98,6 +98,11 @@ class SweepStore {
   std::optional<StoreRun> Find(const std::string& run_id) const;
   // Every run, in run_index order.
   std::vector<StoreRun> Runs() const;
+  // Throws StoreError naming the first column of this version's runs table
+  // (every metric of MetricNames(), each axis) that the store lacks: a store
+  // of another schema. (Runs() alone would not notice: SQLite reads a quoted
+  // name that is no column as a string.)
+  void CheckColumns() const;
 
  private:
   void Exec(const std::string& sql) const;
