@@ -5,8 +5,8 @@ FUZZ_BUILD ?= build-fuzz
 JOBS       ?= 2
 RESULTS    ?= results
 
-.PHONY: all deps build build-compute test run sweep tune asan bench bench-instr fuzz format \
-        docs check-docs clean
+.PHONY: all deps build build-compute test run sweep leaderboard tune asan bench bench-instr fuzz \
+        format docs check-docs clean
 
 all: build
 
@@ -39,6 +39,12 @@ run: build
 # resumable: an interrupted `make sweep` continues where it stopped.
 sweep: build
 	@bash scripts/sweeps.sh $(BUILD) $(RESULTS)
+
+# Method §10.1's leaderboard on the paper's plant and the arm (sweeps/leaderboard-<plant>.toml:
+# every scenario of the plant × every controller × 10 replicates, default gains), resumable;
+# writes $(RESULTS)/leaderboard/<plant>/leaderboard.{json,md} and its figures.
+leaderboard: build
+	@bash scripts/leaderboard.sh $(BUILD) $(RESULTS)
 
 # Fair tuning (method §11): all 7 controllers on `disturbed`, budget 60, 3 replicates, 5 s runs;
 # writes $(RESULTS)/tuned/. The shipped scenarios/tuned/*.toml are its gain files.

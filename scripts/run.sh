@@ -31,6 +31,10 @@ rm -f "$results/sweeps/noise-qd-quick.sqlite" "$results/sweeps/noise-qd-quick.sq
   > /dev/null
 /usr/bin/python3 tools/sweep_figures.py "$results/sweeps/noise-qd-quick"
 echo
+echo "== rfptbench leaderboard: method §10.1 on reduced sweeps of coupled_vdp and planar_arm2"
+echo "   (every scenario × every controller × 3 replicates, 10 s; make leaderboard: the full ones)"
+bash scripts/leaderboard.sh "$build" "$results" quick
+echo
 echo "== rfptbench validate: the paper's claims (method §7)"
 status=0
 "$bin" validate --out "$results" --jobs 2 || status=$?

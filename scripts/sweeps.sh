@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# make sweep: every shipped sweep but the quick one, into RESULTS/sweeps/<name>.sqlite (a
-# re-run resumes), then its report and figures, then the results page if there is one.
+# make sweep: every shipped sweep but the quick and the leaderboard ones (make leaderboard),
+# into RESULTS/sweeps/<name>.sqlite (a re-run resumes), then its report and figures, then the
+# results page if there is one.
 set -euo pipefail
 build=${1:-build}
 results=${2:-results}
@@ -8,7 +9,7 @@ bin="$build/bin/rfptbench"
 mkdir -p "$results/sweeps"
 for f in sweeps/*.toml; do
   name=$(basename "$f" .toml)
-  case "$name" in *-quick) continue ;; esac
+  case "$name" in *-quick | leaderboard-*) continue ;; esac  # make leaderboard runs those
   echo "== rfptbench sweep $name"
   "$bin" sweep "$f" --jobs "${JOBS:-2}" --db "$results/sweeps/$name.sqlite"
   "$bin" sweep-report "$results/sweeps/$name.sqlite" > /dev/null

@@ -8,9 +8,12 @@
 #include <cmath>
 #include <csignal>
 #include <limits>
+#include <map>
 #include <set>
 
+#include "control/registry.h"
 #include "experiment/hash.h"
+#include "experiment/load_scenario.h"
 #include "io/data_dir.h"
 #include "io/report.h"
 #include "sim/stop.h"
@@ -617,6 +620,38 @@ values = ["noise"]
     EXPECT_THAT(e.what(),
                 HasSubstr("axis[0].key: \"scenario\" is not a scenario key"));
   }
+}
+
+// Every shipped sweep resolves; the leaderboard sweeps of a plant hold every
+// shipped scenario of that plant (its model file) and no other, every
+// controller and 10 replicates (the -quick ones 3).
+TEST(SweepScenarios, ShippedSweepsResolveAndLeaderboardsCoverTheirPlant) {
+  std::map<std::string, std::set<std::string>> by_model;  // stem → scenarios
+  for (const std::string& name : ShippedScenarioNames()) {
+    const Scenario s = LoadScenarioFile(ResolveScenario(name));
+    by_model[s.plant->path().stem().string()].insert(name);
+  }
+  int boards = 0;
+  for (const std::string& name : ShippedSweepNames()) {
+    const ResolvedSweep sweep(LoadSweepFile(ResolveSweepFile(name)),
+                              kDefaultMaxCycles);
+    EXPECT_GT(sweep.runs().size(), 0u) << name;
+    if (!name.starts_with("leaderboard-")) continue;
+    ++boards;
+    std::string plant = name.substr(std::string("leaderboard-").size());
+    const bool quick = plant.ends_with("-quick");
+    if (quick) plant.resize(plant.size() - std::string("-quick").size());
+    const SweepSpec& spec = sweep.spec();
+    EXPECT_TRUE(spec.scenario_axis) << name;
+    EXPECT_EQ(
+        std::set<std::string>(spec.scenarios.begin(), spec.scenarios.end()),
+        by_model[plant])
+        << name;
+    EXPECT_EQ(spec.controllers.size(), AllControllers().size()) << name;
+    EXPECT_EQ(spec.replicates, quick ? 3 : 10) << name;
+    EXPECT_TRUE(spec.gains.empty()) << name;  // the scenarios' own gains
+  }
+  EXPECT_EQ(boards, 4);
 }
 
 TEST(SweepStore, InsertsReadsBackAndRefusesConflicts) {

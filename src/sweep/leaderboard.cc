@@ -380,6 +380,11 @@ long CellsWon(const LeaderboardEntry& e, size_t cells) {
   return std::lround(e.share_won * static_cast<double>(cells));
 }
 
+// "1 cell", "3 cells".
+std::string Cells(long n) {
+  return std::to_string(n) + (n == 1 ? " cell" : " cells");
+}
+
 std::string WithInterval(double v, Interval95 i, int digits = 3) {
   return Fixed(v, digits) + " [" + Fixed(i.lo, digits) + ", " +
          Fixed(i.hi, digits) + "]";
@@ -407,12 +412,24 @@ std::string LeaderboardVerdict(const LeaderboardInput& in,
     const bool overlap = next.iqm_ci.lo <= top.iqm_ci.hi;
     v += "; next is " + next.controller + ", " +
          WithInterval(next.iqm, next.iqm_ci) + ", winning " +
-         std::to_string(CellsWon(next, C)) + " cells. " + top.controller +
-         " beats " + next.controller + " in " + Fixed(p, 2) + " [" +
-         Fixed(pi.lo, 2) + ", " + Fixed(pi.hi, 2) + "] of the paired runs" +
+         Cells(CellsWon(next, C)) + ". " + top.controller + " beats " +
+         next.controller + " in " + Fixed(p, 2) + " [" + Fixed(pi.lo, 2) +
+         ", " + Fixed(pi.hi, 2) + "] of the paired runs" +
          (overlap ? ", and their IQM intervals overlap: the order of the two "
                     "is not settled by these runs"
                   : "; their IQM intervals do not overlap");
+    // The controller that beats the first most often, when one does more
+    // often than not: the IQM and P can disagree.
+    size_t rival = order[1];
+    for (const size_t k : order) {
+      if (r.p_beats[k][order[0]] > r.p_beats[rival][order[0]]) rival = k;
+    }
+    if (r.p_beats[rival][order[0]] > 0.5) {
+      const Interval95 ri = r.p_beats_ci[rival][order[0]];
+      v += ". Yet " + r.entries[rival].controller + " beats " + top.controller +
+           " in " + Fixed(r.p_beats[rival][order[0]], 2) + " [" +
+           Fixed(ri.lo, 2) + ", " + Fixed(ri.hi, 2) + "] of the paired runs";
+    }
   }
   // The most cells won, when that is not the IQM's first.
   size_t most = order[0];
@@ -421,7 +438,8 @@ std::string LeaderboardVerdict(const LeaderboardInput& in,
   }
   if (most != order[0]) {
     v += ". " + r.entries[most].controller + " wins the most cells (" +
-         std::to_string(CellsWon(r.entries[most], C)) + ")";
+         std::to_string(CellsWon(r.entries[most], C)) + " of " +
+         std::to_string(C) + ")";
   }
   std::vector<std::string> diverging;
   for (const size_t k : order) {
