@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # make bench: Google Benchmark's JSON in RESULTS/bench.json (step_bench) and
-# RESULTS/bench_sweep.json (sweep_bench; RFPT_BENCH_SWEEP=0 skips it), and the tables in
-# RESULTS/bench.md.
+# RESULTS/bench_sweep.json (sweep_bench; RFPT_BENCH_SWEEP=0 skips it), the tables in
+# RESULTS/bench.md and their ratios drawn in RESULTS/bench_ratios.{png,svg}.
 set -euo pipefail
 build=${1:-build}
 results=${2:-results}
@@ -21,6 +21,7 @@ if [ "${RFPT_BENCH_SWEEP:-1}" = 1 ]; then
   mv "$tmp" "$results/bench_sweep.json"
   sweep_args=(--sweep "$results/bench_sweep.json")
 fi
-/usr/bin/python3 tools/bench_table.py "$results/bench.json" "$results/bench.md" "${sweep_args[@]}"
+/usr/bin/python3 tools/bench_table.py "$results/bench.json" "$results/bench.md" "${sweep_args[@]}" \
+  --figure "$results/bench_ratios"
 echo "wrote $results/bench.json and $results/bench.md" >&2
 cat "$results/bench.md"

@@ -8,7 +8,10 @@ episodes are the paper's plant (coupled_vdp).
 With repetitions, a benchmark's row is its fastest repetition by default: on a shared machine
 other work only ever adds time, so the fastest is the least disturbed (--statistic median
 gives Google Benchmark's medians instead).
+With --figure STEM, the same ratios are also drawn as one figure, STEM.{png,svg}: a
+benchmark per row, its ratio on a log axis, a colour and marker per plant.
 Usage: tools/bench_table.py BENCH_JSON OUT_MD [--statistic min|median] [--sweep SWEEP_JSON]
+       [--figure STEM]
 """
 import argparse
 import json
@@ -21,6 +24,8 @@ def main() -> int:
     parser.add_argument("bench_json", help="Google Benchmark JSON output")
     parser.add_argument("out_md", help="Markdown table to write")
     parser.add_argument("--sweep", help="sweep_bench's JSON: adds the sweep table")
+    parser.add_argument("--figure", metavar="STEM",
+                        help="also draw the ratios as STEM.png and STEM.svg")
     parser.add_argument("--statistic", choices=["min", "median"], default="min",
                         help="which repetition a row shows: the fastest (default) or the median")
     args = parser.parse_args()
@@ -85,17 +90,21 @@ def main() -> int:
         plant = plant_of(name)
         return (group, plants.index(plant) if plant in plants else 0, name)
 
+    ratios = []  # (benchmark, plant, ratio) for the figure, in the table's order
     for b in sorted(runs, key=order):
         name = b["name"]
         if name.startswith("BM_Episode"):
             per_step = b.get("ns_per_step", float("nan"))
             counters = f"{per_step:.0f} ns/step, {b.get('realtime_factor', float('nan')):.0f}× real time"
             lines.append(f"| {name} | {ns(b) / 1e6:.1f} ms per episode | {per_step / ns(bare):.2f} | {counters} |")
+            ratios.append((name, "coupled_vdp", per_step / ns(bare)))
             continue
         # each plant's rows over its own bare step (a scene file over its physics file's)
         floor = by_name.get("BM_BareStep/" + plant_of(name), bare)
         ratio = "" if name.startswith("BM_ControllerCompute/") else f"{ns(b) / ns(floor):.2f}"
         lines.append(f"| {name} | {ns(b):.1f} ns | {ratio} | |")
+        if ratio:
+            ratios.append((name, plant_of(name), ns(b) / ns(floor)))
     if args.sweep:
         try:
             with open(args.sweep, encoding="utf-8") as f:
@@ -116,11 +125,53 @@ def main() -> int:
                          f"{b['cycles_per_s']:.3g} | {100 * b['overhead']:.1f} % |")
         if one and two:
             lines += ["", f"Scaling from 1 to 2 threads: {ns(one) / ns(two):.2f}×."]
+    if args.figure:
+        draw_ratios(ratios, plants, args.figure, how)
     tmp = args.out_md + ".tmp"
     with open(tmp, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(tmp, args.out_md)
     return 0
+
+
+def draw_ratios(ratios, plants, stem, how):
+    """One row per benchmark (the table's order, top to bottom), its ratio to the plant's
+    bare step on a log axis; a colour and marker per plant. Written under temporary names."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import matplotlib.ticker as ticker
+    colours = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
+    markers = ["o", "s", "^", "D", "v", "P"]
+    fig, ax = plt.subplots(figsize=(8.5, 0.9 + 0.17 * len(ratios)))
+    y = list(range(len(ratios)))[::-1]
+    seen = set()
+    for (name, plant, ratio), yi in zip(ratios, y):
+        k = plants.index(plant) if plant in plants else 0
+        label = None if plant in seen else plant
+        seen.add(plant)
+        ax.plot([1, ratio], [yi, yi], color=colours[k % len(colours)], linewidth=0.8, alpha=0.5)
+        ax.plot([ratio], [yi], marker=markers[k % len(markers)], linestyle="none",
+                color=colours[k % len(colours)], markersize=5, label=label)
+    ax.set_yticks(y, [name for name, _, _ in ratios], fontsize=7)
+    ax.set_xscale("log")
+    plain = ticker.FuncFormatter(lambda v, _: f"{v:g}")
+    ax.xaxis.set_major_formatter(plain)
+    ax.xaxis.set_minor_formatter(ticker.FuncFormatter(
+        lambda v, _: f"{v:g}" if f"{v:g}"[0] in "25" else ""))
+    ax.tick_params(axis="x", which="both", labelsize=7)
+    ax.axvline(1, color="black", linewidth=0.8)
+    ax.set_ylim(-0.8, len(ratios) - 0.2)
+    ax.set_xlabel("time per step ÷ the plant's bare MuJoCo step (same run)")
+    ax.set_title(f"Run time over each plant's bare step ({how})", fontsize=9)
+    ax.grid(True, axis="x", which="both", alpha=0.3)
+    ax.legend(title="plant", fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        tmp = f"{stem}.tmp.{ext}"
+        fig.savefig(tmp, format=ext, dpi=110, bbox_inches="tight")
+        os.replace(tmp, f"{stem}.{ext}")
+    plt.close(fig)
 
 
 if __name__ == "__main__":

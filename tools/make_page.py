@@ -2,8 +2,10 @@
 """Write RESULTS_DIR/index.html: one self-contained page with everything a run produced.
 
 Reads summary.json (required; its metadata names the controllers, plants and scenarios),
-validate.json, bench.md, figures/captions.json (from tools/figures.py) and
-videos/<scenario>.mp4; anything optional that is absent is
+validate.json, leaderboard/<plant>/leaderboard.json (rfptbench leaderboard, with
+tools/leaderboard_figures.py's figures; a plant's full leaderboard is preferred to its
+"-quick" one), bench.md and bench_ratios.png (tools/bench_table.py), figures/captions.json
+(from tools/figures.py) and videos/<scenario>.mp4; anything optional that is absent is
 named on the page instead of leaving a broken element.  All links are relative, so the
 folder can be zipped and mailed.  Inline CSS only: no scripts, fonts or CDNs.
 """
@@ -42,7 +44,11 @@ CSS = """
 body { font: 15px/1.45 system-ui, sans-serif; margin: 0 auto; max-width: 1180px;
        padding: 0 1.2em 3em; color: #1b1b1b; }
 h1 { margin-top: 1em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: .2em; margin-top: 2em; }
-table { border-collapse: collapse; margin: .8em 0; font-variant-numeric: tabular-nums; }
+table { border-collapse: collapse; margin: .8em 0; font-variant-numeric: tabular-nums;
+        max-width: 100%; }
+td, th { overflow-wrap: break-word; }
+p.verdict { font-size: 16px; background: #f5f8fc; border-left: 4px solid #2a6db0;
+            padding: .6em .9em; }
 th, td { border: 1px solid #c8c8c8; padding: .25em .6em; }
 th { background: #f0f0f0; } td.num { text-align: right; }
 td.best { font-weight: bold; } td.div { background: #fde2e1; }
@@ -271,11 +277,35 @@ def markdown_to_html(md):
 
 
 def bench_section(results):
+    """The ratios to each plant's bare step as one figure (bench_ratios.png, drawn by
+    tools/bench_table.py --figure), and bench.md's tables folded beneath it."""
     path = os.path.join(results, "bench.md")
     if not os.path.exists(path):
         return "<p class=missing>Run time not measured in this run — run <code>make bench</code>.</p>"
     with open(path, encoding="utf-8") as f:
-        return markdown_to_html(f.read()) + "<p><small>From <a href='bench.md'>bench.md</a>.</small></p>"
+        md = f.read()
+    # the first paragraph (where and how it was measured) stays outside the fold
+    head, _, rest = md.partition("\n\n")
+    if "|" in head:
+        head, rest = "", md
+    out = [markdown_to_html(head)] if head else []
+    if os.path.exists(os.path.join(results, "bench_ratios.png")):
+        caption = ("Time per closed-loop step (and per episode step) over its plant's bare "
+                   "MuJoCo step measured in the same run, per benchmark (log scale); the "
+                   "numbers are in the table below")
+        svg = (f" <a href='{url('bench_ratios.svg')}'>SVG</a>"
+               if os.path.exists(os.path.join(results, "bench_ratios.svg")) else "")
+        out.append(f"<figure id='bench-ratios'><img src='{url('bench_ratios.png')}' "
+                   f"alt='{esc(caption)}'><figcaption>{esc(caption)}.{svg}</figcaption>"
+                   "</figure>")
+    else:
+        out.append("<p class=missing>No <code>bench_ratios.png</code> in this folder: the "
+                   "ratios are in the table only (<code>tools/bench_table.py --figure</code> "
+                   "draws them).</p>")
+    out.append("<details class=bench><summary>The run-time tables (bench.md)</summary>"
+               + markdown_to_html(rest) + "</details>")
+    out.append("<p><small>From <a href='bench.md'>bench.md</a>.</small></p>")
+    return "\n".join(out)
 
 
 def figures_section(results):
@@ -373,17 +403,19 @@ def tuned_section(results):
             return f"<td class='num div'>diverged at {esc(t)} s</td>"
         return f"<td class=num>{esc(number(run.get('rms_e'), '.3g') or '—')}</td>"
 
-    out = ["<table class=tuned><tr><th rowspan=2>controller</th>"]
-    out += [f"<th colspan=2>{esc(s)}</th>" for s in scens]
-    out.append("</tr><tr>" + "<th>default</th><th>tuned</th>" * len(scens) + "</tr>")
+    # A scenario per pair of rows (default, tuned) and a controller per column: as many
+    # columns as controllers, whatever the number of scenarios, so it fits the page.
+    out = ["<table class=tuned><tr><th>scenario</th><th>gains</th>"]
+    out += [f"<th>{esc(c)}</th>" for c in ctrls]
+    out.append("</tr>")
     druns = dict(default[0]) if default else {}
     if robust:
         druns.update(robust[0])
-    for c in ctrls:
-        out.append(f"<tr><th>{esc(c)}</th>")
-        for sc in scens:
-            out.append(cell(druns.get((c, sc))) + cell(truns.get((c, sc))))
-        out.append("</tr>")
+    for sc in scens:
+        out.append(f"<tr><th rowspan=2>{esc(sc)}</th><th>default</th>"
+                   + "".join(cell(druns.get((c, sc))) for c in ctrls) + "</tr>")
+        out.append("<tr class=tuned-row><th>tuned</th>"
+                   + "".join(cell(truns.get((c, sc))) for c in ctrls) + "</tr>")
     out.append("</table>")
     reps = sorted({r.get("replicate") for r in truns.values() if r.get("replicate") is not None})
     text = ("<p>RMS ‖e‖ [m] with each scenario's gains (the paper's; the comparison and "
@@ -406,6 +438,98 @@ def tuned_section(results):
             text += ("<details><summary>The tuning's report: held-out replicates and the other "
                      "scenarios</summary>" + markdown_to_html(f.read()) + "</details>")
     return text + "".join(out)
+
+
+def shown_leaderboards(results):
+    """RESULTS_DIR/leaderboard/<name>/leaderboard.json, one per plant: <plant>'s own, else
+    its "<plant>-quick" (make run's reduced one)."""
+    found = {}
+    for path in sorted(glob.glob(os.path.join(results, "leaderboard", "*", "leaderboard.json"))):
+        name = os.path.basename(os.path.dirname(path))
+        plant = name.removesuffix("-quick")
+        if plant not in found or name == plant:
+            found[plant] = path
+    return [found[p] for p in sorted(found, key=lambda p: (p != "coupled_vdp", p))]
+
+
+def leaderboard_section(results):
+    """Method §10.1's leaderboards: the verdict rfptbench leaderboard wrote from the numbers,
+    the performance profiles, the ranking, P(k beats k'), and leaderboard.md folded."""
+    def fmt(v, f=".3f"):
+        return "∞" if v is None else format(v, f)  # null: +inf in leaderboard.json
+
+    paths = shown_leaderboards(results)
+    if not paths:
+        return ("<p class=missing>No leaderboard in this folder — run <code>make "
+                "leaderboard</code> (or <code>rfptbench leaderboard STORE… --out "
+                "RESULTS_DIR/leaderboard/NAME</code>).</p>")
+    out = []
+    for path in paths:
+        folder = os.path.dirname(path)
+        rel = os.path.relpath(folder, results).split(os.sep)
+        name = rel[-1]
+        doc = load_json(results, os.path.relpath(path, results), required=True)
+        try:
+            verdict, entries, ranking = doc["verdict"], doc["entries"], doc["ranking"]
+            stores = ", ".join(st["name"] for st in doc["stores"])
+            ncells, reps, metric = len(doc["cells"]), doc["replicates"], doc["metric"]
+            by_name = {e["controller"]: e for e in entries}
+            rows = [by_name[c] for c in ranking]
+        except (KeyError, TypeError) as e:
+            raise InputError(f"malformed {path}: {e}")
+        quick = " (the reduced sweep of <code>make run</code>; <code>make leaderboard</code> " \
+                "runs the full one)" if name.endswith("-quick") else ""
+        out.append(f"<h3 id='leaderboard-{esc(name)}'>{esc(name)}</h3>")
+        out.append(f"<p class=verdict>{esc(verdict)}</p>")
+        out.append(f"<p><small>{ncells} cells of <code>{esc(stores)}</code> × {reps} paired "
+                   f"replicates, metric <code>{esc(metric)}</code>{quick}. Scores are ratios to "
+                   "the best median of each cell; the IQM and P(k beats k') intervals are "
+                   "stratified bootstrap 95 % intervals, the divergence intervals Wilson's "
+                   "(method §10.1).</small></p>")
+        table = ["<table class=leaderboard><tr><th>rank</th><th>controller</th>"
+                 "<th>IQM score [95 % CI]</th><th>cells won</th><th>profile area</th>"
+                 "<th>diverged [95 % Wilson]</th></tr>"]
+        for i, e in enumerate(rows):
+            lo, hi = e["iqm_ci95"]
+            dlo, dhi = e["divergence_wilson95"]
+            table.append(
+                f"<tr><td class=num>{i + 1}</td><th>{esc(e['controller'])}</th>"
+                f"<td class=num>{fmt(e['iqm'])} [{fmt(lo)}, {fmt(hi)}]</td>"
+                f"<td class=num>{round(e['share_won'] * ncells)}/{ncells}</td>"
+                f"<td class=num>{fmt(e['profile_area'])}</td>"
+                f"<td class=num>{e['diverged']}/{e['runs']} "
+                f"[{100 * dlo:.0f}, {100 * dhi:.0f}] %</td></tr>")
+        table.append("</table>")
+        # the profile first, then the ranking, then the other figures
+        figures = load_json(results, os.path.join(*rel, "figures.json"), required=False) or []
+        figures = sorted(figures, key=lambda f: f.get("file") != "profile")
+        for k, fig in enumerate(figures):
+            png = os.path.join(folder, fig["file"] + ".png")
+            if not os.path.exists(png):
+                out.append(f"<p class=missing>Figure <code>{esc(fig['file'])}.png</code> is "
+                           "missing.</p>")
+            else:
+                src, svg = url(*rel, fig["file"] + ".png"), url(*rel, fig["file"] + ".svg")
+                out.append(f"<figure><img src='{src}' alt='{esc(fig['caption'])}'>"
+                           f"<figcaption>{esc(fig['caption'])}. <a href='{svg}'>SVG</a>"
+                           "</figcaption></figure>")
+            if k == 0:
+                out.append("".join(table))
+        if not figures:
+            out.append("<p class=missing>No figures beside this leaderboard — run "
+                       f"<code>tools/leaderboard_figures.py {esc('/'.join(rel))}</code>.</p>")
+            out.append("".join(table))
+        md_path = os.path.join(folder, "leaderboard.md")
+        if os.path.exists(md_path):
+            with open(md_path, encoding="utf-8") as f:
+                md = f.read()
+            out.append("<details class=leaderboard><summary>All the tables "
+                       "(leaderboard.md): P(k beats k'), the score of every cell, what this "
+                       "cannot tell</summary>" + markdown_to_html(md) + "</details>")
+        links = [f"<a href='{url(*rel, n)}'>{n}</a>" for n in ("leaderboard.json",
+                                                               "leaderboard.md")]
+        out.append(f"<p><small>Data: {', '.join(links)}.</small></p>")
+    return "\n".join(out)
 
 
 def sweeps_section(results):
@@ -496,6 +620,8 @@ def build_page(results):
         f"initial ‖Θ̂ − Θ‖ = {p['initial_theta_err']:.4g}" for p in plants.values())
     stamp = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
     sections = [
+        ("leaderboard", "Leaderboard across scenarios (method §10.1)",
+         leaderboard_section(results)),
         ("comparison", "Comparison of the controllers",
          f"<p>{esc(about)}. ‖Θ̂ − Θ‖ is the Euclidean norm of the final estimate's error over "
          f"the plant's parameters in their SI units ({esc(plant_text)}). Bold: the best value of a column (not of ns/step: the runs of a compare share the cores, so its wall-clock times are noisy; the run-time comparison is in <a href='#runtime'>Run time</a>); red: the run diverged (its metrics are "

@@ -3,9 +3,10 @@
 
 For every REPORT_DIR/report.json given (or every RESULTS_DIR/sweeps/*/report.json), writes
 into that folder, per metric of the report:
-  - a 1-D sweep: <metric>.{png,svg}, the metric against the axis, one line per controller
-    (the mean, with its 95 % bootstrap interval as a band, the median as markers), and the
-    divergence rate below it;
+  - a 1-D sweep: <metric>.{png,svg}, the metric against the axis, one line per controller,
+    each with its own colour, marker and dash pattern so that lines on top of each other stay
+    visible (the mean, hollow markers, with its 95 % bootstrap interval as a band; the median
+    as small filled markers), and the divergence rate below it;
   - a 2-D sweep: <metric>.{png,svg}, a heat map of the median per controller;
 and figures.json (file, metric, caption) for tools/make_page.py.
 """
@@ -28,6 +29,10 @@ plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
                      "svg.hashsalt": "rfptbench"})
 COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
            "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
+# With colour, a marker and a dash pattern per controller: lines that lie on top of each
+# other stay visible (the markers of one show through the dashes of another).
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*", "<", ">"]
+DASHES = ["-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (3, 1, 1, 1, 1, 1)), (0, (1, 1))]
 
 
 class InputError(Exception):
@@ -94,18 +99,24 @@ def fig_1d(doc, metric):
         hi = [s["mean_ci95"][1] if finite(s["mean_ci95"][1]) else math.nan for s in stats]
         med = [s["median"] if finite(s["median"]) else math.nan for s in stats]
         colour = COLOURS[i % len(COLOURS)]
-        ax.plot(x, mean, "-", color=colour, label=c, linewidth=1.4)
-        ax.fill_between(x, lo, hi, color=colour, alpha=0.18, linewidth=0)
-        ax.plot(x, med, "o", color=colour, markersize=3.5)
+        marker, dash = MARKERS[i % len(MARKERS)], DASHES[i % len(DASHES)]
+        # the mean: a line with the controller's dash and its marker hollow; the median:
+        # the same marker small and filled
+        ax.plot(x, mean, linestyle=dash, marker=marker, markerfacecolor="none", markersize=6,
+                color=colour, label=c, linewidth=1.4)
+        ax.fill_between(x, lo, hi, color=colour, alpha=0.12, linewidth=0)
+        ax.plot(x, med, linestyle="none", marker=marker, color=colour, markersize=2.5)
         all_y += [v for v in mean + lo + hi if finite(v)]
-        ax_div.plot(x, [100 * r[1]["divergence_rate"] for r in rows], "o-", color=colour,
-                    markersize=3, linewidth=1.0)
+        ax_div.plot(x, [100 * r[1]["divergence_rate"] for r in rows], linestyle=dash,
+                    marker=marker, markerfacecolor="none", color=colour, markersize=4,
+                    linewidth=1.0)
     if axis.get("spacing") == "log":
         ax.set_xscale("log")
     if all_y and positive(all_y):
         ax.set_yscale("log")
     ax.set_ylabel(metric)
-    ax.set_title(f"{doc['name']}: {metric} (mean, 95 % bootstrap band; dots: median)")
+    ax.set_title(f"{doc['name']}: {metric} (mean: hollow markers, 95 % bootstrap band; "
+                 "small filled markers: median)")
     ax.legend(ncol=4, loc="best")
     ax_div.set_ylabel("diverged [%]")
     ax_div.set_ylim(-5, 105)

@@ -2,11 +2,11 @@
 # Test fixture for the figure and page tests: a real but short results folder, made by the
 # suite's own commands (compare and validate on the defaults cut to 2 s, two 2 s draft videos;
 # compare on the chain's two scenarios, 2 s, in RESULTS-chain3, and on the arm's in
-# RESULTS-arm; a tiny sweep's report).
+# RESULTS-arm; a tiny sweep's report; a tiny leaderboard; a few benchmarks briefly).
 set -euo pipefail
 bin=$1
 out=$2
-rm -rf "$out" "$out-chain3" "$out-arm" "$out-sweep.toml"
+rm -rf "$out" "$out-chain3" "$out-arm" "$out-sweep.toml" "$out-board.toml"
 "$bin" compare --duration 2 --jobs 2 --out "$out" > /dev/null
 "$bin" compare -s chain3-nominal,chain3-disturbed --duration 2 --jobs 2 --out "$out-chain3" \
   > /dev/null
@@ -14,8 +14,9 @@ rm -rf "$out" "$out-chain3" "$out-arm" "$out-sweep.toml"
 "$bin" validate --jobs 2 --out "$out" > /dev/null
 rc=0  # the shipped tuned gains (method §11); exit 3: a run diverged, which the page shows
 data="$(cd "$(dirname "$0")/../.." && pwd)"
-"$bin" compare --gains "$data/scenarios/tuned" --duration 2 --replicate 1000 --jobs 2 \
-  --out "$out/tuned-gains" \
+# on make run's scenarios (nominal, disturbed and the robustness set: the widest table)
+"$bin" compare --gains "$data/scenarios/tuned" -s nominal,disturbed,robustness --duration 2 \
+  --replicate 1000 --jobs 2 --out "$out/tuned-gains" \
   > /dev/null 2>&1 || rc=$?
 if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi
 rc=0  # exit 3: a run diverged, which the page shows
@@ -38,6 +39,26 @@ mkdir -p "$out/sweeps"
 "$bin" sweep "$out-sweep.toml" --jobs 2 --db "$out/sweeps/tiny.sqlite" > /dev/null 2>&1
 "$bin" sweep-report "$out/sweeps/tiny.sqlite" --metrics rms_e,tv_F > /dev/null
 /usr/bin/python3 "$tools/sweep_figures.py" "$out/sweeps/tiny" > /dev/null
+# A tiny leaderboard (method §10.1) over a scenario list, its figures, as make run makes them.
+cat > "$out-board.toml" <<'TOML'
+description = "page fixture: two scenarios, three controllers, two replicates, 0.5 s"
+scenario = ["nominal", "noise"]
+controllers = ["pd", "ct", "rfpt-maidcr"]
+replicates = 2
+duration = 0.5
+TOML
+mkdir -p "$out/leaderboard"
+"$bin" sweep "$out-board.toml" --jobs 2 --db "$out/leaderboard/tiny.sqlite" > /dev/null 2>&1
+"$bin" leaderboard "$out/leaderboard/tiny.sqlite" --out "$out/leaderboard/tiny" > /dev/null
+/usr/bin/python3 "$tools/leaderboard_figures.py" "$out/leaderboard/tiny" > /dev/null
+# The run-time section: a few of step_bench's benchmarks, briefly, table and figure.
+step_bench="$(dirname "$bin")/step_bench"
+if [ -x "$step_bench" ]; then
+  "$step_bench" --benchmark_filter='BM_BareStep|BM_ClosedLoopStep/' --benchmark_min_time=0.01 \
+    --benchmark_out="$out/bench.json" --benchmark_out_format=json > /dev/null
+  /usr/bin/python3 "$tools/bench_table.py" "$out/bench.json" "$out/bench.md" \
+    --figure "$out/bench_ratios"
+fi
 for s in nominal disturbed; do
   "$bin" render -s "$s" -c pd,aidcr,rfpt-maidcr --duration 2 --width 960 --height 360 \
     --quality draft -o "$out/videos/$s.mp4" > /dev/null

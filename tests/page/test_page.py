@@ -5,9 +5,12 @@
       [--expect-videos 2] [--video-seconds 20] [--timeout 60]
 
 Runs tools/make_page.py on RESULTS_DIR, serves the folder on a localhost port, opens
-index.html and checks: every <img> loaded (complete, naturalWidth > 0) and there is one per
-figure in figures/captions.json; the comparison table has a row per controller and the
-validate table a row per check; the run-time table (or 'not measured in this run'); exactly
+index.html at 1 400 px and checks: every <img> loaded (complete, naturalWidth > 0) and there is
+one per figure in figures/captions.json (and per leaderboard, sweep, tuning and run-time
+figure); no table is wider than the page, with every <details> opened; the page opens with
+the leaderboard and its verdict as leaderboard.json has it; the comparison table has a row
+per controller and the validate table a row per check; the run-time table (or 'not
+measured in this run'); exactly
 --expect-videos <video> elements (a note for each absent one), each reaching
 readyState >= 2 with a duration within one frame (1/30 s) of --video-seconds; no SEVERE
 console entries.  Saves a full-page screenshot to SCREENSHOT_PNG.  Exits 1 with one line per
@@ -35,7 +38,7 @@ CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic
                   "--no-first-run", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
                   "--mute-audio", "--autoplay-policy=no-user-gesture-required",
-                  "--window-size=1280,1000"]
+                  "--window-size=1400,1000"]
 
 
 def fail(msg):
@@ -145,6 +148,11 @@ def check_page(driver, base, args, errors):
                 nfig += min(1, len(json.load(f)))
         # and the tuning's convergence figure, when make tune wrote one
         nfig += os.path.exists(os.path.join(results, "tuned", "convergence.png"))
+        # and the run-time figure, and each leaderboard's figures
+        nfig += os.path.exists(os.path.join(results, "bench_ratios.png"))
+        for board in shown_leaderboards(results):
+            with open(os.path.join(os.path.dirname(board), "figures.json")) as f:
+                nfig += len(json.load(f))
         if len(imgs) != nfig:
             errors.append(f"{len(imgs)} <img> on the page, {captions} and the sweep "
                           f"reports list {nfig} figures")
@@ -155,6 +163,9 @@ def check_page(driver, base, args, errors):
         errors.append(f"{nsweeps} sweep reports but {tables} sweep tables on the page")
     print(f"test_page: {len(imgs)} images checked")
 
+    check_widths(driver, errors)
+    check_leaderboard(driver, results, errors)
+
     with open(os.path.join(results, "summary.json")) as f:
         ncontrollers = len({r["controller"] for r in json.load(f)["runs"]})
     rows = driver.execute_script("return document.querySelectorAll('table.compare tr').length")
@@ -163,11 +174,18 @@ def check_page(driver, base, args, errors):
     tuned_summary = os.path.join(results, "tuned-gains", "summary.json")
     if os.path.exists(tuned_summary):
         with open(tuned_summary) as f:
-            ntuned = len({r["controller"] for r in json.load(f)["runs"]})
+            truns = json.load(f)["runs"]
+        ntuned = len({r["controller"] for r in truns})
+        nscen = len({r["scenario"] for r in truns})
+        # a heading row, then a default and a tuned row per scenario; a column per controller
         trows = driver.execute_script(
             "return document.querySelectorAll('#tuned table.tuned tr').length")
-        if trows != ntuned + 2:
-            errors.append(f"tuned table has {trows - 2} controller rows, expected {ntuned}")
+        tcols = driver.execute_script(
+            "return document.querySelectorAll('#tuned table.tuned tr:first-child th').length")
+        if trows != 2 * nscen + 1 or tcols != ntuned + 2:
+            errors.append(f"tuned table has {trows} rows and {tcols} heading cells, expected "
+                          f"{2 * nscen + 1} rows ({nscen} scenarios) and {ntuned + 2} "
+                          f"({ntuned} controllers)")
     bold_timing = driver.execute_script("""
         const heads = [...document.querySelectorAll('table.compare tr:nth-child(2) th')]
             .map(t => t.innerText);
@@ -228,6 +246,67 @@ def check_page(driver, base, args, errors):
     for entry in driver.get_log("browser"):
         if entry.get("level") == "SEVERE":
             errors.append(f"console error: {entry.get('message')}")
+
+
+def shown_leaderboards(results):
+    """make_page's rule: per plant its full leaderboard, else its '-quick' one."""
+    found = {}
+    for path in sorted(glob.glob(os.path.join(results, "leaderboard", "*", "leaderboard.json"))):
+        name = os.path.basename(os.path.dirname(path))
+        plant = name.removesuffix("-quick")
+        if plant not in found or name == plant:
+            found[plant] = path
+    return list(found.values())
+
+
+def check_widths(driver, errors):
+    """No table wider than the page at this window size, with every <details> open (what a
+    reader who unfolds them sees): each table inside the body's content box."""
+    wide = driver.execute_script("""
+        document.querySelectorAll('details').forEach(d => { d.open = true; });
+        const body = document.body, style = getComputedStyle(body);
+        const box = body.getBoundingClientRect();
+        const left = box.left + parseFloat(style.paddingLeft) - 0.5;
+        const right = Math.min(box.right - parseFloat(style.paddingRight),
+                               document.documentElement.clientWidth) + 0.5;
+        const out = [];
+        document.querySelectorAll('table').forEach(t => {
+          const r = t.getBoundingClientRect();
+          if (r.left < left || r.right > right) {
+            const section = t.closest('section');
+            out.push(`table.${t.className || '?'} in #${section ? section.id : '?'}: ` +
+                     `${Math.round(r.width)} px from ${Math.round(r.left)} to ` +
+                     `${Math.round(r.right)}, the page's column is ${Math.round(left)} to ` +
+                     `${Math.round(right)}`);
+          }
+        });
+        document.querySelectorAll('details').forEach(d => { d.open = false; });
+        return [out, document.querySelectorAll('table').length,
+                document.documentElement.clientWidth];""")
+    out, ntables, width = wide
+    errors += [f"wider than the page: {w}" for w in out]
+    print(f"test_page: {ntables} tables within the page at {width} px")
+
+
+def check_leaderboard(driver, results, errors):
+    """The page opens with the leaderboard, each with the verdict leaderboard.json holds."""
+    boards = shown_leaderboards(results)
+    first = driver.execute_script("return document.querySelector('section').id")
+    if first != "leaderboard":
+        errors.append(f"the page's first section is #{first}, not #leaderboard")
+    verdicts = driver.execute_script(
+        "return [...document.querySelectorAll('#leaderboard p.verdict')].map(p => p.innerText)")
+    want = []
+    for path in boards:
+        with open(path, encoding="utf-8") as f:
+            want.append(json.load(f)["verdict"])
+    if sorted(v.strip() for v in verdicts) != sorted(w.strip() for w in want):
+        errors.append(f"{len(verdicts)} verdicts on the page, {len(want)} leaderboards; or a "
+                      "verdict differs from its leaderboard.json")
+    profiles = driver.execute_script(
+        "return document.querySelectorAll(\"#leaderboard img[src$='profile.png']\").length")
+    if boards and profiles != len(boards):
+        errors.append(f"{profiles} profile figures in #leaderboard, {len(boards)} leaderboards")
 
 
 def wait_video(driver, k, deadline):
