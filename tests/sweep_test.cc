@@ -641,6 +641,9 @@ TEST(SweepScenarios, ShippedSweepsResolveAndLeaderboardsCoverTheirPlant) {
     std::string plant = name.substr(std::string("leaderboard-").size());
     const bool quick = plant.ends_with("-quick");
     if (quick) plant.resize(plant.size() - std::string("-quick").size());
+    // "<plant>-lqr": the plant's board on the shipped lqr-tuned gains.
+    const bool lqr = plant.ends_with("-lqr");
+    if (lqr) plant.resize(plant.size() - std::string("-lqr").size());
     const SweepSpec& spec = sweep.spec();
     EXPECT_TRUE(spec.scenario_axis) << name;
     EXPECT_EQ(
@@ -649,9 +652,13 @@ TEST(SweepScenarios, ShippedSweepsResolveAndLeaderboardsCoverTheirPlant) {
         << name;
     EXPECT_EQ(spec.controllers.size(), AllControllers().size()) << name;
     EXPECT_EQ(spec.replicates, quick ? 3 : 10) << name;
-    EXPECT_TRUE(spec.gains.empty()) << name;  // the scenarios' own gains
+    if (lqr) {
+      EXPECT_TRUE(spec.gains.ends_with("scenarios/tuned/lqr")) << spec.gains;
+    } else {
+      EXPECT_TRUE(spec.gains.empty()) << name;  // the scenarios' own gains
+    }
   }
-  EXPECT_EQ(boards, 4);
+  EXPECT_EQ(boards, 6);
 }
 
 TEST(SweepStore, InsertsReadsBackAndRefusesConflicts) {
