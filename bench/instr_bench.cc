@@ -6,7 +6,9 @@
 // nothing and the program just runs.
 //
 //   instr_bench CASE CYCLES
-//   CASE: bare | bare_scene | plant | closed/<controller> | trace/<controller>
+//   CASE: bare | bare_scene | plant | bare@<model file> | closed/<controller>
+//         | trace/<controller>, closed and trace with @<scenario> optional
+//   (bare@arm6.xml: mj_step of models/arm6.xml, each motor driven by a sine)
 //   (a plug-in's controller too, its library in $RFPTBENCH_PLUGINS)
 #include <valgrind/callgrind.h>
 
@@ -15,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "experiment/batch.h"
@@ -63,6 +66,32 @@ void EngineLoop(bool passive, long cycles, const char* model) {
   if (!passive) RestoreHooksAfterBenchmark();
 }
 
+// mj_step of any model of models/ with no callbacks, each actuator driven by
+// a sine (the generic models' floor).
+void BareModelLoop(long cycles, const std::string& file) {
+  char error[1024] = "";
+  MjModelPtr m(mj_loadXML((DataDir() / "models" / file).c_str(), nullptr, error,
+                          sizeof(error)));
+  if (m == nullptr) throw std::runtime_error(file + ": " + error);
+  MjDataPtr d(mj_makeData(m.get()));
+  UninstallHooksForBenchmark();
+  auto drive = [&] {
+    for (int i = 0; i < m->nu; ++i)
+      d->ctrl[i] = 5 * std::sin((1 + i) * d->time);
+  };
+  for (long n = 0; n < kWarmUp; ++n) {
+    drive();
+    mj_step(m.get(), d.get());
+  }
+  CALLGRIND_TOGGLE_COLLECT;
+  for (long n = 0; n < cycles; ++n) {
+    drive();
+    mj_step(m.get(), d.get());
+  }
+  CALLGRIND_TOGGLE_COLLECT;
+  RestoreHooksAfterBenchmark();
+}
+
 // Control cycles of an episode on `scenario` (trace on or off).
 void EpisodeLoop(const std::string& controller, const std::string& scenario,
                  bool trace, long cycles) {
@@ -90,7 +119,7 @@ int main(int argc, char** argv) {
   using namespace rfpt;
   if (argc != 3) {
     std::fprintf(stderr,
-                 "usage: instr_bench bare|bare_scene|plant|"
+                 "usage: instr_bench bare|bare_scene|plant|bare@<model file>|"
                  "closed/<controller>[@<scenario>]|"
                  "trace/<controller>[@<scenario>] CYCLES\n");
     return 2;
@@ -110,6 +139,8 @@ int main(int argc, char** argv) {
       EngineLoop(which == "plant", cycles, "coupled_vdp.xml");
     } else if (which == "bare_scene") {
       EngineLoop(false, cycles, "coupled_vdp_scene.xml");
+    } else if (which.rfind("bare@", 0) == 0) {
+      BareModelLoop(cycles, which.substr(5));
     } else if (which.rfind("closed/", 0) == 0 ||
                which.rfind("trace/", 0) == 0) {
       // closed/<controller>[@<scenario>], default the paper's `disturbed`.

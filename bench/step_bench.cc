@@ -119,9 +119,10 @@ BENCHMARK_CAPTURE(BM_BareStepOf, arm_scene,
                   std::string("planar_arm2_scene.xml"))
     ->Name("BM_BareStep/planar_arm2_scene");
 
-// Method §13's generic models (no plant type yet): their bare mj_step, the
-// floor of BM_Regressor/<model>, one Y(q, q̇, v, a) from the engine's
-// kinematics at a moving state.
+// Method §13's generic models (no plant type of their own): their bare
+// mj_step, the floor of BM_Regressor/<model> (one Y(q, q̇, v, a) from the
+// engine's kinematics at a moving state) and of their
+// BM_ClosedLoopStep/<model>/<controller>.
 MjModelPtr RigidModel(const std::string& file) {
   char error[1024] = "";
   MjModelPtr m(mj_loadXML((DataDir() / "models" / file).c_str(), nullptr, error,
@@ -172,6 +173,8 @@ BENCHMARK_CAPTURE(BM_BareStepRigid, arm3, std::string("spatial_arm3.xml"))
     ->Name("BM_BareStep/spatial_arm3");
 BENCHMARK_CAPTURE(BM_BareStepRigid, arm6, std::string("arm6.xml"))
     ->Name("BM_BareStep/arm6");
+BENCHMARK_CAPTURE(BM_BareStepRigid, tree, std::string("branched_tree.xml"))
+    ->Name("BM_BareStep/branched_tree");
 BENCHMARK_CAPTURE(BM_Regressor, arm2, std::string("planar_arm2.xml"))
     ->Name("BM_Regressor/planar_arm2");
 BENCHMARK_CAPTURE(BM_Regressor, arm3, std::string("spatial_arm3.xml"))
@@ -348,6 +351,18 @@ void RegisterPerController() {
       benchmark::RegisterBenchmark(
           ("BM_ClosedLoopStep/" + std::string(p.name) + "/" + name).c_str(),
           BM_ClosedLoopStep, DisturbedScenarioOf(p), name);
+    }
+  }
+  // Method §13's generic models, each on its disturbed scenario: the
+  // built-ins at run-time sizes (a plug-in may refuse their N and P, as the
+  // bench plug-in does beyond 8 × 64).
+  for (const char* model : {"spatial_arm3", "arm6", "branched_tree"}) {
+    for (const ControllerDefinition* info : AllControllers()) {
+      if (!info->builtin()) continue;
+      const std::string name(info->name);
+      benchmark::RegisterBenchmark(
+          ("BM_ClosedLoopStep/" + std::string(model) + "/" + name).c_str(),
+          BM_ClosedLoopStep, std::string(model) + "/disturbed", name);
     }
   }
   for (const PlantType& p : AllPlants()) {

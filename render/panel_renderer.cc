@@ -21,7 +21,9 @@ constexpr double kArrowWidth = 0.05;     // [m]
 constexpr double kArrowLift = 0.2;       // [m] above the body's centre
 constexpr double kPlotWindow = 5.0;  // [s] of history in the live error plot
 constexpr double kMaxDrawnPosition = 1e3;  // [m] keeps diverged runs drawable
-constexpr float kErrorColour[kMaxAxes][3] = {
+// Axis i's colour in the error plot: the six repeat from the seventh axis on.
+constexpr int kErrorColours = 6;
+constexpr float kErrorColour[kErrorColours][3] = {
     {0.35f, 0.62f, 1.0f}, {1.0f, 0.58f, 0.2f}, {0.45f, 0.85f, 0.4f},
     {0.9f, 0.4f, 0.8f},   {0.95f, 0.9f, 0.3f}, {0.5f, 0.9f, 0.9f}};
 constexpr float kDisturbanceColour[4] = {0.88f, 0.12f, 0.10f, 1.0f};
@@ -134,7 +136,8 @@ PanelRenderer::PanelRenderer(const PlantModel& plant,
   std::snprintf(f.yformat, sizeof(f.yformat), "1e%%.0f");
   std::snprintf(f.minwidth, sizeof(f.minwidth), "1e-00");
   for (int i = 0; i < dof_; ++i) {
-    std::copy(kErrorColour[i], kErrorColour[i] + 3, f.linergb[i]);
+    const float* rgb = kErrorColour[i % kErrorColours];
+    std::copy(rgb, rgb + 3, f.linergb[i]);
     std::snprintf(f.linename[i], sizeof(f.linename[i]), "|e%d|", i + 1);
   }
   MeasureTrack();

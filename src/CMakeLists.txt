@@ -31,7 +31,8 @@ add_library(rfpt_axes INTERFACE)
 target_include_directories(rfpt_axes INTERFACE ${RFPT_SRC})
 target_link_libraries(rfpt_axes INTERFACE Eigen3::Eigen)
 
-rfpt_library(rfpt_control control/gains.cc control/registry.cc)
+rfpt_library(rfpt_control control/gains.cc control/registry.cc
+             control/run_time_controllers.cc)
 target_link_libraries(rfpt_control PUBLIC rfpt_axes Eigen3::Eigen)
 
 rfpt_library(rfpt_plugin plugin/plugin_library.cc plugin/plugin_controller.cc)

@@ -97,6 +97,22 @@ TEST(RobustnessModels, EpisodeStepsDoNotAllocate) {
   }
 }
 
+// Method §13's generic plant: the seven built-ins at run-time sizes
+// (control/run_time_controllers.h, N = 6, P = 72) size every buffer when the
+// run is built; the plant's pooled regressor workspace is made in the first
+// cycle.
+TEST(GenericPlant, BuiltinControllersDoNotAllocatePerCycle) {
+  const Scenario s = testing_util::ShippedScenario("arm6/disturbed");
+  ASSERT_EQ(s.plant->num_params(), 72);
+  for (const ControllerDefinition* info : AllControllers()) {
+    Episode ep(s, MakeController(s, info->name));
+    ep.Step();
+    const long before = g_allocations.load();
+    for (int k = 0; k < 300; ++k) ep.Step();
+    EXPECT_EQ(g_allocations.load() - before, 0) << info->name;
+  }
+}
+
 // Method §13's regressor keeps its workspace from construction.
 TEST(RigidRegressor, EvaluateDoesNotAllocate) {
   char error[1024] = "";

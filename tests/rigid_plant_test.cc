@@ -13,8 +13,11 @@
 
 #include "cli_util.h"
 #include "control/controller.h"
+#include "control/registry.h"
+#include "experiment/batch.h"
 #include "plants/registry.h"
 #include "plants/rigid/rigid_regressor.h"
+#include "sim/episode.h"
 #include "test_util.h"
 
 namespace rfpt {
@@ -120,11 +123,52 @@ TEST(RigidPlant, SelfCheckPassesWithItsRank) {
   }
 }
 
-TEST(RigidPlant, BuiltinControllersAreNotYetAvailable) {
-  const auto plant = LoadPlant(tu::ShippedModel("spatial_arm3.xml"));
+// The built-ins at the model's N and P (control/run_time_controllers.h).
+TEST(RigidPlant, BuiltinControllersAreBuiltForIt) {
+  const auto plant = LoadPlant(tu::ShippedModel("arm6.xml"));
+  ASSERT_EQ(plant->num_params(), 72);
   ControllerConfig config;
   config.theta0 = plant->theta_initial();
-  EXPECT_THROW(plant->MakeBuiltin("ct", config), std::invalid_argument);
+  config.gains = ControllerNamed("rfpt-maidcr").Defaults();
+  const auto c = plant->MakeBuiltin("rfpt-maidcr", config);
+  EXPECT_EQ(c->name(), "rfpt-maidcr");
+  EXPECT_EQ(c->theta_hat().size(), 72u);
+  EXPECT_THROW(plant->MakeBuiltin("pid", config), std::invalid_argument);
+}
+
+// Without actuators the controller's force is a generalised force on each
+// dof (method §13): the same run as through one gear-1 motor per joint.
+TEST(RigidPlant, WithoutActuatorsTheForceIsGeneralised) {
+  const auto dir = tu::ScratchDir("rigid_motorless");
+  const std::string with_motors =
+      tu::ReadFile(tu::ShippedModel("spatial_arm3.xml"));
+  std::string without = with_motors;
+  without.erase(without.find("<actuator>"),
+                without.find("</actuator>") + 11 - without.find("<actuator>"));
+  tu::WriteFile(dir / "motors.xml", with_motors);
+  tu::WriteFile(dir / "bare.xml", without);
+  const auto bare = LoadPlant(dir / "bare.xml");
+  EXPECT_TRUE(bare->generalised_forces());
+  EXPECT_EQ(bare->actuator(0), -1);
+  EXPECT_TRUE(AllPass(bare->SelfCheck(1.0)));
+  const std::string scenario =
+      "duration = 1.0\n[nominal]\nq1 = [{ sin = 0.3, omega = 1.0 }]\n"
+      "q2 = [{ const = 0.5 }, { sin = 0.2, omega = 1.5 }]\n"
+      "q3 = [{ const = -0.8 }, { sin = 0.3, omega = 2.0 }]\n"
+      "[gains]\nlambda = 20.0\n";
+  for (const char* controller : {"ct", "slotine-li"}) {
+    Metrics m[2];
+    int k = 0;
+    for (const char* file : {"motors.xml", "bare.xml"}) {
+      const Scenario s = ParseScenarioText(
+          "model = \"" + std::string(file) + "\"\n" + scenario, dir / "s.toml");
+      Episode ep(s, MakeController(s, controller));
+      m[k++] = ep.Run().metrics;
+    }
+    EXPECT_GT(m[0].rms_e, 0) << controller;
+    EXPECT_NEAR(m[0].rms_e, m[1].rms_e, 1e-9 * m[0].rms_e) << controller;
+    EXPECT_NEAR(m[0].rms_F, m[1].rms_F, 1e-9 * m[0].rms_F) << controller;
+  }
 }
 
 TEST(RigidPlant, RefusalsNameFileElementAndAttribute) {
@@ -136,18 +180,19 @@ TEST(RigidPlant, RefusalsNameFileElementAndAttribute) {
   EXPECT_THAT(LoadError(tu::WriteFile(dir / "limited.xml", limited)),
               AllOf(HasSubstr("limited.xml: joint \"elbow\""),
                     HasSubstr(R"(limited="true")")));
-  // Beyond core/axes.h's caps (P = 72 > 36): refused, naming both.
-  EXPECT_THAT(
-      LoadError(tu::ShippedModel("arm6.xml")),
-      AllOf(HasSubstr("arm6.xml"), HasSubstr("P = 72"), HasSubstr("caps")));
-  const std::string motorless =
-      tu::ReplaceOnce(limited, R"(limited="true" range="-1 1")", "");
-  std::string no_actuators = motorless;
-  no_actuators.erase(
-      no_actuators.find("<actuator>"),
-      no_actuators.find("</actuator>") + 11 - no_actuators.find("<actuator>"));
-  EXPECT_THAT(LoadError(tu::WriteFile(dir / "bare.xml", no_actuators)),
-              AllOf(HasSubstr("bare.xml"), HasSubstr("no actuators")));
+  // More joints than a run takes (kMaxAxes = 32): refused, naming the cap.
+  std::string chain = "<mujoco><worldbody>";
+  for (int i = 0; i <= kMaxAxes; ++i) {
+    chain +=
+        "<body pos=\"0.1 0 0\"><joint type=\"hinge\" axis=\"0 1 0\"/>"
+        "<geom size=\"0.01\" mass=\"0.1\" contype=\"0\" "
+        "conaffinity=\"0\"/>";
+  }
+  for (int i = 0; i <= kMaxAxes; ++i) chain += "</body>";
+  chain += "</worldbody></mujoco>";
+  EXPECT_THAT(LoadError(tu::WriteFile(dir / "chain33.xml", chain)),
+              AllOf(HasSubstr("chain33.xml"), HasSubstr("N = 33"),
+                    HasSubstr("kMaxAxes")));
 }
 
 // plant-check on a model it has never seen: P0 (i)–(iv) and the rank; a

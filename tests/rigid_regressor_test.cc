@@ -417,6 +417,36 @@ TEST(RigidRegressor, EveryColumnIsTheEnginesResponse) {
   std::cout << "10 random trees: columns " << worst << "\n";
 }
 
+// The row-major form writes every entry (a scratch buffer full of NaN comes
+// back as Y), and the kinematics kept for a repeated q change nothing: the
+// same numbers as a fresh regressor's, bit for bit, in any call order.
+TEST(RigidRegressor, RowMajorFormAndRepeatedStatesAreExact) {
+  const MjModelPtr m = LoadFile(tu::ShippedModel("branched_tree.xml"));
+  const RigidTree tree(m.get());
+  RigidRegressor used(tree);
+  const int n = tree.dof_count(), p = tree.param_count();
+  std::vector<double> q1(n), q2(n), qd(n), v(n), a(n);
+  for (int i = 0; i < n; ++i) {
+    q1[i] = 0.3 * i - 0.5;
+    q2[i] = -0.2 * i + 0.1;
+    qd[i] = 0.7 - 0.1 * i;
+    v[i] = 0.2 * i;
+    a[i] = 1.5 - 0.4 * i;
+  }
+  using RowMajor =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  for (const std::vector<double>* q : {&q1, &q1, &q2, &q1, &q2, &q2}) {
+    RigidRegressor fresh(tree);
+    const MatrixXd expected =
+        fresh.Evaluate(q->data(), qd.data(), v.data(), a.data());
+    RowMajor out = RowMajor::Constant(n, p, std::nan(""));
+    used.EvaluateRowMajor(q->data(), qd.data(), v.data(), a.data(), out.data());
+    EXPECT_TRUE(MatrixXd(out) == expected);
+    EXPECT_TRUE(used.Evaluate(q->data(), qd.data(), v.data(), a.data()) ==
+                expected);
+  }
+}
+
 // The planar arm through the generic path: 9 of 24. Its planar forces see, of
 // each link, m c_x, m c_z (gravity, and link 2's coupling through l1) and the
 // inertia about y, lumped as ZZ1 + terms of link 2 (with the shoulder's

@@ -1,12 +1,16 @@
-// Run-time sized per-axis and per-parameter vectors with fixed capacity.
+// Run-time sized per-axis and per-parameter vectors.
 // Below every layer (Eigen only): the controllers (control/), the plants
 // (plant/, plants/) and everything above them share these types, so no layer
 // includes another just for them.
 //
 // The layers that serve every plant (episode loop, metrics, trace, renderer)
-// work on these: their size is set once when a run is built and their storage
-// is inline, so nothing on the per-cycle path touches the heap. Controllers
-// and plant equations use fixed-size types of their own N and P.
+// work on per-axis vectors: their size is set once when a run is built and
+// their storage is inline (up to kMaxAxes), so nothing on the per-cycle path
+// touches the heap. Per-parameter vectors (Θ_true, Θ̂_0) are made when a run
+// is built and never on the per-cycle path: they live on the heap, so P has
+// no cap. The shipped plants' controllers and equations use fixed-size types
+// of their own N and P; the generic plant's (method §13) are sized when the
+// run is built (control/run_time_controllers.h).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,11 +18,12 @@
 
 namespace rfpt {
 
-inline constexpr int kMaxAxes = 6;     // joints of the largest plant we build
-inline constexpr int kMaxParams = 36;  // entries of the largest Θ
+// Joints of the largest plant a run may have (the generic plant refuses a
+// model with more); inline storage of 256 bytes per AxisVector.
+inline constexpr int kMaxAxes = 32;
 
 using AxisVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxAxes, 1>;
-using ParamVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxParams, 1>;
+using ParamVector = Eigen::VectorXd;
 
 // AxisValues(a, b, …): an AxisVector of the given entries.
 template <class... T>

@@ -46,9 +46,16 @@ std::filesystem::path ResolveDataFile(
     const std::string& name_or_path,
     const std::optional<std::filesystem::path>& relative_to) {
   std::filesystem::path p(name_or_path);
-  const bool is_path =
-      p.extension() == ".toml" || name_or_path.find('/') != std::string::npos;
   std::error_code ec;
+  // "arm6/nominal": a shipped file in a subfolder (scenarios/<model>/), unless
+  // a file of that path exists.
+  const bool shipped_in_folder =
+      p.extension() != ".toml" && !std::filesystem::exists(p, ec) &&
+      std::filesystem::is_regular_file(
+          DataDir() / folder / (name_or_path + ".toml"), ec);
+  const bool is_path =
+      p.extension() == ".toml" ||
+      (name_or_path.find('/') != std::string::npos && !shipped_in_folder);
   if (is_path) {
     if (relative_to && p.is_relative())
       p = (*relative_to / p).lexically_normal();

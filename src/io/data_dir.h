@@ -23,8 +23,10 @@ std::vector<std::string> ShippedNames(std::string_view folder);
 // A file of kind `what` ("scenario", "sweep"): `name_or_path` is a path when
 // it ends in ".toml" or contains a '/' (taken relative to `relative_to` when
 // that is given and the path is relative), else the name of a file in
-// DataDir()/<folder>. Throws ScenarioError "<path>: no such <what> file", or
-// for an unknown name one that lists the shipped ones.
+// DataDir()/<folder>; "arm6/nominal" (no ".toml", no such file here) names
+// DataDir()/<folder>/arm6/nominal.toml when that exists. Throws ScenarioError
+// "<path>: no such <what> file", or for an unknown name one that lists the
+// shipped ones.
 std::filesystem::path ResolveDataFile(
     std::string_view folder, std::string_view what,
     const std::string& name_or_path,

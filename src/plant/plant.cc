@@ -77,14 +77,20 @@ void PlantModel::BindDofs(const std::string& ghost_prefix) {
         actuator_[i] = a;
       }
     }
-    if (actuator_[i] < 0) Fail("joint " + std::to_string(j) + " has no motor");
+    if (actuator_[i] < 0) {
+      if (m->nu == 0) continue;  // no actuators: generalised forces (§13)
+      Fail("joint " + std::to_string(j) + " has no motor");
+    }
     if (m->actuator_gear[6 * actuator_[i]] != 1.0) {
       Fail("the motor of joint " + std::to_string(j) + " must have gear 1");
     }
+  }
+  for (int i = 0; i < n; ++i) {
     const std::string ghost = ghost_prefix + std::to_string(i + 1);
     const int ghost_body = mj_name2id(m, mjOBJ_BODY, ghost.c_str());
     ghost_mocap_[i] = ghost_body >= 0 ? m->body_mocapid[ghost_body] : -1;
   }
+  generalised_forces_ = n > 0 && m->nu == 0;
 }
 
 double PlantModel::ReadNumeric(const std::string& name) const {
@@ -163,6 +169,10 @@ void PlantModel::SetState(mjData* d, const AxisVector& q,
   }
 }
 void PlantModel::SetControl(mjData* d, const AxisVector& force) const {
+  if (generalised_forces_) {
+    for (int i = 0; i < dof(); ++i) d->qfrc_passive[dof_adr_[i]] += force(i);
+    return;
+  }
   for (int i = 0; i < dof(); ++i) d->ctrl[actuator_[i]] = force(i);
 }
 void PlantModel::SetAppliedForce(mjData* d, const AxisVector& force) const {

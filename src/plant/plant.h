@@ -86,10 +86,17 @@ class PlantModel : public PlantEquations {
   // The plant's default initial model Θ̂_0 (a scenario may override it).
   const ParamVector& theta_initial() const { return theta_initial_; }
 
-  // Addresses of axis i's joint in qpos / qvel and of its motor in ctrl.
+  // Addresses of axis i's joint in qpos / qvel and of its motor in ctrl (−1
+  // in a model without actuators, see generalised_forces()).
   int qpos_adr(int i) const { return qpos_adr_[i]; }
   int dof_adr(int i) const { return dof_adr_[i]; }
   int actuator(int i) const { return actuator_[i]; }
+  // A generic model without actuators (method §13): the controller's force
+  // is a generalised force on each dof. SetControl then adds it to
+  // qfrc_passive, which MuJoCo computes afresh in every forward pass before
+  // it calls mjcb_control and adds to the others before the acceleration:
+  // exact once per mjcb_control call, as the episode makes it.
+  bool generalised_forces() const { return generalised_forces_; }
   // Index into mocap_pos of axis i's nominal-trajectory ghost, or -1.
   int ghost_mocap(int i) const { return ghost_mocap_[i]; }
 
@@ -135,6 +142,8 @@ class PlantModel : public PlantEquations {
   void ReadVelocities(const mjData* d, AxisVector& out) const;
   void ReadAccelerations(const mjData* d, AxisVector& out) const;
   void SetState(mjData* d, const AxisVector& q, const AxisVector& qd) const;
+  // The controller's force: each motor's ctrl, or (generalised_forces())
+  // added to qfrc_passive, which only mjcb_control may do.
   void SetControl(mjData* d, const AxisVector& force) const;
   void SetAppliedForce(mjData* d, const AxisVector& force) const;
 
@@ -149,7 +158,8 @@ class PlantModel : public PlantEquations {
   // mocap body named `ghost_prefix` + (i + 1), when present.
   void BindJoints(int n, int joint_type, const std::string& ghost_prefix);
   // The same for every dof of a model of hinge and slide joints, in dof
-  // order (method §13), each with the one gear-1 motor that drives it.
+  // order (method §13), each with the one gear-1 motor that drives it, or
+  // none at all in a model without actuators (generalised_forces()).
   void BindDofs(const std::string& ghost_prefix);
   // A <custom><numeric> entry holding exactly one finite value.
   double ReadNumeric(const std::string& name) const;
@@ -172,6 +182,7 @@ class PlantModel : public PlantEquations {
   MjModelPtr model_;
   std::filesystem::path path_;
   std::vector<int> qpos_adr_, dof_adr_, actuator_, ghost_mocap_;
+  bool generalised_forces_ = false;
 };
 
 }  // namespace rfpt

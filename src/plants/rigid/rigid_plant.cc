@@ -12,7 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "control/controller.h"
 #include "control/inertia.h"
+#include "control/run_time_controllers.h"
 #include "plants/rigid/rigid_model_checks.h"
 #include "plants/rigid/rigid_regressor.h"
 
@@ -74,19 +76,12 @@ class RigidPlant final : public PlantModel {
     } catch (const std::invalid_argument& e) {
       Fail(e.what());
     }
-    if (m->nu == 0) {
-      Fail(
-          "has no actuators; the generic plant drives its joints through one "
-          "<motor> each (generalised forces without motors are not built "
-          "yet)");
-    }
     BindDofs("ghost");
     tree_ = std::make_unique<RigidTree>(m);
     const int n = tree_->dof_count(), p = tree_->param_count();
-    if (n > kMaxAxes || p > kMaxParams) {
-      Fail("N = " + std::to_string(n) + " joints and P = " + std::to_string(p) +
-           " parameters exceed the current caps (" + std::to_string(kMaxAxes) +
-           " and " + std::to_string(kMaxParams) + ", core/axes.h)");
+    if (n > kMaxAxes) {
+      Fail("N = " + std::to_string(n) + " joints exceed the " +
+           std::to_string(kMaxAxes) + " a run takes (kMaxAxes, core/axes.h)");
     }
     const DynVec theta = tree_->ThetaTrue();
     theta_true_ = theta;
@@ -122,12 +117,10 @@ class RigidPlant final : public PlantModel {
             " (rank of Y stacked over 200 random states)"};
   }
 
+  // The built-ins at this model's N and P (control/run_time_controllers.h).
   std::unique_ptr<Controller> MakeBuiltin(
-      std::string_view name, const ControllerConfig&) const override {
-    throw std::invalid_argument(
-        "the built-in controller \"" + std::string(name) +
-        "\" is not yet available for the generic plant (" + path().string() +
-        "): the built-ins are compiled for a plant's fixed N and P");
+      std::string_view name, const ControllerConfig& config) const override {
+    return MakeRunTimeBuiltin(name, config, *this);
   }
 
   void EvalRegressor(const double* q, const double* qd, const double* v,
@@ -332,7 +325,11 @@ class RigidPlant final : public PlantModel {
       const double t = static_cast<double>(k) * h;
       for (int i = 0; i < n; ++i) {
         tau(i) = amplitude(i) * std::sin((1.1 + 0.37 * i) * t + 0.5 * i);
-        d->ctrl[actuator(i)] = tau(i);
+        if (generalised_forces()) {
+          d->qfrc_applied[dof_adr(i)] = tau(i);  // no hooks here: only τ
+        } else {
+          d->ctrl[actuator(i)] = tau(i);
+        }
       }
       mj_step(m, d);
       mj_forward(m, d);  // the energy of the new state

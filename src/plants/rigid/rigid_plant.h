@@ -4,9 +4,11 @@
 // and its P0 against the engine (mj_inverse, mj_fullM, Ṁ − 2C skew, the
 // engine's own energy in an open-loop run).
 //
-// Not yet: the built-in controllers (they are compiled for a plant's fixed N
-// and P; MakeBuiltin says so), models without actuators, and models beyond
-// core/axes.h's caps (N ≤ kMaxAxes, P ≤ kMaxParams), which are refused.
+// The built-in controllers run on it at its N and P
+// (control/run_time_controllers.h); a model without actuators takes the
+// controller's force as a generalised force on each dof
+// (PlantModel::generalised_forces()). A model with more than kMaxAxes joints
+// (core/axes.h) is refused; P has no cap.
 #pragma once
 
 #include <filesystem>

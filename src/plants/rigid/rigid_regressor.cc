@@ -186,14 +186,20 @@ RigidRegressor::RigidRegressor(const RigidTree& tree)
       vel_(6, tree.model()->nbody),
       velv_(6, tree.model()->nbody),
       acc_(6, tree.model()->nbody),
-      y_(tree.dof_count(), tree.param_count()) {
+      y_(tree.dof_count(), tree.param_count()),
+      last_q_(tree.dof_count()),
+      on_path_(tree.dof_count(), tree.block_count()) {
   if (data_ == nullptr) throw std::runtime_error("mj_makeData failed");
+  const mjModel* m = tree.model();
+  on_path_.setZero();
+  for (int k = 0; k < tree.block_count(); ++k) {
+    for (int i = tree.last_dof(tree.block_body(k)); i >= 0;
+         i = m->dof_parentid[i])
+      on_path_(i, k) = 1;
+  }
 }
 
-const Eigen::MatrixXd& RigidRegressor::Evaluate(const double* q,
-                                                const double* qd,
-                                                const double* v,
-                                                const double* a) {
+void RigidRegressor::Kinematics(const double* q) {
   const mjModel* m = tree_.model();
   mjData* d = data_.get();
   const int nv = m->nv;
@@ -212,6 +218,22 @@ const Eigen::MatrixXd& RigidRegressor::Evaluate(const double* q,
       axis_.col(i).head<3>().setZero();
       axis_.col(i).tail<3>() = w;
     }
+  }
+}
+
+template <class Out>
+void RigidRegressor::Fill(const double* q, const double* qd, const double* v,
+                          const double* a, Out& y) {
+  const mjModel* m = tree_.model();
+  const mjData* d = data_.get();
+  const int nv = m->nv;
+  // The kinematics depend on q alone: kept from the last call at the same q
+  // (a controller evaluates Y twice a cycle, at q_{n−1} and at q_n, so one of
+  // the two repeats the last call's q).
+  if (!(has_q_ && std::equal(q, q + nv, last_q_.data()))) {
+    std::copy(q, q + nv, last_q_.data());
+    has_q_ = true;
+    Kinematics(q);
   }
 
   // Forward pass, parents before children (MuJoCo's body order). The world
@@ -238,8 +260,9 @@ const Eigen::MatrixXd& RigidRegressor::Evaluate(const double* q,
   }
 
   // Each body's force K π in its own frame, projected on the axis (taken to
-  // that frame) of every dof between it and the world.
-  y_.setZero();
+  // that frame) of every dof between it and the world; the blocks of the
+  // other dofs are zero. Every entry of y is written once (no pass of zeros
+  // first).
   for (int k = 0; k < tree_.block_count(); ++k) {
     const int b = tree_.block_body(k);
     const Mat3 r =
@@ -249,18 +272,31 @@ const Eigen::MatrixXd& RigidRegressor::Evaluate(const double* q,
     const Eigen::Matrix<double, 6, kBodyParams> kb = BodyForceMatrix(
         MotionToBody(acc_.col(b), r, p), MotionToBody(vel_.col(b), r, p),
         MotionToBody(velv_.col(b), r, p));
+    for (int i = 0; i < nv; ++i) {
+      if (!on_path_(i, k))
+        y.row(i).template segment<kBodyParams>(kBodyParams * k).setZero();
+    }
     // Power is frame-invariant: S_iᵀ (X* f) = (X S_i)ᵀ f, so the dof's axis
     // goes to the body frame (6 numbers) rather than its 10 forces to the
     // world's.
     for (int i = tree_.last_dof(b); i >= 0; i = m->dof_parentid[i]) {
-      y_.row(i).segment<kBodyParams>(kBodyParams * k) +=
+      y.row(i).template segment<kBodyParams>(kBodyParams * k) =
           MotionToBody(axis_.col(i), r, p).transpose() * kb;
     }
   }
+  const int damping0 = tree_.damping_column(0);
   for (int i = 0; i < nv; ++i) {
-    y_(i, tree_.damping_column(i)) = v[i];
-    y_(i, tree_.armature_column(i)) = a[i];
+    y.row(i).segment(damping0, 2 * nv).setZero();
+    y(i, tree_.damping_column(i)) = v[i];
+    y(i, tree_.armature_column(i)) = a[i];
   }
+}
+
+const Eigen::MatrixXd& RigidRegressor::Evaluate(const double* q,
+                                                const double* qd,
+                                                const double* v,
+                                                const double* a) {
+  Fill(q, qd, v, a, y_);
   return y_;
 }
 
@@ -268,8 +304,9 @@ void RigidRegressor::EvaluateRowMajor(const double* q, const double* qd,
                                       const double* v, const double* a,
                                       double* y) {
   Eigen::Map<
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      y, tree_.dof_count(), tree_.param_count()) = Evaluate(q, qd, v, a);
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+      out(y, tree_.dof_count(), tree_.param_count());
+  Fill(q, qd, v, a, out);
 }
 
 int IdentifiableRank(const RigidTree& tree, int states) {

@@ -105,6 +105,17 @@ class RigidRegressor {
   Eigen::Matrix<double, 6, Eigen::Dynamic> velv_;  // W_b = J_b v per body
   Eigen::Matrix<double, 6, Eigen::Dynamic> acc_;   // J_b a + J̇_b v − a_g
   Eigen::MatrixXd y_;
+  Eigen::VectorXd last_q_;  // the q of the kinematics in data_ and axis_
+  bool has_q_ = false;
+  // 1 where dof i lies between block k's body and the world.
+  Eigen::Matrix<unsigned char, Eigen::Dynamic, Eigen::Dynamic> on_path_;
+
+  // mj_kinematics at q and each dof's world axis into axis_.
+  void Kinematics(const double* q);
+  // Y(q, q̇, v, a) into y (N × P, either layout): every entry written.
+  template <class Out>
+  void Fill(const double* q, const double* qd, const double* v, const double* a,
+            Out& y);
 };
 
 // How many of Θ's P entries the forces determine: the rank of Y(q, q̇, q̇, q̈)
