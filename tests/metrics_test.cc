@@ -5,6 +5,10 @@
 
 #include <cmath>
 
+#include "experiment/batch.h"
+#include "sim/episode.h"
+#include "test_util.h"
+
 namespace rfpt {
 namespace {
 
@@ -97,6 +101,66 @@ TEST(Metrics, EmptyWindowIsNotANumber) {
   const Metrics m = acc.Finish(zeros, zeros);
   EXPECT_TRUE(std::isnan(m.rms_e_window));
   EXPECT_EQ(m.rms_e, 0.0);
+}
+
+}  // namespace
+}  // namespace rfpt
+
+// Method §13's model_err on every plant: pd keeps Θ̂ = Θ̂_0, so with Θ̂_0 =
+// 0.6 Θ_true every sample's force error is Y(−0.4 Θ_true) and model_err is
+// 0.4 whatever the states; with Θ̂_0 = Θ_true it is 0. An adaptive run lands
+// in between, finite.
+namespace rfpt {
+namespace {
+
+class ModelErrorOnEveryPlant
+    : public ::testing::TestWithParam<testing_util::PlantCase> {};
+
+TEST_P(ModelErrorOnEveryPlant, IsTheRelativeForceErrorOfTheModel) {
+  Scenario s = testing_util::ShippedScenario(GetParam().disturbed);
+  s.duration = 1.0;
+  const ParamVector truth = s.plant->theta_true();
+  s.theta0 = 0.6 * truth;
+  EXPECT_NEAR(Episode(s, MakeController(s, "pd")).Run().metrics.model_err, 0.4,
+              1e-12);
+  s.theta0 = truth;
+  EXPECT_EQ(Episode(s, MakeController(s, "pd")).Run().metrics.model_err, 0.0);
+  s.theta0 = 0.6 * truth;
+  const double adaptive =
+      Episode(s, MakeController(s, "slotine-li")).Run().metrics.model_err;
+  EXPECT_TRUE(std::isfinite(adaptive));
+  EXPECT_GT(adaptive, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Plants, ModelErrorOnEveryPlant,
+                         ::testing::ValuesIn(testing_util::AllPlantCases()),
+                         [](const auto& param_info) {
+                           return param_info.param.plant;
+                         });
+
+// Samples are the cycles n ≡ 0 (mod kModelErrorEvery): a model that is wrong
+// only between them is not seen.
+TEST(ModelError, SamplesEveryKthCycle) {
+  const Scenario s = testing_util::ShippedScenario("nominal");
+  const PlantModel& plant = *s.plant;
+  ControllerConfig right{plant.timestep(), s.GainsFor("pd"),
+                         plant.theta_true()};
+  ControllerConfig wrong = right;
+  wrong.theta0 = 2.0 * plant.theta_true();
+  const auto good = plant.MakeBuiltin("pd", right);
+  const auto bad = plant.MakeBuiltin("pd", wrong);
+  ModelErrorAccumulator acc(plant, AsSpan(plant.theta_true()));
+  AxisVector q = AxisValues(0.3, -0.2), qd = AxisValues(1.0, 0.5),
+             qdd = AxisValues(-2.0, 3.0);
+  for (long n = 0; n < 3 * kModelErrorEvery; ++n) {
+    acc.Add(n, q, qd, qdd, n % kModelErrorEvery == 0 ? *good : *bad);
+  }
+  EXPECT_EQ(acc.Value(), 0.0);
+  ModelErrorAccumulator seen(plant, AsSpan(plant.theta_true()));
+  seen.Add(0, q, qd, qdd, *bad);
+  EXPECT_NEAR(seen.Value(), 1.0, 1e-15);
+  EXPECT_TRUE(std::isnan(
+      ModelErrorAccumulator(plant, AsSpan(plant.theta_true())).Value()));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cmath>
 #include <csignal>
@@ -554,6 +555,41 @@ TEST(SweepStore, InsertsReadsBackAndRefusesConflicts) {
   EXPECT_THROW(SweepStore{text}, StoreError);
   EXPECT_THROW(SweepStore(dir / "absent.sqlite", Header("h1"), true),
                StoreError);
+}
+
+// A store written before a metric existed (model_err, method §13) has no
+// column for it: it is read with NULL there, and resumed (the writer adds the
+// column; the runs already in it keep NULL, the new ones their value).
+TEST(SweepStore, AStoreWithoutALaterMetricIsReadAndResumed) {
+  const auto dir = tu::ScratchDir("store_old_schema");
+  const auto file = dir / "old.sqlite";
+  const std::vector<std::string> names = MetricNames();
+  ASSERT_EQ(names.back(), "model_err");
+  { SweepStore(file, Header("h1")).Insert(Row("a", 0, 0.1)); }
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "ALTER TABLE runs DROP COLUMN \"model_err\"",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK)
+        << sqlite3_errmsg(db);
+    sqlite3_close(db);
+  }
+  {
+    const std::vector<StoreRun> runs = SweepStore(file).Runs();
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_TRUE(std::isnan(runs[0].metrics.back()));
+    EXPECT_EQ(runs[0].metrics[0], 0.1);
+  }
+  {
+    SweepStore resumed(file, Header("h1"), true);
+    EXPECT_TRUE(resumed.Insert(Row("b", 1, 0.2)));
+  }
+  const std::vector<StoreRun> runs = SweepStore(file).Runs();
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_TRUE(std::isnan(runs[0].metrics.back()));
+  EXPECT_EQ(runs[1].metrics.back(), 0.2);
+  EXPECT_TRUE(runs[1].SameResult(Row("b", 1, 0.2)));
 }
 
 TEST(SweepReport, AggregatesPerCellAndController) {

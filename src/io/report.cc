@@ -44,6 +44,7 @@ constexpr MetricField kMetricFields[] = {
     {"effort", &Metrics::effort},
     {"tv_F", &Metrics::tv_F},
     {"sat_fraction", &Metrics::sat_fraction},
+    {"model_err", &Metrics::model_err},
 };
 
 }  // namespace
@@ -177,8 +178,9 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
   // The column heads of one scenario, in its plant's unit of position.
   auto sub_of = [&unit_of](const std::string& scenario) {
     const std::string u = " [" + unit_of[scenario] + "]";
-    return std::vector<std::string>{"RMS‖e‖" + u, "max|e|" + u,
-                                    "RMS‖e‖ 4–8 s" + u, "‖Θ̂−Θ‖", "ns/step"};
+    return std::vector<std::string>{"RMS‖e‖" + u,       "max|e|" + u,
+                                    "RMS‖e‖ 4–8 s" + u, "‖Θ̂−Θ‖",
+                                    "model_err",        "ns/step"};
   };
   const size_t columns = sub_of(scenarios.empty() ? "" : scenarios[0]).size();
   std::vector<std::vector<std::string>> rows;
@@ -208,6 +210,7 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
       row.push_back(Sci3OrDash(r.metrics.max_e));
       row.push_back(Sci3OrDash(r.metrics.rms_e_window));
       row.push_back(Format("%.3f", r.metrics.theta_err));
+      row.push_back(Format("%.3f", r.metrics.model_err));
       row.push_back(Format("%.0f", r.timing.ns_per_step));
     }
     rows.push_back(row);
@@ -280,6 +283,8 @@ std::string RunSummaryText(const EpisodeResult& r) {
   out += "  rms_F          " + Format("%.3f", m.rms_F) + " N\n";
   out += "  theta_err      " + Format("%.4f", m.theta_err) +
          "      (‖Θ̂_end − Θ_true‖)\n";
+  out += "  model_err      " + Format("%.4f", m.model_err) +
+         "      (RMS ‖Y(Θ̂ − Θ_true)‖ / RMS ‖Y Θ_true‖ along the run)\n";
   out += "  wall           " + Format("%.3f", r.timing.wall_s) + " s, " +
          Format("%.0f", r.timing.ns_per_step) + " ns/step, " +
          Format("%.1f", r.timing.realtime_factor) + "× real time\n";

@@ -48,7 +48,8 @@ Episode::Episode(const Scenario& scenario,
       disturbance_(AxisVector::Zero(plant_->dof())),
       applied_force_(AxisVector::Zero(plant_->dof())),
       qdd_realised_(AxisVector::Zero(plant_->dof())),
-      metrics_(scenario.windows, h_, total_cycles_) {
+      metrics_(scenario.windows, h_, total_cycles_),
+      model_err_(*plant_, AsSpan(plant_->theta_true())) {
   controller_->Reset();
   const NominalState start = scenario_.nominal.At(0.0);
   plant_->SetState(data_.get(), start.q, start.qd);
@@ -148,6 +149,7 @@ bool Episode::Step() {
   const CycleRecord& rec = controller_->last();
   e_true_ = obs_.q_nominal - q_true_;
   metrics_.Add(cycle_, e_true_, rec, applied_force_, saturated_);
+  model_err_.Add(cycle_, q_true_, qd_true_, qdd_realised_, *controller_);
   if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
     trace_->Write({t, &q_true_, &qd_true_, &e_true_, &qdd_realised_, &rec,
                    &disturbance_, &obs_, &applied_force_,
@@ -205,6 +207,7 @@ EpisodeResult Episode::Result() const {
   }
   r.metrics =
       metrics_.Finish(controller_->theta_hat(), AsSpan(plant_->theta_true()));
+  r.metrics.model_err = model_err_.Value();
   r.timing = timing_;
   return r;
 }

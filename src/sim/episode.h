@@ -143,6 +143,7 @@ class Episode final : public StepHooks {
   AxisVector qd_after_;
   AxisVector qdd_realised_;
   MetricsAccumulator metrics_;
+  ModelErrorAccumulator model_err_;
   Timing timing_;
 };
 

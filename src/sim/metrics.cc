@@ -101,4 +101,31 @@ Metrics MetricsAccumulator::Finish(std::span<const double> theta_end,
   return m;
 }
 
+ModelErrorAccumulator::ModelErrorAccumulator(const PlantEquations& plant,
+                                             std::span<const double> theta_true)
+    : plant_(plant),
+      theta_true_(Eigen::Map<const Eigen::VectorXd>(
+          theta_true.data(), static_cast<long>(theta_true.size()))),
+      difference_(theta_true_.size()),
+      y_(plant.axis_count(), plant.param_count()) {}
+
+void ModelErrorAccumulator::Sample(const AxisVector& q, const AxisVector& qd,
+                                   const AxisVector& qdd,
+                                   std::span<const double> theta_hat) {
+  plant_.EvalRegressor(q.data(), qd.data(), qd.data(), qdd.data(), y_.data());
+  for (long k = 0; k < difference_.size(); ++k)
+    difference_(k) = theta_hat[static_cast<size_t>(k)] - theta_true_(k);
+  AxisVector f(q.size());
+  f.noalias() = y_ * difference_;
+  error_sq_ += f.squaredNorm();
+  f.noalias() = y_ * theta_true_;
+  true_sq_ += f.squaredNorm();
+  ++samples_;
+}
+
+double ModelErrorAccumulator::Value() const {
+  if (samples_ == 0) return kNaN;
+  return std::sqrt(error_sq_) / std::sqrt(true_sq_);
+}
+
 }  // namespace rfpt

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/plant_equations.h"
 #include "sim/scenario.h"
 
 namespace rfpt {
@@ -29,7 +30,10 @@ struct Metrics {
   double effort = kNaN;  // Σ ‖F_a‖² h, the applied force [N² s]
   double tv_F = kNaN;  // Σ ‖F_n − F_{n−1}‖₁, the commanded force [N]
   double sat_fraction = kNaN;  // share of cycles with an axis saturated
-  std::vector<double> theta;   // Θ̂_end
+  // Method §13 (every plant): RMS ‖Y(q, q̇, q̈)(Θ̂ − Θ_true)‖ / RMS
+  // ‖Y(q, q̇, q̈) Θ_true‖ along the run (ModelErrorAccumulator).
+  double model_err = kNaN;
+  std::vector<double> theta;  // Θ̂_end
 };
 
 // A half-open range of cycles [begin, end).
@@ -75,6 +79,43 @@ class MetricsAccumulator {
   double iae_ = 0, ise_ = 0, itae_ = 0, effort_ = 0, tv_ = 0;
   long saturated_ = 0;
   AxisVector previous_force_;
+};
+
+// Method §13's model_err, sampled every kModelErrorEvery cycles (n ≡ 0):
+// how wrong the learned model's forces are along the run, whatever the
+// parameterisation. Sample n: the true q_n, q̇_n, the acceleration q̈_n the
+// engine realised in step n and Θ̂_n; with Y_n = Y(q_n, q̇_n, q̈_n) the value
+// is sqrt(Σ ‖Y_n (Θ̂_n − Θ_true)‖²) / sqrt(Σ ‖Y_n Θ_true‖²), the ratio of the
+// two RMS over the same samples. Y from the plant's
+// equations, into a buffer sized here: a sample allocates nothing. NaN when a
+// Θ̂ entry is (a plug-in that reports none) or no sample was taken.
+inline constexpr long kModelErrorEvery = 10;
+
+class ModelErrorAccumulator {
+ public:
+  // `plant` outlives the accumulator.
+  ModelErrorAccumulator(const PlantEquations& plant,
+                        std::span<const double> theta_true);
+  // After cycle n, n = 0, 1, 2, … in order (it samples the ones it takes);
+  // Θ̂_n is the controller's committed theta_hat().
+  void Add(long n, const AxisVector& q, const AxisVector& qd,
+           const AxisVector& qdd, const Controller& controller) {
+    if (n != next_) return;
+    next_ += kModelErrorEvery;
+    Sample(q, qd, qdd, controller.theta_hat());
+  }
+  double Value() const;
+
+ private:
+  void Sample(const AxisVector& q, const AxisVector& qd, const AxisVector& qdd,
+              std::span<const double> theta_hat);
+
+  const PlantEquations& plant_;
+  Eigen::VectorXd theta_true_, difference_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> y_;
+  double error_sq_ = 0, true_sq_ = 0;
+  long samples_ = 0;
+  long next_ = 0;  // the next cycle sampled
 };
 
 }  // namespace rfpt

@@ -114,6 +114,8 @@ SweepStore::SweepStore(const std::filesystem::path& file,
       Fail("holds sweep \"" + header_.name + "\" with other runs (hash " +
            header_.hash + ", this sweep's is " + header.hash +
            "); give another --db, or delete the file to start over");
+    } else {
+      AddMissingMetricColumns();
     }
   } catch (...) {
     Close();
@@ -281,6 +283,23 @@ void SweepStore::ReadHeader() {
   std::istringstream keys(q.Text(5));
   for (std::string k; std::getline(keys, k);) header_.axis_keys.push_back(k);
   header_.runs_expected = q.Long(6);
+  ReadRunColumns();
+}
+
+void SweepStore::ReadRunColumns() {
+  run_columns_.clear();
+  Statement q(db_, "SELECT name FROM pragma_table_info('runs')", *this);
+  while (q.Step(*this)) run_columns_.insert(q.Text(0));
+}
+
+void SweepStore::AddMissingMetricColumns() {
+  bool added = false;
+  for (const std::string& m : MetricNames()) {
+    if (run_columns_.count(m) > 0) continue;
+    Exec("ALTER TABLE runs ADD COLUMN " + Quoted(m) + " REAL");
+    added = true;
+  }
+  if (added) ReadRunColumns();
 }
 
 void SweepStore::CreateTables(const StoreHeader& h) {
@@ -331,17 +350,21 @@ std::set<std::string> SweepStore::RunIds() const {
   return ids;
 }
 
-namespace {
-
-std::string SelectRuns(const StoreHeader& h) {
+// A metric the store has no column for (it was written before the metric
+// existed) reads as NULL.
+std::string SweepStore::SelectRuns() const {
   std::string sql =
       "SELECT run_id, run_index, cell, controller, replicate, seed";
-  for (const std::string& k : h.axis_keys) sql += ", " + Quoted(AxisColumn(k));
+  for (const std::string& k : header_.axis_keys)
+    sql += ", " + Quoted(AxisColumn(k));
   sql += ", status, diverged_at";
-  for (const std::string& m : MetricNames()) sql += ", " + Quoted(m);
+  for (const std::string& m : MetricNames())
+    sql += run_columns_.count(m) > 0 ? ", " + Quoted(m) : ", NULL";
   sql += ", wall_s, ns_per_step FROM runs";
   return sql;
 }
+
+namespace {
 
 StoreRun ReadRun(const Statement& q, const StoreHeader& h) {
   StoreRun r;
@@ -367,7 +390,7 @@ StoreRun ReadRun(const Statement& q, const StoreHeader& h) {
 }  // namespace
 
 std::optional<StoreRun> SweepStore::Find(const std::string& run_id) const {
-  Statement q(db_, SelectRuns(header_) + " WHERE run_id = ?", *this);
+  Statement q(db_, SelectRuns() + " WHERE run_id = ?", *this);
   q.Bind(1, run_id);
   if (!q.Step(*this)) return std::nullopt;
   return ReadRun(q, header_);
@@ -375,7 +398,7 @@ std::optional<StoreRun> SweepStore::Find(const std::string& run_id) const {
 
 std::vector<StoreRun> SweepStore::Runs() const {
   std::vector<StoreRun> runs;
-  Statement q(db_, SelectRuns(header_) + " ORDER BY run_index", *this);
+  Statement q(db_, SelectRuns() + " ORDER BY run_index", *this);
   for (long row = 0; q.Step(*this); ++row) {
     if ((row & 4095) == 4095) ThrowIfStopRequested();
     runs.push_back(ReadRun(q, header_));
@@ -398,7 +421,15 @@ bool SweepStore::InsertInTransaction(const StoreRun& run) {
     }
     return false;
   }
-  std::string sql = "INSERT INTO runs VALUES (?";
+  // Columns by name: a store resumed after a metric was added has that
+  // metric's column last (AddMissingMetricColumns).
+  std::string sql =
+      "INSERT INTO runs (run_id, run_index, cell, controller, replicate, seed";
+  for (const std::string& k : header_.axis_keys)
+    sql += ", " + Quoted(AxisColumn(k));
+  sql += ", status, diverged_at";
+  for (const std::string& m : MetricNames()) sql += ", " + Quoted(m);
+  sql += ", wall_s, ns_per_step, finished_utc) VALUES (?";
   const size_t columns = 6 + header_.axis_keys.size() + 2 + metric_count + 3;
   for (size_t i = 1; i < columns; ++i) sql += ", ?";
   sql += ")";

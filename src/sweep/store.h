@@ -104,6 +104,12 @@ class SweepStore {
   bool InsertInTransaction(const StoreRun& run);
   [[noreturn]] void Fail(const std::string& what) const;
   void ReadHeader();
+  // The runs table's columns (read by ReadHeader).
+  void ReadRunColumns();
+  // A store written before a metric existed (e.g. model_err) gets its column,
+  // NULL for the runs already in it, so that it can be resumed.
+  void AddMissingMetricColumns();
+  std::string SelectRuns() const;
   void CreateTables(const StoreHeader& header);
   void LockForWriting();
   void CheckIntegrity() const;
@@ -114,6 +120,7 @@ class SweepStore {
   bool writer_ = false;
   int lock_fd_ = -1;  // the writer's flock
   StoreHeader header_;
+  std::set<std::string> run_columns_;
 };
 
 }  // namespace rfpt
