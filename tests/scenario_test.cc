@@ -174,6 +174,42 @@ TEST(ScenarioErrors, NonAsciiWhereTomlWantsWhitespace) {
   EXPECT_LT(trimmed, 30);  // U+3000, U+2000..U+200B and a few more
 }
 
+// [initial_model] scale = f: Θ̂_0 = f Θ_true of the model file (not of a
+// [plant] scale mismatch, which the controllers never see); keys then
+// override single entries; a factor that is not a finite number > 0 is
+// refused naming the key.
+TEST(InitialModelScale, ShorthandForAFactorOnThetaTrue) {
+  const Scenario plain = tu::ShippedScenario("arm-nominal");
+  const ParamVector truth = plain.plant->theta_true();
+  const Scenario half = tu::ShippedScenarioWith(
+      "arm-nominal", "[initial_model]\nscale = 0.5\n", "half");
+  ASSERT_EQ(half.theta0.size(), truth.size());
+  for (long k = 0; k < truth.size(); ++k)
+    EXPECT_EQ(half.theta0(k), 0.5 * truth(k));
+  const Scenario one_key = tu::ShippedScenarioWith(
+      "arm-nominal", "[initial_model]\nscale = 0.5\na4 = 80.0\n", "one_key");
+  EXPECT_EQ(one_key.theta0(3), 80.0);
+  EXPECT_EQ(one_key.theta0(0), 0.5 * truth(0));
+  const Scenario mismatch = tu::ShippedScenarioWith(
+      "arm-nominal",
+      "[plant.scale]\nlink1 = { m = 1.5 }\n[initial_model]\nscale = 1.0\n",
+      "mismatch");
+  EXPECT_NE(mismatch.plant->theta_true()(0), truth(0));
+  EXPECT_EQ(mismatch.theta0(0), truth(0));
+  // The generic plant (method §13) by its own names.
+  const Scenario arm6 = tu::ShippedScenarioWith(
+      "arm6/nominal", "[initial_model]\nscale = 0.9\n", "arm6/scaled");
+  EXPECT_EQ(arm6.theta0(0), 0.9 * arm6.plant->theta_true()(0));
+  for (const char* bad : {"0.0", "-0.6", "inf", "\"x\""}) {
+    EXPECT_THAT(
+        tu::ShippedScenarioErrorWith(
+            "arm-nominal",
+            std::string("[initial_model]\nscale = ") + bad + "\n", "bad"),
+        AllOf(HasSubstr("bad.toml"), HasSubstr("initial_model.scale")))
+        << bad;
+  }
+}
+
 TEST(ScenarioText, ParsesLikeTheFile) {
   const std::filesystem::path file = Shipped("disturbed");
   const Scenario a = LoadScenarioFile(file);

@@ -85,6 +85,7 @@ Scenario BindPlant(const ParsedScenario& parsed,
   const SchemaReader r(parsed.file(), parsed.source().overridden);
   Scenario s = parsed.values();
   s.plant = std::move(plant);
+  const ParamVector file_theta_true = s.plant->theta_true();
   ReadPlantScale(r, root, s);
   const PlantModel& p = *s.plant;
   const int n_axes = p.dof();
@@ -109,7 +110,7 @@ Scenario BindPlant(const ParsedScenario& parsed,
   s.disturbance.force.resize(n_axes);
   ReadDisturbance(r, root, s);
   ReadSignalModelAxes(r, root, s);
-  ReadInitialModel(r, root, s);
+  ReadInitialModel(r, root, s, file_theta_true);
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include "io/scenario_sections.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <vector>
@@ -368,17 +369,34 @@ void ReadPlantScale(const SchemaReader& r, const toml::table& root,
   }
 }
 
+// [initial_model]'s shorthand for Θ̂_0 = f Θ_true.
+constexpr const char* kInitialModelScaleKey = "scale";
+
 // [initial_model] in the plant's parameter keys: "osc1.m" is read as
 // osc1 = { m = … }, a key without a dot as a plain number. A key not given
 // keeps the plant's own initial model (`rfptbench describe`), so that
 // --set initial_model.a4=80 changes one entry.
 void ReadInitialModel(const SchemaReader& r, const toml::table& root,
-                      Scenario& s) {
+                      Scenario& s, const ParamVector& file_theta_true) {
   const PlantModel& plant = *s.plant;
   const std::string unknown_for_plant =
       "unknown key for plant " + plant.type_name();
   s.theta0 = plant.theta_initial();
   if (const toml::table* init = r.Table(root, "", "initial_model")) {
+    // The shorthand scale = f: Θ̂_0 = f Θ_true (a number; a table named scale
+    // would be a body's parameters).
+    const toml::node* scale = init->get(kInitialModelScaleKey);
+    const bool shorthand = scale != nullptr && !scale->is_table();
+    if (shorthand) {
+      const std::string path =
+          std::string("initial_model.") + kInitialModelScaleKey;
+      const double f = r.Number(*scale, path);
+      if (!(f > 0) || !std::isfinite(f)) {
+        r.Fail(scale, path,
+               "the factor on Θ_true must be finite and > 0, got " + Short(f));
+      }
+      s.theta0 = f * file_theta_true;
+    }
     // The allowed keys: the heads, and the members under each head.
     std::map<std::string, std::vector<std::string>> members;
     std::vector<std::string> heads;
@@ -389,6 +407,7 @@ void ReadInitialModel(const SchemaReader& r, const toml::table& root,
       std::vector<std::string>& under_head = members[head];
       if (dot != std::string::npos) under_head.push_back(p.key.substr(dot + 1));
     }
+    if (shorthand) heads.push_back(kInitialModelScaleKey);
     r.OnlyKeys(*init, "initial_model", heads, unknown_for_plant);
     for (const auto& [head, keys] : members) {
       if (keys.empty()) continue;
@@ -399,6 +418,7 @@ void ReadInitialModel(const SchemaReader& r, const toml::table& root,
     const auto params = plant.parameters();
     for (size_t k = 0; k < params.size(); ++k) {
       const std::string& key = params[k].key;
+      if (shorthand && key == kInitialModelScaleKey) continue;
       const size_t dot = key.find('.');
       const std::string path = "initial_model." + key;
       const toml::node* node = nullptr;

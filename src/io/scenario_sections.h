@@ -55,8 +55,11 @@ void ReadDisturbance(const SchemaReader& r, const toml::table& root,
 // [sensor] and [actuator]: the per-axis values.
 void ReadSignalModelAxes(const SchemaReader& r, const toml::table& root,
                          Scenario& s);
-// [initial_model] over the plant's own Θ̂_0.
+// [initial_model] over the plant's own Θ̂_0; its shorthand `scale = f`
+// starts from Θ̂_0 = f Θ_true with `file_theta_true` the model file's truth
+// (before [plant] scale's mismatch, which the controllers never see), and
+// the parameter keys then override single entries.
 void ReadInitialModel(const SchemaReader& r, const toml::table& root,
-                      Scenario& s);
+                      Scenario& s, const ParamVector& file_theta_true);
 
 }  // namespace rfpt
