@@ -195,6 +195,24 @@ TEST(RigidPlant, RefusalsNameFileElementAndAttribute) {
                     HasSubstr("kMaxAxes")));
 }
 
+// compare runs all seven built-ins on each shipped generic model's scenarios,
+// named as <model>/<scenario>.
+TEST(RigidPlant, CompareRunsEveryBuiltinOnTheShippedModels) {
+  const auto dir = tu::ScratchDir("rigid_compare");
+  for (const char* model : {"spatial_arm3", "arm6", "branched_tree"}) {
+    const std::string m(model);
+    const tu::CliResult r = tu::RunCli("compare -s " + m + "/nominal," + m +
+                                       "/disturbed --duration 0.05 " +
+                                       "--jobs 2 --out " + (dir / m).string());
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    for (const char* c :
+         {"pd", "ct", "aidcr", "maidcr", "rfpt", "rfpt-maidcr", "slotine-li"}) {
+      EXPECT_THAT(r.out, HasSubstr(std::string("\n") + c + " ")) << m;
+    }
+    EXPECT_EQ(r.out.find("DIVERGED"), std::string::npos) << r.out;
+  }
+}
+
 // plant-check on a model it has never seen: P0 (i)–(iv) and the rank; a
 // refused file is one line and exit 2.
 TEST(RigidPlant, PlantCheckCommand) {
