@@ -305,7 +305,24 @@ def bench_section(results):
     out.append("<details class=bench><summary>The run-time tables (bench.md)</summary>"
                + markdown_to_html(rest) + "</details>")
     out.append("<p><small>From <a href='bench.md'>bench.md</a>.</small></p>")
+    out.append(peers_part(results))
     return "\n".join(out)
+
+
+def peers_part(results):
+    """The paper's kind of Scilab loop and an Octave one beside `rfptbench run`
+    (RESULTS_DIR/bench-peers.md, written by make bench-peers), or how to get it."""
+    path = os.path.join(results, "bench-peers.md")
+    if not os.path.exists(path):
+        return ("<p class=missing>The Scilab and Octave loops were not timed in this run — "
+                "<code>make deps-peers</code> once, then <code>make bench-peers</code>.</p>")
+    with open(path, encoding="utf-8") as f:
+        md = f.read()
+    title, _, body = md.partition("\n")
+    title = title.lstrip("# ").strip() or "Scilab and Octave beside rfptbench"
+    return (f"<h3 id='peers'>{inline_md(title)}</h3>" + markdown_to_html(body.strip()) +
+            "<p><small>From <a href='bench-peers.md'>bench-peers.md</a> "
+            "(<a href='bench-peers.json'>JSON</a>).</small></p>")
 
 
 def figures_section(results):
