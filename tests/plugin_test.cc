@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
-#include <regex>
 
 #include "cli_util.h"
 #include "control/registry.h"
@@ -109,11 +109,14 @@ double RmsEOfRun(const std::string& args, const std::filesystem::path& out) {
   const tu::CliResult r = tu::RunCli(args + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const std::string summary = tu::ReadFile(out / "summary.json");
-  std::smatch m;
-  EXPECT_TRUE(
-      std::regex_search(summary, m, std::regex("\"rms_e\": ([-+0-9.eE]+)")))
-      << summary;
-  return m.empty() ? NAN : std::stod(m[1]);
+  // (No std::regex: GCC 12's -Wmaybe-uninitialized fires inside <regex> in
+  // the sanitizer build.)
+  const std::string key = "\"rms_e\": ";
+  const size_t at = summary.find(key);
+  EXPECT_NE(at, std::string::npos) << summary;
+  return at == std::string::npos
+             ? NAN
+             : std::strtod(summary.c_str() + at + key.size(), nullptr);
 }
 
 TEST(ReferencePluginWrongTiming, IsToldApart) {
