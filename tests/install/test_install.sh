@@ -13,6 +13,13 @@ work=$(mktemp -d /tmp/rfptbench-install.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "test_install: FAIL: $*" >&2; exit 1; }
 
+# The Python module is in builds with RFPT_WITH_PYTHON (not the sanitizer and fuzz builds).
+with_python=no
+if grep -q "^RFPT_WITH_PYTHON:BOOL=ON" "$build/CMakeCache.txt" &&
+   ! grep -Eq "^RFPT_(SANITIZE|FUZZ):BOOL=ON" "$build/CMakeCache.txt"; then
+  with_python=yes
+fi
+
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 mv "$work/prefix" "$work/moved"
 bin="$work/moved/bin/rfptbench"
@@ -31,8 +38,10 @@ unset RFPTBENCH_DATA_DIR
 "$bin" list > list.txt
 "$bin" sweep noise-qd-quick --shard 0/21 --jobs 2 --db s.sqlite > sweep.txt
 "$bin" sweep-report s.sqlite --metrics rms_e > /dev/null
-PYTHONPATH="$work/moved/lib/python3/dist-packages" /usr/bin/python3 -c \
-  'import rfptbench; r = rfptbench.run("nominal", "pd", duration=0.01); print(rfptbench._rfptbench.data_dir(), r.summary["cycles"])' > python.txt
+if [ "$with_python" = yes ]; then
+  PYTHONPATH="$work/moved/lib/python3/dist-packages" /usr/bin/python3 -c \
+    'import rfptbench; r = rfptbench.run("nominal", "pd", duration=0.01); print(rfptbench._rfptbench.data_dir(), r.summary["cycles"])' > python.txt
+fi
 STEPS
 hidden=no
 if [ "$(id -u)" -eq 0 ] && unshare --mount true 2> /dev/null; then
@@ -47,8 +56,10 @@ grep -q "scenarios ($share/scenarios)" "$work/run/list.txt" ||
 grep -q "shard 0/21: 3 runs" "$work/run/sweep.txt" || fail "sweep: $(cat "$work/run/sweep.txt")"
 [ -f "$work/run/s/report.md" ] || fail "no report written"
 # The Python module from the prefix, on the prefix's data (python/rfptbench/__init__.py).
-[ "$(cat "$work/run/python.txt")" = "$share 100" ] ||
-  fail "the installed Python module: $(cat "$work/run/python.txt")"
+if [ "$with_python" = yes ]; then
+  [ "$(cat "$work/run/python.txt")" = "$share 100" ] ||
+    fail "the installed Python module: $(cat "$work/run/python.txt")"
+fi
 
 # The Debian package.
 if command -v dpkg-shlibdeps > /dev/null; then
@@ -59,10 +70,12 @@ if command -v dpkg-shlibdeps > /dev/null; then
   grep -q "usr/bin/rfptbench" "$work/contents.txt" || fail "$deb has no usr/bin/rfptbench"
   grep -q "usr/share/rfptbench/sweeps/noise.toml" "$work/contents.txt" ||
     fail "$deb has no sweeps"
-  grep -q "usr/lib/python3/dist-packages/rfptbench/__init__.py" "$work/contents.txt" ||
-    fail "$deb has no Python module"
-  grep -q "usr/lib/python3/dist-packages/rfptbench/_rfptbench.*\.so" "$work/contents.txt" ||
-    fail "$deb has no compiled Python module"
+  if [ "$with_python" = yes ]; then
+    grep -q "usr/lib/python3/dist-packages/rfptbench/__init__.py" "$work/contents.txt" ||
+      fail "$deb has no Python module"
+    grep -q "usr/lib/python3/dist-packages/rfptbench/_rfptbench.*\.so" "$work/contents.txt" ||
+      fail "$deb has no compiled Python module"
+  fi
   for f in usr/include/rfptbench/plugin.h usr/include/rfptbench/plugin.hpp \
            usr/share/cmake/rfptbench/rfptbenchConfig.cmake \
            usr/share/cmake/rfptbench/rfptbenchTargets.cmake; do
@@ -72,8 +85,10 @@ if command -v dpkg-shlibdeps > /dev/null; then
   case "$depends" in *libmujoco*) ;; *) fail "$deb Depends lacks MuJoCo: $depends" ;; esac
   case "$depends" in *python3-matplotlib*) ;; *)
     fail "$deb Depends lacks the tools' python3-matplotlib: $depends" ;; esac
-  case "$depends" in *python3-numpy*python3-pandas*) ;; *)
-    fail "$deb Depends lacks the Python module's python3-numpy, python3-pandas: $depends" ;; esac
+  if [ "$with_python" = yes ]; then
+    case "$depends" in *python3-numpy*python3-pandas*) ;; *)
+      fail "$deb Depends lacks the Python module's python3-numpy, python3-pandas: $depends" ;; esac
+  fi
   echo "test_install: $(basename "$deb"), Depends: $depends"
 fi
-echo "test_install: PASS (source tree hidden: $hidden)"
+echo "test_install: PASS (source tree hidden: $hidden, Python module: $with_python)"
