@@ -11,24 +11,5 @@ packages=(
   octave       # bench/peers/closed_loop.m   (octave --no-gui -q ...)
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
-
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "deps-peers: all ${#packages[@]} Debian packages present"
-  exit 0
-fi
-
-echo "deps-peers: missing Debian packages: ${missing[*]}"
-if [ "$(id -u)" -ne 0 ]; then
-  echo "deps-peers: not root; install them with: sudo apt-get install ${missing[*]}" >&2
-  exit 1
-fi
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"
-echo "deps-peers: installed ${missing[*]}"
+source "$(dirname "$0")/apt_missing.sh"
+install_missing deps-peers --no-install-recommends -- "${packages[@]}"

@@ -25,24 +25,5 @@ packages=(
   chromium-driver python3-selenium    # drives chromium in tests/page/test_page.py
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
-
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "deps: all ${#packages[@]} Debian packages present"
-  exit 0
-fi
-
-echo "deps: missing Debian packages: ${missing[*]}"
-if [ "$(id -u)" -ne 0 ]; then
-  echo "deps: not root; install them with: sudo apt-get install ${missing[*]}" >&2
-  exit 1
-fi
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq "${missing[@]}"
-echo "deps: installed ${missing[*]}"
+source "$(dirname "$0")/apt_missing.sh"
+install_missing deps -- "${packages[@]}"
