@@ -219,7 +219,7 @@ TEST(SweepCli, ShardsMergeIdempotentlyAndConflictsAreRefused) {
 }
 
 TEST(SweepCli, BadInputIsOneLineAndExitTwo) {
-  const auto dir = tu::ScratchDir("sweep_bad");
+  const auto dir = tu::ScratchDir("sweep_cli_bad");
   const auto sweep = SweepFile(dir);
   const auto other = tu::WriteFile(
       dir / "other.toml",
