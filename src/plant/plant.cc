@@ -134,18 +134,6 @@ MjDataPtr PlantModel::MakeData() const {
   return d;
 }
 
-void PlantModel::ReadPositions(const mjData* d, AxisVector& out) const {
-  out.resize(dof());
-  for (int i = 0; i < dof(); ++i) out(i) = d->qpos[qpos_adr_[i]];
-}
-void PlantModel::ReadVelocities(const mjData* d, AxisVector& out) const {
-  out.resize(dof());
-  for (int i = 0; i < dof(); ++i) out(i) = d->qvel[dof_adr_[i]];
-}
-void PlantModel::ReadAccelerations(const mjData* d, AxisVector& out) const {
-  out.resize(dof());
-  for (int i = 0; i < dof(); ++i) out(i) = d->qacc[dof_adr_[i]];
-}
 AxisVector PlantModel::Positions(const mjData* d) const {
   AxisVector v;
   ReadPositions(d, v);
@@ -167,16 +155,6 @@ void PlantModel::SetState(mjData* d, const AxisVector& q,
     d->qpos[qpos_adr_[i]] = q(i);
     d->qvel[dof_adr_[i]] = qd(i);
   }
-}
-void PlantModel::SetControl(mjData* d, const AxisVector& force) const {
-  if (generalised_forces_) {
-    for (int i = 0; i < dof(); ++i) d->qfrc_passive[dof_adr_[i]] += force(i);
-    return;
-  }
-  for (int i = 0; i < dof(); ++i) d->ctrl[actuator_[i]] = force(i);
-}
-void PlantModel::SetAppliedForce(mjData* d, const AxisVector& force) const {
-  for (int i = 0; i < dof(); ++i) d->qfrc_applied[dof_adr_[i]] = force(i);
 }
 
 }  // namespace rfpt

@@ -138,14 +138,29 @@ class PlantModel : public PlantEquations {
   AxisVector Positions(const mjData* d) const;
   AxisVector Velocities(const mjData* d) const;
   AxisVector Accelerations(const mjData* d) const;
-  void ReadPositions(const mjData* d, AxisVector& out) const;
-  void ReadVelocities(const mjData* d, AxisVector& out) const;
-  void ReadAccelerations(const mjData* d, AxisVector& out) const;
+  // (Inline: they run several times a cycle.)
+  void ReadPositions(const mjData* d, AxisVector& out) const {
+    Gather(d->qpos, qpos_adr_, out);
+  }
+  void ReadVelocities(const mjData* d, AxisVector& out) const {
+    Gather(d->qvel, dof_adr_, out);
+  }
+  void ReadAccelerations(const mjData* d, AxisVector& out) const {
+    Gather(d->qacc, dof_adr_, out);
+  }
   void SetState(mjData* d, const AxisVector& q, const AxisVector& qd) const;
   // The controller's force: each motor's ctrl, or (generalised_forces())
   // added to qfrc_passive, which only mjcb_control may do.
-  void SetControl(mjData* d, const AxisVector& force) const;
-  void SetAppliedForce(mjData* d, const AxisVector& force) const;
+  void SetControl(mjData* d, const AxisVector& force) const {
+    if (generalised_forces_) {
+      AddScattered(force, dof_adr_, d->qfrc_passive);
+    } else {
+      Scatter(force, actuator_, d->ctrl);
+    }
+  }
+  void SetAppliedForce(mjData* d, const AxisVector& force) const {
+    Scatter(force, dof_adr_, d->qfrc_applied);
+  }
 
  protected:
   // Takes the compiled model; the subclass then calls BindJoints and fills
@@ -181,6 +196,31 @@ class PlantModel : public PlantEquations {
   std::string type_name_;
   MjModelPtr model_;
   std::filesystem::path path_;
+  // out(i) = from[address[i]], and the reverse; on raw pointers and a count
+  // read once, so that no store can make the compiler re-read them.
+  static void Gather(const mjtNum* from, const std::vector<int>& address,
+                     AxisVector& out) {
+    const int n = static_cast<int>(address.size());
+    out.resize(n);
+    const int* adr = address.data();
+    double* to = out.data();
+    for (int i = 0; i < n; ++i) to[i] = from[adr[i]];
+  }
+  static void Scatter(const AxisVector& values, const std::vector<int>& address,
+                      mjtNum* to) {
+    const int n = static_cast<int>(address.size());
+    const int* adr = address.data();
+    const double* from = values.data();
+    for (int i = 0; i < n; ++i) to[adr[i]] = from[i];
+  }
+  static void AddScattered(const AxisVector& values,
+                           const std::vector<int>& address, mjtNum* to) {
+    const int n = static_cast<int>(address.size());
+    const int* adr = address.data();
+    const double* from = values.data();
+    for (int i = 0; i < n; ++i) to[adr[i]] += from[i];
+  }
+
   std::vector<int> qpos_adr_, dof_adr_, actuator_, ghost_mocap_;
   bool generalised_forces_ = false;
 };

@@ -50,6 +50,8 @@ Episode::Episode(const Scenario& scenario,
       qdd_realised_(AxisVector::Zero(plant_->dof())),
       metrics_(scenario.windows, h_, total_cycles_),
       model_err_(*plant_, AsSpan(plant_->theta_true())) {
+  q_now_ = sensor_ ? &q_true_ : &obs_.q;
+  qd_now_ = sensor_ ? &qd_true_ : &obs_.qd;
   controller_->Reset();
   const NominalState start = scenario_.nominal.At(0.0);
   plant_->SetState(data_.get(), start.q, start.qd);
@@ -70,13 +72,13 @@ void Episode::OnControl(const mjModel*, mjData* d) {
     // The first call of this step: the state is the step's start state q_n,
     // q̇_n.
     awaiting_control_ = false;
-    plant_->ReadPositions(d, q_true_);
-    plant_->ReadVelocities(d, qd_true_);
+    // Without a sensor model q_now_, q̇_now_ are obs_.q, obs_.qd: the
+    // engine's state goes straight into the observation.
+    plant_->ReadPositions(d, *q_now_);
+    plant_->ReadVelocities(d, *qd_now_);
     if (sensor_) {
       sensor_->Measure(cycle_, q_true_, qd_true_, qdd_realised_, obs_);
     } else {
-      obs_.q = q_true_;
-      obs_.qd = qd_true_;
       obs_.qdd_prev = qdd_realised_;
     }
     // The controller's F_n (in its record, valid until its next Compute).
@@ -139,7 +141,7 @@ bool Episode::Step() {
   if (m->opt.integrator == mjINT_EULER) {
     plant_->ReadAccelerations(d, qdd_realised_);
   } else {
-    qdd_realised_ = (qd_after_ - qd_true_) / h_;
+    qdd_realised_ = (qd_after_ - *qd_now_) / h_;
   }
   if (!divergence_.CheckState(t, q_after_, qd_after_, qdd_realised_,
                               BadNumberWarnings(d) != bad_before)) {
@@ -147,11 +149,11 @@ bool Episode::Step() {
   }
 
   const CycleRecord& rec = controller_->last();
-  e_true_ = obs_.q_nominal - q_true_;
+  e_true_ = obs_.q_nominal - *q_now_;
   metrics_.Add(cycle_, e_true_, rec, applied_force_, saturated_);
-  model_err_.Add(cycle_, q_true_, qd_true_, qdd_realised_, *controller_);
+  model_err_.Add(cycle_, *q_now_, *qd_now_, qdd_realised_, *controller_);
   if (trace_ != nullptr && cycle_ % scenario_.trace_every == 0) {
-    trace_->Write({t, &q_true_, &qd_true_, &e_true_, &qdd_realised_, &rec,
+    trace_->Write({t, q_now_, qd_now_, &e_true_, &qdd_realised_, &rec,
                    &disturbance_, &obs_, &applied_force_,
                    controller_->theta_hat()});
   }

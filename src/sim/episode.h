@@ -131,10 +131,12 @@ class Episode final : public StepHooks {
   std::unique_ptr<SensorModel> sensor_;                  // element, taken
   std::unique_ptr<ActuatorModel> actuator_;              // directly
 
-  Observation obs_;    // what the sensor model made of the truth
-  AxisVector q_true_;  // q_n, q̇_n of the engine: metrics and trace
-  AxisVector qd_true_;
-  AxisVector e_true_;  // qN(t_n) − q_n: the metrics' error
+  Observation obs_;     // what the sensor model made of the truth
+  AxisVector q_true_;   // q_n, q̇_n of the engine, when a sensor model
+  AxisVector qd_true_;  // stands between them and obs_.q, obs_.qd
+  AxisVector* q_now_;   // the true q_n, q̇_n: q_true_, qd_true_ or, without
+  AxisVector* qd_now_;  // a sensor model, obs_.q, obs_.qd (no copy)
+  AxisVector e_true_;   // qN(t_n) − q_n: the metrics' error
   AxisVector disturbance_;
   bool saturated_ = false;    // the actuator model's verdict on F_n
   AxisVector applied_force_;  // what the actuator model made of it, held

@@ -41,7 +41,9 @@ void MetricsAccumulator::Add(long n, const AxisVector& e_true,
   const bool has_previous = e_.count > 0;  // previous_force_ holds F_{n−1}
   double e_sq = 0, e_l1 = 0, e_max = 0, applied_sq = 0, force_sq = 0,
          force_change = 0, def_sq = 0;
-  for (int i = 0; i < e_true.size(); ++i) {
+  const int axes = static_cast<int>(e_true.size());
+  if (!has_previous) previous_force_.resize(axes);
+  for (int i = 0; i < axes; ++i) {
     const double e = e_true(i);
     const double f = rec.force(i);
     const double deformation = rec.r(i) - rec.r_desired(i);
@@ -51,6 +53,7 @@ void MetricsAccumulator::Add(long n, const AxisVector& e_true,
     applied_sq += applied(i) * applied(i);
     force_sq += f * f;
     if (has_previous) force_change += std::abs(f - previous_force_(i));
+    previous_force_(i) = f;  // F_n, for cycle n + 1
     def_sq += deformation * deformation;
   }
   e_.Add(e_sq);
@@ -60,7 +63,6 @@ void MetricsAccumulator::Add(long n, const AxisVector& e_true,
   itae_ += static_cast<double>(n) * h_ * e_l1 * h_;
   effort_ += applied_sq * h_;
   if (has_previous) tv_ += force_change;
-  previous_force_ = rec.force;
   if (saturated) ++saturated_;
   force_.Add(force_sq);
   if (early_.Contains(n)) {
