@@ -111,8 +111,10 @@ endif()
 install(TARGETS rfptbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models scenarios sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench)
 install(PROGRAMS tools/figures.py tools/make_page.py tools/sweep_figures.py tools/tune_figures.py
+        tools/leaderboard_figures.py tools/pareto_figure.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/tools)
-install(FILES tools/rfpt_describe.py DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/tools)
+install(FILES tools/rfpt_describe.py tools/figure_style.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/tools)
 install(DIRECTORY scripts/slurm DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/scripts
         USE_SOURCE_PERMISSIONS OPTIONAL)
 # The plug-in SDK: P/include/rfptbench/plugin.h{,pp} and the CMake package in

@@ -15,15 +15,12 @@ import sys
 import tempfile
 import textwrap
 
-import matplotlib
+import matplotlib.patches
+import matplotlib.ticker
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.patches  # noqa: E402
-import matplotlib.ticker  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402  (after use("Agg"))
-import numpy as np  # noqa: E402
-
-import rfpt_describe  # noqa: E402
+import rfpt_describe
+from figure_style import plt
 
 MAX_POINTS = 4000        # long traces are thinned to about this many points per curve
 
@@ -53,10 +50,6 @@ def sub(i):
     """1 → '₁' (1-based axis numbers in labels)."""
     return "".join(SUBSCRIPTS[int(d)] for d in str(i))
 
-
-plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
-                     "figure.dpi": 100, "savefig.dpi": 110, "legend.fontsize": 8,
-                     "svg.hashsalt": "rfptbench"})
 
 
 class InputError(Exception):

@@ -16,30 +16,12 @@ import json
 import math
 import os
 import sys
-import tempfile
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after use("Agg"))
-
-plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
-                     "figure.dpi": 100, "savefig.dpi": 110, "legend.fontsize": 8,
-                     "svg.hashsalt": "rfptbench"})
-# One style per controller: colour, marker and dash pattern all differ.
-COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
-           "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
-MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*", "<", ">"]
-DASHES = ["-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (3, 1, 1, 1, 1, 1)), (0, (1, 1))]
+from figure_style import plt, save, style, write_json
 
 
 class InputError(Exception):
     pass
-
-
-def style(i):
-    return dict(color=COLOURS[i % len(COLOURS)], marker=MARKERS[i % len(MARKERS)],
-                linestyle=DASHES[i % len(DASHES)])
 
 
 def load(folder):
@@ -53,19 +35,6 @@ def load(folder):
         raise InputError(f"{path}: cannot read ({e.strerror})")
     except (ValueError, KeyError, TypeError) as e:
         raise InputError(f"{path}: not a leaderboard ({e})")
-
-
-def save(fig, out_dir, stem):
-    for ext in ("png", "svg"):
-        fd, tmp = tempfile.mkstemp(dir=out_dir, suffix="." + ext)
-        os.close(fd)
-        try:
-            fig.savefig(tmp, format=ext, bbox_inches="tight")
-            os.replace(tmp, os.path.join(out_dir, f"{stem}.{ext}"))
-        except BaseException:
-            os.unlink(tmp)
-            raise
-    plt.close(fig)
 
 
 def profile_figure(doc):
@@ -139,10 +108,7 @@ def figures_of(folder):
     ]
     save(profile_figure(doc), folder, "profile")
     save(p_figure(doc), folder, "p_beats")
-    fd, tmp = tempfile.mkstemp(dir=folder, suffix=".json")
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        json.dump(captions, f, indent=1)
-    os.replace(tmp, os.path.join(folder, "figures.json"))
+    write_json(os.path.join(folder, "figures.json"), captions)
     return len(captions)
 
 

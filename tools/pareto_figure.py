@@ -12,20 +12,7 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after use("Agg"))
-
-from sweep_figures import save  # noqa: E402  (the same atomic PNG + SVG write)
-
-plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
-                     "figure.dpi": 100, "savefig.dpi": 110, "legend.fontsize": 8,
-                     "svg.hashsalt": "rfptbench"})
-COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
-           "tab:pink", "tab:gray"]
-MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*"]
-STYLES = ["-", "--", "-.", ":"]
+from figure_style import plt, save, style
 
 
 class InputError(Exception):
@@ -70,9 +57,10 @@ def main():
                      key=lambda p: p["rho"])
         if not pts:
             continue
-        colour, marker = COLOURS[k % len(COLOURS)], MARKERS[k % len(MARKERS)]
+        s = style(k)
+        colour, marker = s["color"], s["marker"]
         ax.plot([p["rms_F"] for p in pts], [p["rms_e"] for p in pts], color=colour,
-                linestyle=STYLES[k % len(STYLES)], linewidth=1.0, label=name)
+                linestyle=s["linestyle"], linewidth=1.0, label=name)
         for p in pts:
             ax.plot(p["rms_F"], p["rms_e"], marker=marker, color=colour, markersize=6,
                     markerfacecolor="none" if p["dominated"] else colour, linestyle="none")

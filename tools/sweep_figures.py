@@ -16,23 +16,10 @@ import json
 import math
 import os
 import sys
-import tempfile
 
-import matplotlib
+import matplotlib.colors
 
-matplotlib.use("Agg")
-import matplotlib.colors  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402  (after use("Agg"))
-
-plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
-                     "figure.dpi": 100, "savefig.dpi": 110, "legend.fontsize": 8,
-                     "svg.hashsalt": "rfptbench"})
-COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
-           "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
-# With colour, a marker and a dash pattern per controller: lines that lie on top of each
-# other stay visible (the markers of one show through the dashes of another).
-MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*", "<", ">"]
-DASHES = ["-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (3, 1, 1, 1, 1, 1)), (0, (1, 1))]
+from figure_style import DASHES, MARKERS, colour_of, plt, save, write_json
 
 
 class InputError(Exception):
@@ -54,20 +41,6 @@ def load(path):
         raise InputError(f"{path}: cannot read ({e.strerror})")
     except (ValueError, KeyError, TypeError) as e:
         raise InputError(f"{path}: not a sweep report ({e})")
-
-
-def save(fig, out_dir, stem):
-    """Both formats under temporary names, then renamed: no half-written figure."""
-    for ext in ("png", "svg"):
-        fd, tmp = tempfile.mkstemp(dir=out_dir, suffix="." + ext)
-        os.close(fd)
-        try:
-            fig.savefig(tmp, format=ext, bbox_inches="tight")
-            os.replace(tmp, os.path.join(out_dir, f"{stem}.{ext}"))
-        except BaseException:
-            os.unlink(tmp)
-            raise
-    plt.close(fig)
 
 
 def by_controller(doc, metric):
@@ -98,7 +71,7 @@ def fig_1d(doc, metric):
         lo = [s["mean_ci95"][0] if finite(s["mean_ci95"][0]) else math.nan for s in stats]
         hi = [s["mean_ci95"][1] if finite(s["mean_ci95"][1]) else math.nan for s in stats]
         med = [s["median"] if finite(s["median"]) else math.nan for s in stats]
-        colour = COLOURS[i % len(COLOURS)]
+        colour = colour_of(i)
         marker, dash = MARKERS[i % len(MARKERS)], DASHES[i % len(DASHES)]
         # the mean: a line with the controller's dash and its marker hollow; the median:
         # the same marker small and filled
@@ -181,10 +154,7 @@ def figures_of(report_path):
                     f"over {axes[0]['key']} × {axes[1]['key']}")
             captions.append({"file": metric, "metric": metric,
                              "caption": f"{doc['name']}: {metric} {kind}"})
-    fd, tmp = tempfile.mkstemp(dir=out_dir, suffix=".json")
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        json.dump(captions, f, indent=1)
-    os.replace(tmp, os.path.join(out_dir, "figures.json"))
+    write_json(os.path.join(out_dir, "figures.json"), captions)
     return len(captions)
 
 

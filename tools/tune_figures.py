@@ -12,18 +12,7 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after use("Agg"))
-
-from sweep_figures import save  # noqa: E402  (the same atomic PNG + SVG write)
-
-plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
-                     "figure.dpi": 100, "savefig.dpi": 110, "legend.fontsize": 8,
-                     "svg.hashsalt": "rfptbench"})
-COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
-           "tab:pink", "tab:gray"]
+from figure_style import colour_of, plt, save
 
 
 class InputError(Exception):
@@ -55,7 +44,7 @@ def main():
         return 2
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
     for k, c in enumerate(doc["controllers"]):
-        colour = COLOURS[k % len(COLOURS)]
+        colour = colour_of(k)
         best = [v if v is not None and math.isfinite(v) else float("nan")
                 for v in c["best_so_far"]]
         ax.plot(range(1, len(best) + 1), best, color=colour, label=c["controller"])

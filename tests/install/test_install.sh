@@ -25,8 +25,14 @@ mv "$work/prefix" "$work/moved"
 bin="$work/moved/bin/rfptbench"
 share="$work/moved/share/rfptbench"
 for f in models/coupled_vdp.xml scenarios/noise.toml sweeps/noise-qd-quick.toml \
-         tools/sweep_figures.py; do
+         tools/sweep_figures.py tools/leaderboard_figures.py tools/pareto_figure.py \
+         tools/tune_figures.py tools/figures.py tools/figure_style.py; do
   [ -f "$share/$f" ] || fail "$share/$f was not installed"
+done
+# The installed figure scripts find what they import beside them.
+for t in sweep_figures leaderboard_figures pareto_figure tune_figures figures; do
+  /usr/bin/python3 "$share/tools/$t.py" --help > /dev/null ||
+    fail "the installed tools/$t.py does not start"
 done
 mkdir -p "$work/empty" "$work/run"
 
