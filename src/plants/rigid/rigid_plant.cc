@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <mutex>
@@ -101,6 +102,8 @@ class RigidPlant final : public PlantModel {
     free_.reserve(16);
   }
 
+  ~RigidPlant() override;
+
   // The engine writes every force itself (inertia, Coriolis, gravity, the
   // joints' damping): nothing to add.
   void AddPassiveForce(mjData*) const override {}
@@ -175,10 +178,15 @@ class RigidPlant final : public PlantModel {
 
  private:
   // A workspace for one evaluation: regressors are pooled, one per thread
-  // evaluating at once (allocated on first need, then reused).
+  // evaluating at once (allocated on first need, then reused). One of them
+  // waits in hot_, taken and given back by one atomic exchange each: an
+  // episode's thread (a controller evaluates Y two or three times a cycle)
+  // never takes the lock.
   class Lease {
    public:
     explicit Lease(const RigidPlant& plant) : plant_(plant) {
+      y_.reset(plant_.hot_.exchange(nullptr, std::memory_order_acquire));
+      if (y_ != nullptr) return;
       std::lock_guard<std::mutex> lock(plant_.mutex_);
       if (plant_.free_.empty()) {
         y_ = std::make_unique<RigidRegressor>(*plant_.tree_);
@@ -188,6 +196,12 @@ class RigidPlant final : public PlantModel {
       }
     }
     ~Lease() {
+      RigidRegressor* empty = nullptr;
+      if (plant_.hot_.compare_exchange_strong(empty, y_.get(),
+                                              std::memory_order_release)) {
+        (void)y_.release();  // hot_ owns it now
+        return;
+      }
       std::lock_guard<std::mutex> lock(plant_.mutex_);
       plant_.free_.push_back(std::move(y_));
     }
@@ -362,7 +376,10 @@ class RigidPlant final : public PlantModel {
   std::unique_ptr<RigidTree> tree_;
   mutable std::mutex mutex_;
   mutable std::vector<std::unique_ptr<RigidRegressor>> free_;
+  mutable std::atomic<RigidRegressor*> hot_{nullptr};  // owned; see Lease
 };
+
+RigidPlant::~RigidPlant() { delete hot_.load(); }
 
 }  // namespace
 

@@ -41,61 +41,111 @@ Vec6 CrossMotion(const Vec6& a, const Vec6& b) {
   return out;
 }
 
-// A motion vector about the world origin in world axes, expressed about the
-// point p in the axes of R (body → world): [Rᵀ ω; Rᵀ(v + ω × p)].
-Vec6 MotionToBody(const Vec6& s, const Mat3& r, const Vec3& p) {
-  Vec6 out;
-  out.head<3>() = r.transpose() * s.head<3>();
-  out.tail<3>() = r.transpose() * (s.tail<3>() + s.head<3>().cross(p));
-  return out;
+// The per-body arithmetic below is written out on 3-vectors of plain arrays:
+// it runs for every body and every (dof, body) pair at each evaluation, and
+// Eigen's fixed-size 6 × 10 products left most of their cost in overhead.
+inline void Cross(const double* a, const double* b, double* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double Dot(const double* a, const double* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+// Rᵀ x for R the row-major body → world rotation (mjData::xmat).
+inline void ToBody(const double* r, const double* x, double* out) {
+  out[0] = r[0] * x[0] + r[3] * x[1] + r[6] * x[2];
+  out[1] = r[1] * x[0] + r[4] * x[1] + r[7] * x[2];
+  out[2] = r[2] * x[0] + r[5] * x[1] + r[8] * x[2];
 }
 
-// E_k x for the symmetric unit matrix of inertia entry k (I_xx … I_yz).
-Vec3 UnitInertiaTimes(int k, const Vec3& x) {
-  switch (k) {
-    case 0:
-      return {x(0), 0, 0};
-    case 1:
-      return {0, x(1), 0};
-    case 2:
-      return {0, 0, x(2)};
-    case 3:
-      return {x(1), x(0), 0};
-    case 4:
-      return {x(2), 0, x(0)};
-    default:
-      return {0, x(2), x(1)};
-  }
+// A motion vector s = [ω; v] about the world origin in world axes, expressed
+// about the point p in the axes of R (body → world): [Rᵀ ω; Rᵀ(v + ω × p)].
+inline void MotionToBody(const double* s, const double* r, const double* p,
+                         double* out) {
+  double t[3];
+  Cross(s, p, t);
+  for (int i = 0; i < 3; ++i) t[i] += s[3 + i];
+  ToBody(r, s, out);
+  ToBody(r, t, out + 3);
 }
 
-// The body's spatial force I A + V ×* (I W) in body coordinates as K π, for
+// One body's spatial force I A + V ×* (I W) in body coordinates as K π, for
 // A = [α; a], V = [ω; u], W = [ω_w; u_w] in body coordinates and
 // π = (m, h = m c, Ī about the origin):
 //   n = Ī α + h × a + ω × (Ī ω_w + h × u_w) + u × (m u_w + ω_w × h)
 //   f = m a + α × h + ω × (m u_w + ω_w × h)
-Eigen::Matrix<double, 6, kBodyParams> BodyForceMatrix(const Vec6& acc,
-                                                      const Vec6& vel,
-                                                      const Vec6& velv) {
-  const Vec3 alpha = acc.head<3>(), a = acc.tail<3>();
-  const Vec3 w = vel.head<3>(), u = vel.tail<3>();
-  const Vec3 ww = velv.head<3>(), uw = velv.tail<3>();
-  Eigen::Matrix<double, 6, kBodyParams> k;
-  k.col(kBodyMass).head<3>() = u.cross(uw);
-  k.col(kBodyMass).tail<3>() = a + w.cross(uw);
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 e = Vec3::Unit(i);
-    const Vec3 wwxe = ww.cross(e);
-    k.col(kBodyMcx + i).head<3>() =
-        e.cross(a) + w.cross(e.cross(uw)) + u.cross(wwxe);
-    k.col(kBodyMcx + i).tail<3>() = alpha.cross(e) + w.cross(wwxe);
+// K's columns: m's is [u × u_w; a + ω × u_w]; h's three are [N; F] with
+//   N h = h × a + ω × (h × u_w) + u × (ω_w × h)
+//       = (−[a×] − u_w ωᵀ + ω_w uᵀ + (ω·u_w − u·ω_w) 𝟙) h,
+//   F h = α × h + ω × (ω_w × h) = ([α×] + ω_w ωᵀ − (ω·ω_w) 𝟙) h
+// ([x×][y×] = y xᵀ − (x·y) 𝟙); Ī's six have no force part, and a dof's
+// row needs of them only sᵀ(E_k α + ω × E_k ω_w), taken in Row.
+struct BodyForce {
+  double alpha[3], ww[3], w[3];  // α, ω_w, ω
+  double nm[3], fm[3];           // m's column
+  double n[3][3], f[3][3];       // N, F (row, column)
+
+  BodyForce(const double* acc, const double* vel, const double* velv) {
+    const double* a = acc + 3;
+    const double* u = vel + 3;
+    const double* uw = velv + 3;
+    for (int i = 0; i < 3; ++i) {
+      alpha[i] = acc[i];
+      w[i] = vel[i];
+      ww[i] = velv[i];
+    }
+    Cross(u, uw, nm);
+    Cross(w, uw, fm);
+    for (int i = 0; i < 3; ++i) fm[i] += a[i];
+    const double dn = Dot(w, uw) - Dot(u, ww), df = -Dot(w, ww);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        n[r][c] = ww[r] * u[c] - uw[r] * w[c];
+        f[r][c] = ww[r] * w[c];
+      }
+      n[r][r] += dn;
+      f[r][r] += df;
+    }
+    // −[a×] into N, [α×] into F.
+    n[0][1] += a[2];
+    n[0][2] -= a[1];
+    n[1][0] -= a[2];
+    n[1][2] += a[0];
+    n[2][0] += a[1];
+    n[2][1] -= a[0];
+    f[0][1] -= alpha[2];
+    f[0][2] += alpha[1];
+    f[1][0] += alpha[2];
+    f[1][2] -= alpha[0];
+    f[2][0] -= alpha[1];
+    f[2][1] += alpha[0];
   }
-  for (int i = 0; i < 6; ++i) {
-    k.col(kBodyIxx + i).head<3>() =
-        UnitInertiaTimes(i, alpha) + w.cross(UnitInertiaTimes(i, ww));
-    k.col(kBodyIxx + i).tail<3>().setZero();
+
+  // sᵀ K for s = [s_ω; s_v], a dof's axis in body coordinates, into the
+  // block's 10 entries. Ī's columns: sᵀ(E_k α + ω × E_k ω_w) =
+  // s_ωᵀ E_k α + (s_ω × ω)ᵀ E_k ω_w, E_k the symmetric unit matrix of entry k.
+  void Row(const double* s, double* out) const {
+    const double* sw = s;
+    const double* sv = s + 3;
+    out[kBodyMass] = Dot(sw, nm) + Dot(sv, fm);
+    for (int c = 0; c < 3; ++c) {
+      out[kBodyMcx + c] = sw[0] * n[0][c] + sw[1] * n[1][c] + sw[2] * n[2][c] +
+                          sv[0] * f[0][c] + sv[1] * f[1][c] + sv[2] * f[2][c];
+    }
+    double z[3];
+    Cross(sw, w, z);
+    out[kBodyIxx] = sw[0] * alpha[0] + z[0] * ww[0];
+    out[kBodyIyy] = sw[1] * alpha[1] + z[1] * ww[1];
+    out[kBodyIzz] = sw[2] * alpha[2] + z[2] * ww[2];
+    out[kBodyIxy] =
+        sw[0] * alpha[1] + sw[1] * alpha[0] + z[0] * ww[1] + z[1] * ww[0];
+    out[kBodyIxz] =
+        sw[0] * alpha[2] + sw[2] * alpha[0] + z[0] * ww[2] + z[2] * ww[0];
+    out[kBodyIyz] =
+        sw[1] * alpha[2] + sw[2] * alpha[1] + z[1] * ww[2] + z[2] * ww[1];
   }
-  return k;
-}
+};
 
 }  // namespace
 
@@ -192,11 +242,15 @@ RigidRegressor::RigidRegressor(const RigidTree& tree)
   if (data_ == nullptr) throw std::runtime_error("mj_makeData failed");
   const mjModel* m = tree.model();
   on_path_.setZero();
+  int pairs = 0;
   for (int k = 0; k < tree.block_count(); ++k) {
     for (int i = tree.last_dof(tree.block_body(k)); i >= 0;
-         i = m->dof_parentid[i])
+         i = m->dof_parentid[i]) {
       on_path_(i, k) = 1;
+      ++pairs;
+    }
   }
+  pair_axis_.resize(6, pairs);
 }
 
 void RigidRegressor::Kinematics(const double* q) {
@@ -217,6 +271,17 @@ void RigidRegressor::Kinematics(const double* q) {
     } else {
       axis_.col(i).head<3>().setZero();
       axis_.col(i).tail<3>() = w;
+    }
+  }
+  // Power is frame-invariant: S_iᵀ (X* f) = (X S_i)ᵀ f, so each dof's axis
+  // goes to the frame of every body beyond it (6 numbers) rather than the
+  // body's 10 forces to the world's.
+  int pair = 0;
+  for (int k = 0; k < tree_.block_count(); ++k) {
+    const int b = tree_.block_body(k);
+    for (int i = tree_.last_dof(b); i >= 0; i = m->dof_parentid[i]) {
+      MotionToBody(axis_.col(i).data(), d->xmat + 9 * b, d->xpos + 3 * b,
+                   pair_axis_.col(pair++).data());
     }
   }
 }
@@ -260,28 +325,29 @@ void RigidRegressor::Fill(const double* q, const double* qd, const double* v,
   }
 
   // Each body's force K π in its own frame, projected on the axis (taken to
-  // that frame) of every dof between it and the world; the blocks of the
-  // other dofs are zero. Every entry of y is written once (no pass of zeros
-  // first).
+  // that frame, pair_axis_) of every dof between it and the world; the blocks
+  // of the other dofs are zero. Every entry of y is written once (no pass of
+  // zeros first).
+  int pair = 0;
   for (int k = 0; k < tree_.block_count(); ++k) {
     const int b = tree_.block_body(k);
-    const Mat3 r =
-        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat +
-                                                                       9 * b);
-    const Vec3 p(d->xpos + 3 * b);
-    const Eigen::Matrix<double, 6, kBodyParams> kb = BodyForceMatrix(
-        MotionToBody(acc_.col(b), r, p), MotionToBody(vel_.col(b), r, p),
-        MotionToBody(velv_.col(b), r, p));
+    const double* r = d->xmat + 9 * b;
+    const double* p = d->xpos + 3 * b;
+    double acc[6], vel[6], velv[6];
+    MotionToBody(acc_.col(b).data(), r, p, acc);
+    MotionToBody(vel_.col(b).data(), r, p, vel);
+    MotionToBody(velv_.col(b).data(), r, p, velv);
+    const BodyForce kb(acc, vel, velv);
+    const int col0 = kBodyParams * k;
     for (int i = 0; i < nv; ++i) {
       if (!on_path_(i, k))
-        y.row(i).template segment<kBodyParams>(kBodyParams * k).setZero();
+        y.row(i).template segment<kBodyParams>(col0).setZero();
     }
-    // Power is frame-invariant: S_iᵀ (X* f) = (X S_i)ᵀ f, so the dof's axis
-    // goes to the body frame (6 numbers) rather than its 10 forces to the
-    // world's.
     for (int i = tree_.last_dof(b); i >= 0; i = m->dof_parentid[i]) {
-      y.row(i).template segment<kBodyParams>(kBodyParams * k) =
-          MotionToBody(axis_.col(i), r, p).transpose() * kb;
+      double row[kBodyParams];
+      kb.Row(pair_axis_.col(pair++).data(), row);
+      y.row(i).template segment<kBodyParams>(col0) =
+          Eigen::Map<const Eigen::Matrix<double, 1, kBodyParams>>(row);
     }
   }
   const int damping0 = tree_.damping_column(0);

@@ -101,6 +101,10 @@ class RigidRegressor {
   const RigidTree& tree_;
   MjDataPtr data_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> axis_;  // S_i per dof, world
+  // X_b S_i per (block, dof on its path) pair, in Fill's order (blocks in
+  // order, each one's dofs from its last towards the world): depends on q
+  // alone, so it is kept with the kinematics.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> pair_axis_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> vel_;   // V_b = J_b q̇ per body
   Eigen::Matrix<double, 6, Eigen::Dynamic> velv_;  // W_b = J_b v per body
   Eigen::Matrix<double, 6, Eigen::Dynamic> acc_;   // J_b a + J̇_b v − a_g
@@ -110,7 +114,8 @@ class RigidRegressor {
   // 1 where dof i lies between block k's body and the world.
   Eigen::Matrix<unsigned char, Eigen::Dynamic, Eigen::Dynamic> on_path_;
 
-  // mj_kinematics at q and each dof's world axis into axis_.
+  // mj_kinematics at q, each dof's world axis into axis_ and each pair's
+  // body-frame axis into pair_axis_.
   void Kinematics(const double* q);
   // Y(q, q̇, v, a) into y (N × P, either layout): every entry written.
   template <class Out>
