@@ -196,7 +196,7 @@ TEST(RigidModelChecks, RigidTreeRefusesToo) {
 // Every shipped generic model passes the checks.
 TEST(RigidModelChecks, ShippedGenericModelsAreAccepted) {
   for (const char* file : {"planar_arm2.xml", "spatial_arm3.xml", "arm6.xml",
-                           "branched_tree.xml"}) {
+                           "branched_tree.xml", "planar_arm2_rigid.xml"}) {
     EXPECT_EQ(Refusal(tu::ReadFile(tu::ShippedModel(file))), "(accepted)")
         << file;
   }

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_util.h"
@@ -98,15 +99,11 @@ TEST(RigidPlant, ArrayInterfaceMatchesTheEngine) {
   EXPECT_NEAR(values.maxCoeff(), 1e-6, 1e-12);
 }
 
+// The shipped files: the two-link arm's generic copy (planar_arm2.xml
+// without its rfpt_plant tag) and the spatial arm.
 TEST(RigidPlant, SelfCheckPassesWithItsRank) {
-  for (const char* file : {"planar_arm2.xml", "spatial_arm3.xml"}) {
-    const std::string dir = tu::ScratchDir("rigid_check").string();
-    std::string text = tu::ReadFile(tu::ShippedModel(file));
-    const auto tag = text.find("<text name=\"rfpt_plant\"");
-    if (tag != std::string::npos)
-      text.erase(tag, text.find("/>", tag) + 2 - tag);
-    const auto plant =
-        LoadPlant(tu::WriteFile(std::filesystem::path(dir) / file, text));
+  for (const char* file : {"planar_arm2_rigid.xml", "spatial_arm3.xml"}) {
+    const auto plant = LoadPlant(tu::ShippedModel(file));
     ASSERT_EQ(plant->type_name(), "rigid");
     const std::vector<PlantCheckResult> parts = plant->SelfCheck(2.0);
     ASSERT_EQ(parts.size(), 4u);
@@ -117,7 +114,7 @@ TEST(RigidPlant, SelfCheckPassesWithItsRank) {
     EXPECT_EQ(parts[0].steps, kRigidCheckStates);
     const std::vector<std::string> notes = plant->Notes();
     ASSERT_EQ(notes.size(), 1u);
-    EXPECT_THAT(notes[0], HasSubstr(std::string(file) == "planar_arm2.xml"
+    EXPECT_THAT(notes[0], HasSubstr(std::string(file) == "planar_arm2_rigid.xml"
                                         ? "identifiable: 9 of 24"
                                         : "identifiable: 19 of 36"));
   }
@@ -199,7 +196,8 @@ TEST(RigidPlant, RefusalsNameFileElementAndAttribute) {
 // named as <model>/<scenario>.
 TEST(RigidPlant, CompareRunsEveryBuiltinOnTheShippedModels) {
   const auto dir = tu::ScratchDir("rigid_compare");
-  for (const char* model : {"spatial_arm3", "arm6", "branched_tree"}) {
+  for (const char* model :
+       {"spatial_arm3", "arm6", "branched_tree", "planar_arm2_rigid"}) {
     const std::string m(model);
     const tu::CliResult r = tu::RunCli("compare -s " + m + "/nominal," + m +
                                        "/disturbed --duration 0.05 " +
@@ -224,6 +222,20 @@ TEST(RigidPlant, PlantCheckCommand) {
                             HasSubstr("mj_fullM"), HasSubstr("P0 iii"),
                             HasSubstr("identifiable: 19 of 36")));
   EXPECT_EQ(ok.out.find("FAIL"), std::string::npos) << ok.out;
+  // Every shipped generic model passes, with its rank.
+  for (const auto& [file, rank] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"arm6.xml", "46 of 72"},
+           {"branched_tree.xml", "35 of 62"},
+           {"planar_arm2_rigid.xml", "9 of 24"}}) {
+    const tu::CliResult r = tu::RunCli("plant-check --duration 1 -m " +
+                                       tu::ShippedModel(file).string());
+    EXPECT_EQ(r.exit_code, 0) << file << r.out << r.err;
+    EXPECT_THAT(r.out, AllOf(HasSubstr("plant rigid"),
+                             HasSubstr("identifiable: " + rank)))
+        << file;
+    EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
+  }
   const auto dir = tu::ScratchDir("rigid_cli");
   const std::string frictional = tu::ReplaceOnce(
       tu::ReadFile(tu::ShippedModel("spatial_arm3.xml")), R"(damping="0.5")",

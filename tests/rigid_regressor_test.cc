@@ -190,6 +190,9 @@ TEST(RigidRegressor, Arm6) { ExpectModelPasses(tu::ShippedModel("arm6.xml")); }
 TEST(RigidRegressor, BranchedTreeWithSlide) {
   ExpectModelPasses(tu::ShippedModel("branched_tree.xml"));
 }
+TEST(RigidRegressor, ShippedRigidArm) {
+  ExpectModelPasses(tu::ShippedModel("planar_arm2_rigid.xml"));
+}
 
 // The arm's two parameterisations give the same forces (issue 26's 1e-12).
 TEST(RigidRegressor, PlanarArmEqualsItsOwnRegressor) {
@@ -211,6 +214,36 @@ TEST(RigidRegressor, PlanarArmEqualsItsOwnRegressor) {
                                 theirs.cwiseAbs().maxCoeff());
   }
   EXPECT_LE(worst, 1e-12);
+}
+
+// The shipped generic copy of the arm (models/planar_arm2_rigid.xml, no
+// rfpt_plant tag) through the loader: the generic plant, whose Y Θ_true is
+// the hand-derived arm's Y Θ_true at random states (the same forces, so the
+// same arm).
+TEST(RigidRegressor, ShippedRigidArmEqualsTheHandDerivedArm) {
+  const auto arm = LoadPlant(tu::ShippedModel("planar_arm2.xml"));
+  const auto rigid = LoadPlant(tu::ShippedModel("planar_arm2_rigid.xml"));
+  ASSERT_EQ(arm->type_name(), "planar_arm2");
+  ASSERT_EQ(rigid->type_name(), "rigid");
+  ASSERT_EQ(rigid->dof(), 2);
+  ASSERT_EQ(rigid->num_params(), 24);
+  const VectorXd theta = rigid->theta_true();
+  const ArmModel::Theta arm_theta = arm->theta_true();
+  Eigen::Matrix<double, 2, 24, Eigen::RowMajor> y;
+  std::mt19937 rng(12);
+  double worst = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const State s = RandomState(rigid->model(), rng);
+    const VectorXd v = VectorXd::Random(2);
+    rigid->EvalRegressor(s.q.data(), s.qd.data(), v.data(), s.qdd.data(),
+                         y.data());
+    const VectorXd ours = y * theta;
+    const ArmModel::Vec theirs = ArmModel::Y(s.q, s.qd, v, s.qdd) * arm_theta;
+    worst = std::max(worst, (ours - theirs).cwiseAbs().maxCoeff() /
+                                theirs.cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(worst, 1e-12);
+  std::cout << "planar_arm2_rigid.xml against the arm: " << worst << "\n";
 }
 
 TEST(RigidRegressor, NamesAndThetaFollowSection13) {
@@ -402,7 +435,7 @@ double WorstColumnError(const mjModel* m, int states, unsigned seed) {
 
 TEST(RigidRegressor, EveryColumnIsTheEnginesResponse) {
   for (const char* file : {"planar_arm2.xml", "spatial_arm3.xml", "arm6.xml",
-                           "branched_tree.xml"}) {
+                           "branched_tree.xml", "planar_arm2_rigid.xml"}) {
     const MjModelPtr m = LoadFile(tu::ShippedModel(file));
     const double worst = WorstColumnError(m.get(), 20, 3);
     EXPECT_LE(worst, 1e-7) << file;
@@ -501,8 +534,8 @@ TEST(RigidIdentifiability, SlideSeesMassArmatureAndDamping) {
 }
 
 TEST(RigidIdentifiability, ShippedModels) {
-  for (const char* file :
-       {"spatial_arm3.xml", "arm6.xml", "branched_tree.xml"}) {
+  for (const char* file : {"spatial_arm3.xml", "arm6.xml", "branched_tree.xml",
+                           "planar_arm2_rigid.xml"}) {
     const MjModelPtr m = LoadFile(tu::ShippedModel(file));
     const RigidTree tree(m.get());
     const int rank = IdentifiableRank(tree);
