@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
 #include "cli_util.h"
 #include "control/registry.h"
 
@@ -27,6 +30,31 @@ std::vector<std::string> FilesUnder(const std::filesystem::path& dir) {
   return files;
 }
 
+// The line of `text` that starts with `prefix` ("" when none does).
+std::string LineStartingWith(const std::string& text,
+                             const std::string& prefix) {
+  const size_t at = text.find("\n" + prefix);
+  if (at == std::string::npos) return "";
+  const size_t end = text.find('\n', at + 1);
+  return text.substr(at + 1, end == std::string::npos ? end : end - at - 1);
+}
+
+// The shipped scenario files, counted from the folder: scenarios/*.toml and
+// scenarios/<model>/*.toml beside models/<model>.xml.
+size_t ShippedScenarioFiles() {
+  size_t count = 0;
+  const std::filesystem::path dir = tu::DataDir() / "scenarios";
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".toml") ++count;
+    const auto model =
+        tu::DataDir() / "models" / (e.path().filename().string() + ".xml");
+    if (!e.is_directory() || !std::filesystem::exists(model)) continue;
+    for (const auto& f : std::filesystem::directory_iterator(e.path()))
+      count += f.path().extension() == ".toml" ? 1 : 0;
+  }
+  return count;
+}
+
 TEST(Cli, ListShowsControllersAndScenarios) {
   const tu::CliResult r = tu::RunCli("list");
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -40,6 +68,68 @@ TEST(Cli, ListShowsThePlants) {
   const tu::CliResult r = tu::RunCli("list");
   EXPECT_THAT(r.out, AllOf(HasSubstr("coupled_vdp"), HasSubstr("vdp_chain3"),
                            HasSubstr("chain3-hard")));
+}
+
+// Method §13's generic models: their scenarios (scenarios/<model>/) by the
+// name -s takes, each with its plant and model; the plant "rigid" names the
+// shipped models.
+TEST(Cli, ListShowsTheGenericModelsScenariosWithTheirPlant) {
+  const tu::CliResult r = tu::RunCli("list");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("\n  rigid "));
+  EXPECT_THAT(r.out, HasSubstr("models/arm6.xml, branched_tree.xml, "
+                               "planar_arm2_rigid.xml, spatial_arm3.xml)"));
+  for (const char* model :
+       {"arm6", "branched_tree", "planar_arm2_rigid", "spatial_arm3"}) {
+    for (const char* name : {"nominal", "disturbed"}) {
+      const std::string line =
+          LineStartingWith(r.out, "  " + std::string(model) + "/" + name + " ");
+      EXPECT_THAT(line,
+                  AllOf(HasSubstr("rigid (" + std::string(model) + ".xml)"),
+                        HasSubstr("generic rigid-body plant")))
+          << model << "/" << name << "\n"
+          << r.out;
+    }
+  }
+  // The paper's scenarios keep their plant too, and nothing is INVALID.
+  EXPECT_THAT(LineStartingWith(r.out, "  nominal "), HasSubstr("coupled_vdp"));
+  EXPECT_THAT(LineStartingWith(r.out, "  arm-nominal "),
+              HasSubstr("planar_arm2"));
+  EXPECT_EQ(r.out.find("INVALID"), std::string::npos) << r.out;
+  // What list shows, -s takes.
+  const auto dir = tu::ScratchDir("cli_list_generic");
+  const tu::CliResult run = tu::RunCli(
+      "run -c ct -s planar_arm2_rigid/disturbed --duration 0.01 "
+      "--out " +
+      dir.string());
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+}
+
+TEST(Cli, DescribeShowsEveryShippedScenarioWithItsPlant) {
+  const tu::CliResult text = tu::RunCli("describe");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_THAT(LineStartingWith(text.out, "  arm6/nominal "),
+              AllOf(HasSubstr("rigid"), HasSubstr("models/arm6.xml"),
+                    HasSubstr("N = 6, P = 72")));
+  EXPECT_THAT(
+      LineStartingWith(text.out, "  planar_arm2_rigid/disturbed "),
+      AllOf(HasSubstr("rigid"), HasSubstr("models/planar_arm2_rigid.xml"),
+            HasSubstr("N = 2, P = 24")));
+  EXPECT_THAT(LineStartingWith(text.out, "  arm-disturbed "),
+              AllOf(HasSubstr("planar_arm2"), HasSubstr("N = 2, P = 7")));
+  const tu::CliResult json = tu::RunCli("describe --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_THAT(json.out,
+              AllOf(HasSubstr("\"shipped_as\": \"branched_tree/disturbed\""),
+                    HasSubstr("\"shipped_as\": \"nominal\""),
+                    HasSubstr("\"plant\": \"rigid\"")));
+  // One entry per shipped scenario, the generic ones among them.
+  size_t entries = 0;
+  for (size_t at = json.out.find("\"shipped_as\""); at != std::string::npos;
+       at = json.out.find("\"shipped_as\"", at + 1))
+    ++entries;
+  EXPECT_EQ(entries, ShippedScenarioFiles());
+  EXPECT_GE(entries, 14u + 8u);  // the 14 of the fixed plants, 4 models × 2
 }
 
 TEST(Cli, DescribeExportsTheNamesAsJson) {

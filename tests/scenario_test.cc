@@ -425,10 +425,10 @@ TEST(ScenarioResolve, UnknownNameListsTheShippedOnes) {
     ResolveScenario("windy");
     FAIL();
   } catch (const ScenarioError& e) {
-    EXPECT_THAT(
-        e.what(),
-        AllOf(HasSubstr("unknown scenario \"windy\""),
-              HasSubstr("disturbed, impulse, mismatch, noise, nominal")));
+    EXPECT_THAT(e.what(),
+                AllOf(HasSubstr("unknown scenario \"windy\""),
+                      HasSubstr("disturbed, impulse, mismatch, noise, nominal"),
+                      HasSubstr("arm6/disturbed, arm6/nominal")));
   }
   EXPECT_EQ(ResolveScenario("nominal"), Shipped("nominal"));
 }

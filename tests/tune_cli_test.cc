@@ -108,6 +108,26 @@ TEST(TuneCli, KilledThenResumedGivesTheUninterruptedGains) {
   EXPECT_THAT(other.err, HasSubstr("holds the runs of another tuning"));
 }
 
+// On a generic model (method §13) "shipped" holds out that model's shipped
+// scenarios (scenarios/<model>/), not every generic model's.
+TEST(TuneCli, ShippedEvaluationOfAGenericModelKeepsToThatModel) {
+  const auto dir = tu::ScratchDir("tune_cli_generic");
+  const tu::CliResult r = tu::RunCli(
+      "tune -c ct -s spatial_arm3/nominal --budget 2 --replicates 1 "
+      "--held-out 1 --duration 0.05 --jobs 2 --out " +
+      Arg(dir));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = tu::ReadFile(dir / "report.md");
+  size_t rows = 0;  // the held-out table's: "| ct | <scenario> | …"
+  const std::string row = "\n| ct | ", gains = "\n| ct | lambda ";
+  for (size_t at = report.find(row); at != std::string::npos;
+       at = report.find(row, at + 1)) {
+    if (report.compare(at, gains.size(), gains) != 0) ++rows;
+  }
+  EXPECT_EQ(rows, 2u) << report;  // spatial_arm3's nominal and disturbed
+  EXPECT_THAT(report, HasSubstr("\n| ct | disturbed |"));
+}
+
 TEST(TuneCli, BadInputIsRefused) {
   const auto dir = tu::ScratchDir("tune_cli_bad");
   const std::vector<std::pair<std::string, std::string>> cases = {

@@ -89,7 +89,9 @@ def test_describe_equals_cli(cli):
     d = rfptbench.describe()
     assert all(c["origin"].startswith("python:") for c in d["controllers"][7:])
     assert rfptbench.plants() == [p["name"] for p in d["plants"]]
-    assert set(rfptbench.scenarios()) >= {"nominal", "disturbed", "noise"}
+    assert set(rfptbench.scenarios()) >= {"nominal", "disturbed", "noise",
+                                          "arm6/nominal", "planar_arm2_rigid/disturbed"}
+    assert rfptbench.scenarios() == [s["shipped_as"] for s in d["scenarios"]]
     assert rfptbench.controllers()[:7] == [c["name"] for c in d["controllers"]][:7]
 
 

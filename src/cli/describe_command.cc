@@ -65,6 +65,22 @@ std::string DescribeText() {
       physical += (physical.empty() ? "" : ", ") + p;
     out += "  physical parameters ([plant] scale): " + physical + "\n";
   }
+  // The shipped scenarios with their plant: the generic models' (method §13,
+  // scenarios/<model>/) are where their plants show up, each at its N and P.
+  out += "scenarios (-s NAME; plant, model, N, P):\n";
+  for (const std::string& name : ShippedScenarioNames()) {
+    std::string line = "  " + Padded(name, 28);
+    try {
+      const Scenario s = LoadScenarioFile(ResolveScenario(name));
+      line += Padded(s.plant->type_name(), 12) + " models/" +
+              s.plant->path().filename().string() +
+              ", N = " + std::to_string(s.plant->dof()) +
+              ", P = " + std::to_string(s.plant->num_params());
+    } catch (const ScenarioError& e) {
+      line += std::string("INVALID: ") + e.what();
+    }
+    out += line + "\n";
+  }
   out += "gains (scenario [gains] or [gains.<controller>]):\n";
   out +=
       "  name            unit                          default   valid        "

@@ -147,9 +147,18 @@ TuningPlan PlanOf(const TuneOptions& opt) {
     const std::filesystem::path file = ResolveScenario(n);
     if (!first_time(file)) continue;  // trained on, or listed twice
     Scenario s = load(file);
+    // The shipped set spans every plant, and the generic plant's (method §13)
+    // every generic model (scenarios/<model>/): of those only the training
+    // model's are held out. A listed scenario must fit.
+    const bool other_model =
+        plant == "rigid" &&
+        std::filesystem::weakly_canonical(s.plant->path()) !=
+            std::filesystem::weakly_canonical(plan.train.front().plant->path());
+    if (opt.evaluate == "shipped" &&
+        (s.plant->type_name() != plant || other_model)) {
+      continue;
+    }
     if (s.plant->type_name() != plant) {
-      // The shipped set spans every plant; a listed scenario must fit.
-      if (opt.evaluate == "shipped") continue;
       throw std::invalid_argument("--evaluate: scenario \"" + n +
                                   "\" is for plant " + s.plant->type_name() +
                                   ", the training scenarios for " + plant +

@@ -69,7 +69,8 @@ std::filesystem::path ResolveDataFile(
       DataDir() / folder / (name_or_path + ".toml");
   if (!std::filesystem::is_regular_file(shipped, ec)) {
     std::string known;
-    for (const std::string& n : ShippedNames(folder))
+    for (const std::string& n :
+         folder == "scenarios" ? ShippedScenarioNames() : ShippedNames(folder))
       known += (known.empty() ? "" : ", ") + n;
     throw ScenarioError("unknown " + std::string(what) + " \"" + name_or_path +
                         "\" (known: " + known +
@@ -82,8 +83,31 @@ std::filesystem::path ResolveScenario(const std::string& name_or_path) {
   return ResolveDataFile("scenarios", "scenario", name_or_path);
 }
 
+std::vector<std::string> ShippedScenarioFolders() {
+  std::vector<std::string> folders;
+  std::error_code ec;
+  const std::filesystem::path dir = DataDir() / "scenarios";
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    std::error_code entry_ec;
+    const std::string model = entry.path().filename().string();
+    if (entry.is_directory(entry_ec) &&
+        std::filesystem::is_regular_file(
+            DataDir() / "models" / (model + ".xml"), entry_ec)) {
+      folders.push_back(model);
+    }
+  }
+  std::sort(folders.begin(), folders.end());
+  return folders;
+}
+
 std::vector<std::string> ShippedScenarioNames() {
-  return ShippedNames("scenarios");
+  std::vector<std::string> names = ShippedNames("scenarios");
+  for (const std::string& model : ShippedScenarioFolders()) {
+    const std::string folder = "scenarios/" + model;
+    for (const std::string& name : ShippedNames(folder))
+      names.push_back(model + "/" + name);
+  }
+  return names;
 }
 
 std::vector<std::string> ScenarioSet(const std::string& name) {

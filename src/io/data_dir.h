@@ -35,8 +35,15 @@ std::filesystem::path ResolveDataFile(
 // ResolveDataFile for a scenario (DataDir()/scenarios).
 std::filesystem::path ResolveScenario(const std::string& name_or_path);
 
-// The shipped scenarios' names (sorted), from DataDir()/scenarios/*.toml.
+// The shipped scenarios' names: DataDir()/scenarios/*.toml (sorted), then
+// "<model>/<name>" for each DataDir()/scenarios/<model>/*.toml whose folder
+// names a model, DataDir()/models/<model>.xml (method §13's generic models;
+// sorted by model, then name). What `-s` takes, `list` and `describe` show.
 std::vector<std::string> ShippedScenarioNames();
+
+// The models with a folder of scenarios, scenarios/<model>/ beside
+// models/<model>.xml (sorted).
+std::vector<std::string> ShippedScenarioFolders();
 
 // A named set of shipped scenarios for -s, or empty: "robustness" (method §9's
 // variations of `disturbed`; the one list of them, which --help and the tests

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <span>
+#include <string_view>
 
 #include "io/json.h"
 #include "plant/plant.h"
@@ -23,8 +24,11 @@ void WritePlantFields(JsonWriter& w, const PlantModel& plant);
 // One scenario object: "name", "plant", "model", "description", "duration_s",
 // "scale" and "theta_true" (its plant's, after [plant] scale),
 // "initial_model_error", "disturbance" {enabled, start_s, end_s}, "windows"
-// (method §6).
-void WriteScenarioJson(JsonWriter& w, const Scenario& s);
+// (method §6); with `shipped_as` (describe's list of shipped scenarios) also
+// "shipped_as", the name -s takes ("arm6/nominal" for a generic model's
+// scenarios/arm6/nominal.toml, whose own "name" is "nominal").
+void WriteScenarioJson(JsonWriter& w, const Scenario& s,
+                       std::string_view shipped_as = {});
 
 // An array of controller names in registry order (the order of every table).
 void WriteControllerNames(JsonWriter& w);
