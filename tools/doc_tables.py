@@ -17,7 +17,6 @@ Usage: tools/doc_tables.py [--check | --write] [--describe JSON | --rfptbench BI
 Exits 1 naming each drift (--check), 2 when describe cannot be read.
 """
 import argparse
-import math
 import os
 import re
 import sys

@@ -37,13 +37,16 @@ def style(i):
                 linestyle=DASHES[i % len(DASHES)])
 
 
-def save(fig, out_dir, stem):
-    """out_dir/stem.png and .svg, each under a temporary name, then renamed."""
+def save(fig, out_dir, stem, tight_bbox=True):
+    """out_dir/stem.png and .svg, each under a temporary name, then renamed (readable by
+    all, as a web server of the results page needs). tight_bbox=False: the figure's own
+    layout, for a caller that laid it out itself."""
     for ext in ("png", "svg"):
         fd, tmp = tempfile.mkstemp(dir=out_dir, prefix=f".{stem}.", suffix="." + ext)
-        os.close(fd)
         try:
-            fig.savefig(tmp, format=ext, bbox_inches="tight")
+            with os.fdopen(fd, "wb") as f:
+                fig.savefig(f, format=ext, bbox_inches="tight" if tight_bbox else None)
+            os.chmod(tmp, 0o644)
             os.replace(tmp, os.path.join(out_dir, f"{stem}.{ext}"))
         except BaseException:
             os.unlink(tmp)
@@ -56,7 +59,8 @@ def write_json(path, doc):
     fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path) or ".", suffix=".json")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(doc, f, indent=1)
+            json.dump(doc, f, indent=1, ensure_ascii=False)
+        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)

@@ -12,7 +12,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 import textwrap
 
 import matplotlib.patches
@@ -20,7 +19,8 @@ import matplotlib.ticker
 import numpy as np
 
 import rfpt_describe
-from figure_style import plt
+import figure_style
+from figure_style import plt, write_json
 
 MAX_POINTS = 4000        # long traces are thinned to about this many points per curve
 
@@ -425,29 +425,12 @@ def figure_plan(res):
 
 
 def save(fig, out_dir, stem, title):
-    """Write stem.png and stem.svg via temporary names, so a reader never sees half a file."""
+    """stem.png and stem.svg under `title`, via temporary names (figure_style.save)."""
     # Long titles (a long scenario or plant name) wrap instead of running off the figure.
     width = max(40, int(fig.get_figwidth() * 12))
     fig.suptitle(mpl("\n".join(textwrap.wrap(title, width))), fontsize=11)
     fig.tight_layout()
-    for ext in ("png", "svg"):
-        fd, tmp = tempfile.mkstemp(prefix=f".{stem}.", suffix=f".{ext}", dir=out_dir)
-        try:
-            with os.fdopen(fd, "wb") as f:
-                fig.savefig(f, format=ext)
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, os.path.join(out_dir, f"{stem}.{ext}"))
-        except BaseException:
-            os.unlink(tmp)
-            raise
-    plt.close(fig)
-
-
-def write_json(path, doc):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(doc, f, indent=1, ensure_ascii=False)
-    os.replace(tmp, path)
+    figure_style.save(fig, out_dir, stem, tight_bbox=False)
 
 
 def main():
