@@ -222,7 +222,9 @@ TEST(LeaderboardCli, WritesJsonAndMarkdownAndRefusesBadInput) {
   const auto half = MakeStore(dir, "half", SweepText(two, 3), "--shard 0/4");
   ExpectRefused(tu::RunCli("leaderboard " + Arg(half) + " --out " + Arg(out)),
                 out, "unfinished sweep?");
-  // A store of another schema: a metric column missing.
+  // A store without a metric's column (written before that metric existed,
+  // or of another schema): ranking on that metric is refused by name, ranking
+  // on another works.
   const auto old = dir / "old.sqlite";
   std::filesystem::copy_file(a, old);
   ASSERT_EQ(std::system(("/usr/bin/python3 -c 'import sqlite3, sys; c = "
@@ -231,10 +233,15 @@ TEST(LeaderboardCli, WritesJsonAndMarkdownAndRefusesBadInput) {
                          Arg(old))
                             .c_str()),
             0);
-  ExpectRefused(tu::RunCli("leaderboard " + Arg(old) + " --out " + Arg(out)),
+  ExpectRefused(tu::RunCli("leaderboard " + Arg(old) + " --metric itae --out " +
+                           Arg(out)),
                 out,
                 "not a store of this rfptbench's schema: its runs table has no "
                 "column \"itae\"");
+  const tu::CliResult old_ok =
+      tu::RunCli("leaderboard " + Arg(old) + " --out " + Arg(dir / "old_out"));
+  EXPECT_EQ(old_ok.exit_code, 0) << old_ok.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "old_out" / "leaderboard.json"));
   // Not a store at all.
   const auto text = tu::WriteFile(dir / "text.sqlite", "not a database\n");
   ExpectRefused(tu::RunCli("leaderboard " + Arg(text) + " --out " + Arg(out)),

@@ -228,6 +228,21 @@ TEST(SweepCli, BadInputIsOneLineAndExitTwo) {
       tu::RunCli("sweep " + Arg(other) + " --db " + Arg(dir / "other.sqlite"))
           .exit_code,
       0);
+  // A store written before a metric existed (here: without itae) reports
+  // the others and refuses that one by name.
+  const auto old = dir / "old.sqlite";
+  std::filesystem::copy_file(dir / "other.sqlite", old);
+  ASSERT_EQ(std::system(("/usr/bin/python3 -c 'import sqlite3, sys; c = "
+                         "sqlite3.connect(sys.argv[1]); c.execute(\"ALTER "
+                         "TABLE runs DROP COLUMN itae\"); c.commit()' " +
+                         Arg(old))
+                            .c_str()),
+            0);
+  EXPECT_EQ(tu::RunCli("sweep-report " + Arg(old) +
+                       " --metrics rms_e,tv_F --out " + Arg(dir / "old_report"))
+                .exit_code,
+            0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "old_report" / "report.md"));
   const auto text = tu::WriteFile(dir / "text.sqlite", "not a database\n");
   const auto broken =
       tu::WriteFile(dir / "broken.toml", "scenario = \"noise\"\n");
@@ -248,6 +263,9 @@ TEST(SweepCli, BadInputIsOneLineAndExitTwo) {
        "baseline \"ct\" has no runs"},
       {"sweep-report " + Arg(dir / "other.sqlite") + " --metrics rms_q",
        "unknown metric \"rms_q\""},
+      {"sweep-report " + Arg(old) + " --metrics rms_e,itae --out " +
+           Arg(dir / "old_itae"),
+       "its runs table has no column \"itae\""},
       {"sweep-merge " + Arg(dir / "m.sqlite") + " " +
            Arg(dir / "other.sqlite") + " " + Arg(text),
        "text.sqlite: file is not a database"},
@@ -260,6 +278,7 @@ TEST(SweepCli, BadInputIsOneLineAndExitTwo) {
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "none.sqlite"));
   EXPECT_FALSE(std::filesystem::exists(dir / "m.sqlite"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "old_itae"));
 }
 
 // Issue 24: a sweep too large (its size once overflowed to 2 or 0 cells), with

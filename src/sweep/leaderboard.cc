@@ -139,7 +139,7 @@ LeaderboardInput ReadLeaderboardInput(
                                   "): its cells would count twice");
     }
     hashes.emplace(h.hash, file);
-    store.CheckColumns();
+    store.CheckColumns({&metric, 1});
     const std::vector<StoreRun> runs = store.Runs();
     if (runs.empty()) throw std::invalid_argument(file + ": holds no runs");
     in.stores.push_back({file, h.name, h.hash, static_cast<long>(runs.size())});

@@ -389,7 +389,7 @@ StoreRun ReadRun(const Statement& q, const StoreHeader& h) {
 
 }  // namespace
 
-void SweepStore::CheckColumns() const {
+void SweepStore::CheckColumns(std::span<const std::string> metrics) const {
   std::set<std::string> have;
   {
     Statement q(db_, "PRAGMA table_info(runs)", *this);
@@ -399,7 +399,7 @@ void SweepStore::CheckColumns() const {
                                    "controller", "replicate", "seed"};
   for (const std::string& k : header_.axis_keys) want.push_back(AxisColumn(k));
   want.insert(want.end(), {"status", "diverged_at"});
-  for (const std::string& m : MetricNames()) want.push_back(m);
+  want.insert(want.end(), metrics.begin(), metrics.end());
   want.insert(want.end(), {"wall_s", "ns_per_step"});
   for (const std::string& c : want) {
     if (have.count(c) == 0) {

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <optional>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -98,11 +99,14 @@ class SweepStore {
   std::optional<StoreRun> Find(const std::string& run_id) const;
   // Every run, in run_index order.
   std::vector<StoreRun> Runs() const;
-  // Throws StoreError naming the first column of this version's runs table
-  // (every metric of MetricNames(), each axis) that the store lacks: a store
-  // of another schema. (Runs() alone would not notice: SQLite reads a quoted
-  // name that is no column as a string.)
-  void CheckColumns() const;
+  // Throws StoreError naming the first column a reader of `metrics` needs
+  // that the store lacks: one of the run's identity, status and timing, an
+  // axis, or one of `metrics` (a store of another schema, or one written
+  // before a metric existed). (Runs() alone would not notice: it reads a
+  // metric column the store lacks as NaN, and SQLite reads a quoted name that
+  // is no column as a string.) A store older than a metric stays readable for
+  // the others.
+  void CheckColumns(std::span<const std::string> metrics) const;
 
  private:
   void Exec(const std::string& sql) const;

@@ -92,6 +92,7 @@ SweepReport MakeSweepReport(const SweepStore& store,
     chosen.push_back(index);
   }
   if (chosen.empty()) throw std::invalid_argument("no metrics chosen");
+  store.CheckColumns(options.metrics);
 
   const std::vector<StoreRun> runs = store.Runs();
   // Groups in (cell, registry order of the controllers).
