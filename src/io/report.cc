@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <map>
+#include <stdexcept>
 
 #include "io/json.h"
 #include "io/metadata.h"
@@ -53,6 +55,17 @@ std::vector<std::string> MetricNames() {
   std::vector<std::string> names;
   for (const MetricField& f : kMetricFields) names.emplace_back(f.key);
   return names;
+}
+
+size_t MetricIndex(std::string_view name) {
+  for (size_t i = 0; i < std::size(kMetricFields); ++i) {
+    if (kMetricFields[i].key == name) return i;
+  }
+  std::string known;
+  for (const MetricField& f : kMetricFields)
+    known += (known.empty() ? "" : ", ") + std::string(f.key);
+  throw std::invalid_argument("unknown metric \"" + std::string(name) +
+                              "\" (known: " + known + ")");
 }
 
 std::vector<double> MetricValues(const Metrics& m) {

@@ -4,6 +4,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/episode.h"
@@ -12,6 +13,9 @@ namespace rfpt {
 
 // The metric keys of a run's summary (method §6), in output order.
 std::vector<std::string> MetricNames();
+// The index of metric `name` in MetricNames(); throws std::invalid_argument
+// "unknown metric "name" (known: …)" for a name that is none.
+size_t MetricIndex(std::string_view name);
 // A run's metrics in MetricNames() order.
 std::vector<double> MetricValues(const Metrics& m);
 

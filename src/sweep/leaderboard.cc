@@ -114,13 +114,7 @@ Interval95 WilsonInterval(long successes, long n) {
 LeaderboardInput ReadLeaderboardInput(
     const std::vector<std::filesystem::path>& stores,
     const std::string& metric) {
-  const std::vector<std::string> names = MetricNames();
-  const auto it = std::find(names.begin(), names.end(), metric);
-  if (it == names.end()) {
-    throw std::invalid_argument("unknown metric \"" + metric +
-                                "\" (known: " + Join(names) + ")");
-  }
-  const auto m = static_cast<size_t>(it - names.begin());
+  const size_t m = MetricIndex(metric);
   if (stores.empty()) throw std::invalid_argument("no stores given");
 
   LeaderboardInput in;

@@ -78,15 +78,7 @@ SweepReport MakeSweepReport(const SweepStore& store,
   const std::vector<std::string> names = MetricNames();
   std::vector<size_t> chosen;
   for (const std::string& m : options.metrics) {
-    const auto it = std::find(names.begin(), names.end(), m);
-    if (it == names.end()) {
-      std::string known;
-      for (const std::string& n : names)
-        known += (known.empty() ? "" : ", ") + n;
-      throw std::invalid_argument("unknown metric \"" + m +
-                                  "\" (known: " + known + ")");
-    }
-    const auto index = static_cast<size_t>(it - names.begin());
+    const size_t index = MetricIndex(m);
     if (std::find(chosen.begin(), chosen.end(), index) != chosen.end())
       throw std::invalid_argument("metric \"" + m + "\" is chosen twice");
     chosen.push_back(index);

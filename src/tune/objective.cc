@@ -8,16 +8,7 @@
 #include "util/format.h"
 
 namespace rfpt {
-namespace {
-
-size_t IndexOfMetric(const std::string& name) {
-  const std::vector<std::string> names = MetricNames();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw std::logic_error("no metric " + name);
-  return static_cast<size_t>(it - names.begin());
-}
-
-}  // namespace
+namespace {}  // namespace
 
 Objective Objective::Named(const std::string& name, double rho) {
   Objective o;
@@ -56,9 +47,9 @@ std::string Objective::DivergedRule() const {
 
 double Objective::OfFinishedRun(const RunOutcome& outcome,
                                 double duration) const {
-  static const size_t rms_e = IndexOfMetric("rms_e");
-  static const size_t ise = IndexOfMetric("ise");
-  static const size_t effort = IndexOfMetric("effort");
+  static const size_t rms_e = MetricIndex("rms_e");
+  static const size_t ise = MetricIndex("ise");
+  static const size_t effort = MetricIndex("effort");
   if (kind == Kind::kRmsE) return outcome.metrics.at(rms_e);
   // Method §10.2: the mean squared error plus ρ times the mean squared force.
   return outcome.metrics.at(ise) / duration +

@@ -88,9 +88,7 @@ std::string RhoFolder(double rho) { return "rho-" + FloatToml(rho); }
 
 std::vector<ParetoPoint> PointsOf(const std::vector<ControllerReport>& reports,
                                   double rho, size_t n_train) {
-  const std::vector<std::string> names = MetricNames();
-  const size_t rms_F = static_cast<size_t>(
-      std::find(names.begin(), names.end(), "rms_F") - names.begin());
+  const size_t rms_F = MetricIndex("rms_F");
   std::vector<ParetoPoint> points;
   for (const ControllerReport& r : reports) {
     ParetoPoint p;

@@ -22,9 +22,7 @@ long DivergedCount(const std::vector<RunOutcome>& runs) {
 // The mean of metric `name` over the finished runs (NaN when none finished).
 double FinishedMean(const std::vector<RunOutcome>& runs,
                     const std::string& name) {
-  const std::vector<std::string> names = MetricNames();
-  const size_t i = static_cast<size_t>(
-      std::find(names.begin(), names.end(), name) - names.begin());
+  const size_t i = MetricIndex(name);
   std::vector<double> v;
   for (const RunOutcome& o : runs)
     if (!o.diverged) v.push_back(o.metrics.at(i));
