@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -121,6 +122,18 @@ inline long CountLines(const std::string& s) {
 // One non-empty line, as every error the CLI prints must be.
 inline bool OneLine(const std::string& s) {
   return CountLines(s) == 1 && !s.empty();
+}
+
+// Drops `column` from a sweep store's runs table, as a store written before
+// that metric existed lacks it (Debian's Python: SQLite's own DROP COLUMN).
+inline void DropRunsColumn(const std::filesystem::path& store,
+                           const std::string& column) {
+  const std::string command =
+      "/usr/bin/python3 -c 'import sqlite3, sys; c = "
+      "sqlite3.connect(sys.argv[1]); "
+      "c.execute(\"ALTER TABLE runs DROP COLUMN " +
+      column + "\"); c.commit()' \"" + store.string() + "\"";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
 }
 
 }  // namespace rfpt::testing_util

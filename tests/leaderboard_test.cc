@@ -227,12 +227,7 @@ TEST(LeaderboardCli, WritesJsonAndMarkdownAndRefusesBadInput) {
   // on another works.
   const auto old = dir / "old.sqlite";
   std::filesystem::copy_file(a, old);
-  ASSERT_EQ(std::system(("/usr/bin/python3 -c 'import sqlite3, sys; c = "
-                         "sqlite3.connect(sys.argv[1]); c.execute(\"ALTER "
-                         "TABLE runs DROP COLUMN itae\"); c.commit()' " +
-                         Arg(old))
-                            .c_str()),
-            0);
+  tu::DropRunsColumn(old, "itae");
   ExpectRefused(tu::RunCli("leaderboard " + Arg(old) + " --metric itae --out " +
                            Arg(out)),
                 out,

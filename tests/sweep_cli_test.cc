@@ -232,12 +232,7 @@ TEST(SweepCli, BadInputIsOneLineAndExitTwo) {
   // the others and refuses that one by name.
   const auto old = dir / "old.sqlite";
   std::filesystem::copy_file(dir / "other.sqlite", old);
-  ASSERT_EQ(std::system(("/usr/bin/python3 -c 'import sqlite3, sys; c = "
-                         "sqlite3.connect(sys.argv[1]); c.execute(\"ALTER "
-                         "TABLE runs DROP COLUMN itae\"); c.commit()' " +
-                         Arg(old))
-                            .c_str()),
-            0);
+  tu::DropRunsColumn(old, "itae");
   EXPECT_EQ(tu::RunCli("sweep-report " + Arg(old) +
                        " --metrics rms_e,tv_F --out " + Arg(dir / "old_report"))
                 .exit_code,
