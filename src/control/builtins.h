@@ -22,16 +22,18 @@ using BuiltinControllers =
                builtin::RfptDefinition, builtin::RfptMaidcrDefinition,
                builtin::SlotineLiDefinition>;
 
-// The built-in `name` for plant equations `Model`; throws
-// std::invalid_argument for a name that is not a built-in's.
-template <class Model>
-std::unique_ptr<Controller> MakeBuiltinFor(std::string_view name,
-                                           const ControllerConfig& config) {
+// The built-in `name` as its definition's For<Model>, constructed from its
+// name and `args`; throws std::invalid_argument for a name that is not a
+// built-in's. `Model` is a plant's fixed-size equations, or the run-time
+// sizes' tag of control/run_time_controllers.cc.
+template <class Model, class... Args>
+std::unique_ptr<Controller> MakeBuiltinAs(std::string_view name,
+                                          const Args&... args) {
   std::unique_ptr<Controller> made;
   auto try_one = [&]<class Definition>(Definition) {
     if (made == nullptr && Definition::kName == name) {
       made = std::make_unique<typename Definition::template For<Model>>(
-          Definition::kName, config);
+          Definition::kName, args...);
     }
   };
   std::apply([&](auto... definitions) { (try_one(definitions), ...); },
@@ -41,6 +43,13 @@ std::unique_ptr<Controller> MakeBuiltinFor(std::string_view name,
                                 "\" is not a built-in controller");
   }
   return made;
+}
+
+// The built-in `name` for plant equations `Model`.
+template <class Model>
+std::unique_ptr<Controller> MakeBuiltinFor(std::string_view name,
+                                           const ControllerConfig& config) {
+  return MakeBuiltinAs<Model>(name, config);
 }
 
 }  // namespace rfpt

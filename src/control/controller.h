@@ -52,6 +52,18 @@ struct CycleRecord {
         r_desired(AxisVector::Zero(n)),
         r(AxisVector::Zero(n)),
         force(AxisVector::Zero(n)) {}
+
+  // The cycle's values, from any vectors of the record's axes (a controller's
+  // fixed-size or run-time ones).
+  template <class V>
+  void Set(const V& e_n, const V& ed_n, const V& r_desired_n, const V& r_n,
+           const V& force_n) {
+    e = e_n;
+    ed = ed_n;
+    r_desired = r_desired_n;
+    r = r_n;
+    force = force_n;
+  }
 };
 
 // Everything a controller needs at construction.

@@ -80,11 +80,7 @@ class ControllerBase : public Controller {
 
   void Record(const Vec& e, const Vec& ed, const Vec& r_desired, const Vec& r,
               const Vec& force) const {
-    record_.e = e;
-    record_.ed = ed;
-    record_.r_desired = r_desired;
-    record_.r = r;
-    record_.force = force;
+    record_.Set(e, ed, r_desired, r, force);
   }
 
   std::string_view name_;

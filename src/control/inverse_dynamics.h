@@ -15,6 +15,34 @@ namespace rfpt {
 enum class AccelerationRule { kKinematic, kRfpt };
 enum class ParameterTuner { kNone, kModifiedAidcr, kOriginalAidcr };
 
+// The gains of the acceleration rule and the tuner, read once when a
+// controller is built (the fixed-size and the run-time implementations share
+// them); only those of the configured rule and tuner are read.
+struct InverseDynamicsGains {
+  RfptParams rfpt;                     // the RFPT rule's
+  double alpha = 0, epsilon = 0;       // the modified AIDCR's
+  double gamma = 0, p12 = 0, p22 = 0;  // the original AIDCR's (P of eq. 9)
+
+  template <AccelerationRule kRule, ParameterTuner kTuner>
+  static InverseDynamicsGains Read(const GainValues& g, double k1, double k2) {
+    InverseDynamicsGains r;
+    if constexpr (kRule == AccelerationRule::kRfpt) {
+      r.rfpt = {g["rfpt_Kc"], g["rfpt_Bc"], g["rfpt_Ac"]};
+    }
+    if constexpr (kTuner == ParameterTuner::kModifiedAidcr) {
+      r.alpha = g["maidcr_alpha"];
+      r.epsilon = g["maidcr_epsilon"];
+    }
+    if constexpr (kTuner == ParameterTuner::kOriginalAidcr) {
+      r.gamma = g["aidcr_gamma"];
+      const Eigen::Matrix2d p = LyapunovP(k1, k2);
+      r.p12 = p(0, 1);
+      r.p22 = p(1, 1);
+    }
+    return r;
+  }
+};
+
 // What the inverse-dynamics controllers keep from cycle n−1 to cycle n.
 template <class Model>
 struct InverseDynamicsState {
@@ -36,22 +64,9 @@ class InverseDynamicsController final
  public:
   InverseDynamicsController(std::string_view name,
                             const ControllerConfig& config)
-      : Base(name, config) {
-    const GainValues& g = this->gains_;
-    if constexpr (kRule == AccelerationRule::kRfpt) {
-      rfpt_ = {g["rfpt_Kc"], g["rfpt_Bc"], g["rfpt_Ac"]};
-    }
-    if constexpr (kTuner == ParameterTuner::kModifiedAidcr) {
-      alpha_ = g["maidcr_alpha"];
-      epsilon_ = g["maidcr_epsilon"];
-    }
-    if constexpr (kTuner == ParameterTuner::kOriginalAidcr) {
-      gamma_ = g["aidcr_gamma"];
-      const Eigen::Matrix2d p = LyapunovP(this->k1_, this->k2_);
-      p12_ = p(0, 1);
-      p22_ = p(1, 1);
-    }
-  }
+      : Base(name, config),
+        own_(InverseDynamicsGains::Read<kRule, kTuner>(this->gains_, this->k1_,
+                                                       this->k2_)) {}
 
   const CycleRecord& Compute(const Observation& obs) const override {
     const auto& prev = this->state();
@@ -64,7 +79,7 @@ class InverseDynamicsController final
     Vec r = r_desired;
     if constexpr (kRule == AccelerationRule::kRfpt) {
       if (prev.has_previous) {
-        r = RfptNext<Model::kAxes>(rfpt_, prev.r, qdd_prev, r_desired);
+        r = RfptNext<Model::kAxes>(own_.rfpt, prev.r, qdd_prev, r_desired);
       }
     }
     // 3. Tuning from cycle n−1's record (Θ̂ unchanged at n = 0).
@@ -76,12 +91,13 @@ class InverseDynamicsController final
           // Eqs. 5 and 7: b = M̂(r − q̈) with M̂ as Θ̂ gives it (no clamp:
           // nothing is inverted).
           const Vec b = ApplyInertia<Model::kAxes>(m_hat, prev.r - qdd_prev);
-          GramSchmidtUpdate(y, b, this->h_ * alpha_, epsilon_, next.theta_hat);
+          GramSchmidtUpdate(y, b, this->h_ * own_.alpha, own_.epsilon,
+                            next.theta_hat);
         } else {  // original AIDCR: Φ = M̂⁻¹ Y, M̂ clamped where inverted
-          const Vec s =
-              LyapunovSliding<Model::kAxes>(prev.e, prev.ed, p12_, p22_);
+          const Vec s = LyapunovSliding<Model::kAxes>(prev.e, prev.ed, own_.p12,
+                                                      own_.p22);
           LyapunovUpdate(y, ClampedInertia<Model::kAxes>(m_hat).Solve(s),
-                         this->h_ * gamma_, next.theta_hat);
+                         this->h_ * own_.gamma, next.theta_hat);
         }
       }
     }
@@ -99,9 +115,7 @@ class InverseDynamicsController final
   }
 
  private:
-  RfptParams rfpt_;
-  double alpha_ = 0, epsilon_ = 0;        // the modified AIDCR's
-  double gamma_ = 0, p12_ = 0, p22_ = 0;  // the original AIDCR's
+  InverseDynamicsGains own_;  // the rule's and the tuner's gains
 };
 
 namespace builtin {

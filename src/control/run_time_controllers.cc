@@ -122,11 +122,7 @@ class RunTimeController : public Controller {
 
   void Record(const Vec& e, const Vec& ed, const Vec& r_desired, const Vec& r,
               const Vec& force) const {
-    record_.e = e;
-    record_.ed = ed;
-    record_.r_desired = r_desired;
-    record_.r = r;
-    record_.force = force;
+    record_.Set(e, ed, r_desired, r, force);
   }
 
   std::string_view name_;
@@ -197,21 +193,8 @@ class InverseDynamicsController<RunTimeSizes, kRule, kTuner> final
   InverseDynamicsController(std::string_view name,
                             const ControllerConfig& config,
                             const PlantEquations& plant)
-      : Base(name, config, plant) {
-    const GainValues& g = gains_;
-    if constexpr (kRule == AccelerationRule::kRfpt) {
-      rfpt_ = {g["rfpt_Kc"], g["rfpt_Bc"], g["rfpt_Ac"]};
-    }
-    if constexpr (kTuner == ParameterTuner::kModifiedAidcr) {
-      alpha_ = g["maidcr_alpha"];
-      epsilon_ = g["maidcr_epsilon"];
-    }
-    if constexpr (kTuner == ParameterTuner::kOriginalAidcr) {
-      gamma_ = g["aidcr_gamma"];
-      const Eigen::Matrix2d p = LyapunovP(k1_, k2_);
-      p12_ = p(0, 1);
-      p22_ = p(1, 1);
-    }
+      : Base(name, config, plant),
+        own_(InverseDynamicsGains::Read<kRule, kTuner>(gains_, k1_, k2_)) {
     initial_.theta_hat = config.theta0;
     for (Vec* v : {&initial_.q, &initial_.qd, &initial_.e, &initial_.ed,
                    &initial_.r, &initial_.force}) {
@@ -230,7 +213,7 @@ class InverseDynamicsController<RunTimeSizes, kRule, kTuner> final
     Vec r = r_desired;
     if constexpr (kRule == AccelerationRule::kRfpt) {
       if (prev.has_previous) {
-        r = RfptStep(rfpt_, prev.r, obs.qdd_prev, r_desired);
+        r = RfptStep(own_.rfpt, prev.r, obs.qdd_prev, r_desired);
       }
     }
     // 3. Tuning from cycle n−1's record (Θ̂ unchanged at n = 0).
@@ -246,16 +229,17 @@ class InverseDynamicsController<RunTimeSizes, kRule, kTuner> final
           Vec b(n_);
           b.noalias() = y_ * prev.theta_hat;
           b = prev.force - b;
-          GramSchmidtInPlace(y_, b, h_ * alpha_, epsilon_, next.theta_hat);
+          GramSchmidtInPlace(y_, b, h_ * own_.alpha, own_.epsilon,
+                             next.theta_hat);
         } else {  // original AIDCR: Φ = M̂⁻¹ Y, M̂ clamped where inverted
-          const Vec s = p12_ * prev.e + p22_ * prev.ed;
+          const Vec s = own_.p12 * prev.e + own_.p22 * prev.ed;
           InertiaMatrix m(n_, n_);
           plant_.EvalInertia(prev.q.data(), prev.theta_hat.data(), true,
                              m.data());
           const Eigen::LLT<InertiaMatrix> llt(m);
           const Vec m_inv_s = llt.solve(s);
           next.theta_hat.noalias() +=
-              (h_ * gamma_) * (y_.transpose() * m_inv_s);
+              (h_ * own_.gamma) * (y_.transpose() * m_inv_s);
         }
       }
     }
@@ -276,9 +260,7 @@ class InverseDynamicsController<RunTimeSizes, kRule, kTuner> final
   }
 
  private:
-  RfptParams rfpt_;
-  double alpha_ = 0, epsilon_ = 0;        // the modified AIDCR's
-  double gamma_ = 0, p12_ = 0, p22_ = 0;  // the original AIDCR's
+  InverseDynamicsGains own_;  // the rule's and the tuner's gains
 };
 
 namespace {
@@ -366,20 +348,7 @@ class SlotineLiController<RunTimeSizes> final
 std::unique_ptr<Controller> MakeRunTimeBuiltin(std::string_view name,
                                                const ControllerConfig& config,
                                                const PlantEquations& plant) {
-  std::unique_ptr<Controller> made;
-  auto try_one = [&]<class Definition>(Definition) {
-    if (made == nullptr && Definition::kName == name) {
-      made = std::make_unique<typename Definition::template For<RunTimeSizes>>(
-          Definition::kName, config, plant);
-    }
-  };
-  std::apply([&](auto... definitions) { (try_one(definitions), ...); },
-             BuiltinControllers{});
-  if (made == nullptr) {
-    throw std::invalid_argument("\"" + std::string(name) +
-                                "\" is not a built-in controller");
-  }
-  return made;
+  return MakeBuiltinAs<RunTimeSizes>(name, config, plant);
 }
 
 }  // namespace rfpt
