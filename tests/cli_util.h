@@ -124,6 +124,11 @@ inline bool OneLine(const std::string& s) {
   return CountLines(s) == 1 && !s.empty();
 }
 
+// `p` quoted for the shell of RunCli's command lines.
+inline std::string Arg(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
+
 // Drops `column` from a sweep store's runs table, as a store written before
 // that metric existed lacks it (Debian's Python: SQLite's own DROP COLUMN).
 inline void DropRunsColumn(const std::filesystem::path& store,
@@ -132,7 +137,7 @@ inline void DropRunsColumn(const std::filesystem::path& store,
       "/usr/bin/python3 -c 'import sqlite3, sys; c = "
       "sqlite3.connect(sys.argv[1]); "
       "c.execute(\"ALTER TABLE runs DROP COLUMN " +
-      column + "\"); c.commit()' \"" + store.string() + "\"";
+      column + "\"); c.commit()' " + Arg(store);
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 }
 

@@ -24,9 +24,7 @@ namespace tu = testing_util;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string Arg(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
-}
+using testing_util::Arg;
 
 LeaderboardInput Input(std::vector<std::vector<std::vector<double>>> cells) {
   LeaderboardInput in;

@@ -31,9 +31,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 namespace tu = testing_util;
 
-std::string Arg(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
-}
+using testing_util::Arg;
 
 void ExpectBadInput(const tu::CliResult& r, const std::string& message,
                     const std::string& what) {

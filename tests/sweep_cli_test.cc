@@ -42,9 +42,7 @@ std::filesystem::path SweepFile(const std::filesystem::path& dir,
       tu::ReplaceOnce(kSweep, "duration = 1.0", "duration = " + duration));
 }
 
-std::string Arg(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
-}
+using testing_util::Arg;
 
 // Every run of both stores, with the same numbers (timing aside).
 void ExpectSameRuns(const std::filesystem::path& a,

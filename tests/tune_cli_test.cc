@@ -20,9 +20,7 @@ namespace {
 using ::testing::HasSubstr;
 namespace tu = testing_util;
 
-std::string Arg(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
-}
+using testing_util::Arg;
 
 std::string Tune(const std::filesystem::path& out, const std::string& extra) {
   return "tune -c pd,rfpt -s nominal --budget 6 --replicates 1 --held-out 1 "
