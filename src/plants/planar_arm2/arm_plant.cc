@@ -14,6 +14,7 @@
 #include "control/fixed_size_equations.h"
 #include "plant/plant_hooks.h"
 #include "plants/planar_arm2/arm_model.h"
+#include "plants/state_sampler.h"
 
 namespace rfpt {
 namespace {
@@ -24,23 +25,6 @@ constexpr double kInitialModelFactor = 0.6;
 // The physical parameters a scenario's [plant] scale may multiply.
 constexpr std::array<const char*, 5> kPhysicalNames = {
     "link1.m", "link2.m", "joint1.damping", "joint2.damping", "g"};
-
-// A fixed-seed generator for P0's random states (splitmix64: the same states
-// on every platform, unlike <random>'s distributions).
-class StateSampler {
- public:
-  double Uniform(double lo, double hi) {
-    state_ += 0x9e3779b97f4a7c15ULL;
-    uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-
- private:
-  uint64_t state_ = 0x5eed0a4d2ULL;
-};
 
 // What a link is, read from the compiled model.
 struct LinkProperties {
@@ -202,7 +186,7 @@ class ArmPlant final : public PlantModel {
     const mjModel* m = model();
     MjDataPtr data = MakeData();
     mjData* d = data.get();
-    StateSampler sample;
+    StateSampler sample(0x5eed0a4d2ULL);
     const ParamVector& theta = theta_true();
     const Model::Theta th = theta;
     for (int n = 0; n < kArmInverseDynamicsStates; ++n) {

@@ -18,6 +18,7 @@
 #include "control/run_time_controllers.h"
 #include "plants/rigid/rigid_model_checks.h"
 #include "plants/rigid/rigid_regressor.h"
+#include "plants/state_sampler.h"
 
 namespace rfpt {
 namespace {
@@ -27,23 +28,6 @@ constexpr double kInitialModelFactor = 0.6;
 
 using DynVec = Eigen::VectorXd;
 using DynMat = Eigen::MatrixXd;
-
-// A fixed-seed generator for P0's random states (splitmix64: the same states
-// on every platform).
-class StateSampler {
- public:
-  double Uniform(double lo, double hi) {
-    state_ += 0x9e3779b97f4a7c15ULL;
-    uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-
- private:
-  uint64_t state_ = 0x5eed0413ULL;
-};
 
 PlantCheckResult Part(std::string check, std::string claim,
                       std::string quantity, double tolerance) {
@@ -239,7 +223,7 @@ class RigidPlant final : public PlantModel {
     const DynVec theta = theta_true();
     DynVec undamped = theta;
     for (int i = 0; i < n; ++i) undamped(tree_->damping_column(i)) = 0;
-    StateSampler sample;
+    StateSampler sample(0x5eed0413ULL);
     DynVec q(n), qd(n), qdd(n), x(n), zero = DynVec::Zero(n);
     auto engine_inertia = [&](const DynVec& at) {
       for (int i = 0; i < n; ++i) d->qpos[qpos_adr(i)] = at(i);
