@@ -120,13 +120,15 @@ TEST(Cli, DescribeShowsEveryShippedScenarioWithItsPlant) {
   const tu::CliResult json = tu::RunCli("describe --json");
   ASSERT_EQ(json.exit_code, 0) << json.err;
   EXPECT_THAT(json.out,
-              AllOf(HasSubstr("\"shipped_as\": \"branched_tree/disturbed\""),
-                    HasSubstr("\"shipped_as\": \"nominal\""),
+              AllOf(HasSubstr("\"name\": \"branched_tree/disturbed\""),
+                    HasSubstr("\"name\": \"nominal\""),
                     HasSubstr("\"plant\": \"rigid\"")));
-  // One entry per shipped scenario, the generic ones among them.
+  // One entry per shipped scenario, the generic ones among them (a key only
+  // a scenario's entry has).
   size_t entries = 0;
-  for (size_t at = json.out.find("\"shipped_as\""); at != std::string::npos;
-       at = json.out.find("\"shipped_as\"", at + 1))
+  for (size_t at = json.out.find("\"def_late_span_s\"");
+       at != std::string::npos;
+       at = json.out.find("\"def_late_span_s\"", at + 1))
     ++entries;
   EXPECT_EQ(entries, ShippedScenarioFiles());
   EXPECT_GE(entries, 14u + 8u);  // the 14 of the fixed plants, 4 models × 2

@@ -123,7 +123,7 @@ TEST(TuneCli, ShippedEvaluationOfAGenericModelKeepsToThatModel) {
     if (report.compare(at, gains.size(), gains) != 0) ++rows;
   }
   EXPECT_EQ(rows, 2u) << report;  // spatial_arm3's nominal and disturbed
-  EXPECT_THAT(report, HasSubstr("\n| ct | disturbed |"));
+  EXPECT_THAT(report, HasSubstr("\n| ct | spatial_arm3/disturbed |"));
 }
 
 TEST(TuneCli, BadInputIsRefused) {

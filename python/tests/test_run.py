@@ -1,6 +1,7 @@
 """run(), compare() and describe() against the CLI: the same numbers, bit for bit."""
 import json
 import math
+import os
 import subprocess
 import sys
 
@@ -62,6 +63,29 @@ def test_compare_equals_run():
             np.testing.assert_array_equal(r.trace[name], column, err_msg=name)
 
 
+def test_compare_names_scenarios_as_the_cli(tmp_path):
+    # The generic models' scenarios by the name -s takes; two user files of one stem
+    # by their folders (README "Scenario names").
+    names = ["arm6/nominal", "spatial_arm3/nominal", "arm6/disturbed"]
+    results = rfptbench.compare(names, ["pd"], duration=0.02, trace=False)
+    assert [r.scenario for r in results] == names
+    model = next(p["model"] for p in rfptbench.describe()["plants"]
+                 if p["name"] == "coupled_vdp")
+    shipped = os.path.join(os.path.dirname(os.path.dirname(model)), "scenarios",
+                           "nominal.toml")
+    with open(shipped) as f:
+        text = f.read().replace('"../models/coupled_vdp.xml"', json.dumps(model), 1)
+    for folder in ("a", "b"):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "nominal.toml").write_text(text)
+    results = rfptbench.compare([tmp_path / "a" / "nominal.toml",
+                                 tmp_path / "b" / "nominal.toml"], ["pd"],
+                                duration=0.02, trace=False)
+    assert [r.scenario for r in results] == ["a/nominal", "b/nominal"]
+    with pytest.raises(ValueError, match='two scenarios are named "nominal"'):
+        rfptbench.compare(["nominal", shipped], ["pd"], duration=0.02, trace=False)
+
+
 def test_compare_all_is_the_registry_and_a_named_set_expands(cli, tmp_path):
     status, _, err = cli("compare", "-s", "robustness", "-c", "ct", "--duration", "0.01",
                          "--out", tmp_path)
@@ -91,7 +115,7 @@ def test_describe_equals_cli(cli):
     assert rfptbench.plants() == [p["name"] for p in d["plants"]]
     assert set(rfptbench.scenarios()) >= {"nominal", "disturbed", "noise",
                                           "arm6/nominal", "planar_arm2_rigid/disturbed"}
-    assert rfptbench.scenarios() == [s["shipped_as"] for s in d["scenarios"]]
+    assert rfptbench.scenarios() == [s["name"] for s in d["scenarios"]]
     assert rfptbench.controllers()[:7] == [c["name"] for c in d["controllers"]][:7]
 
 

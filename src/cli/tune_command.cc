@@ -166,6 +166,15 @@ TuningPlan PlanOf(const TuneOptions& opt) {
     }
     plan.evaluate.push_back(std::move(s));
   }
+  // Named apart as compare names them (two user files "nominal.toml": by
+  // their folders), the training scenarios first in both lists.
+  std::vector<std::filesystem::path> files;
+  for (const Scenario& s : plan.evaluate) files.push_back(s.source);
+  const std::vector<std::string> distinct = DistinctScenarioNames(files);
+  for (size_t i = 0; i < plan.evaluate.size(); ++i) {
+    plan.evaluate[i].name = distinct[i];
+    if (i < plan.train.size()) plan.train[i].name = distinct[i];
+  }
   return plan;
 }
 

@@ -109,7 +109,7 @@ std::string DescribeJson() {
   w.EndArray();
   w.Key("scenarios").BeginArray();
   for (const std::string& name : ShippedScenarioNames()) {
-    WriteScenarioJson(w, LoadScenarioFile(ResolveScenario(name)), name);
+    WriteScenarioJson(w, LoadScenarioFile(ResolveScenario(name)));
   }
   w.EndArray();
   w.EndObject();

@@ -2,7 +2,6 @@
 #include "experiment/run_setup.h"
 
 #include <cstdio>
-#include <set>
 
 #include "experiment/load_scenario.h"
 #include "io/data_dir.h"
@@ -26,37 +25,46 @@ void ApplySeed(Scenario& scenario, const SeedOptions& seeds) {
   scenario.replicate = static_cast<uint64_t>(seeds.replicate);
 }
 
-Scenario LoadRunScenario(const std::string& name_or_path,
-                         const RunSetup& setup) {
-  Scenario scenario =
-      LoadScenarioFile(ResolveScenario(name_or_path), setup.overrides);
+namespace {
+
+// `file` loaded under `name` with `setup` applied.
+Scenario LoadNamed(const std::filesystem::path& file, const std::string& name,
+                   const RunSetup& setup) {
+  Scenario scenario = LoadScenarioFile(file, setup.overrides);
+  scenario.name = name;
   ApplyDuration(scenario, setup.duration, setup.max_cycles);
   ApplySeed(scenario, setup.seeds);
   if (setup.trace) scenario.trace = *setup.trace;
   return scenario;
 }
 
+}  // namespace
+
+Scenario LoadRunScenario(const std::string& name_or_path,
+                         const RunSetup& setup) {
+  const std::filesystem::path file = ResolveScenario(name_or_path);
+  return LoadNamed(file, ScenarioNameOf(file), setup);
+}
+
 std::vector<Scenario> LoadRunScenarios(const std::vector<std::string>& names,
                                        const RunSetup& setup,
                                        const TunedGains& tuned) {
-  std::vector<std::string> requested;  // a named set stands for its members
+  std::vector<std::filesystem::path> files;  // a named set: its members
   for (const std::string& s : names) {
     const std::vector<std::string> set = ScenarioSet(s);
     if (set.empty()) {
-      requested.push_back(s);
+      files.push_back(ResolveScenario(s));
     } else {
-      requested.insert(requested.end(), set.begin(), set.end());
+      for (const std::string& member : set)
+        files.push_back(ResolveScenario(member));
     }
   }
+  // Named apart before any is loaded: two of one name fail at once.
+  const std::vector<std::string> distinct = DistinctScenarioNames(files);
   std::vector<Scenario> scenarios;
-  std::set<std::string> seen;
-  for (const std::string& s : requested) {
-    scenarios.push_back(LoadRunScenario(s, setup));
+  for (size_t i = 0; i < files.size(); ++i) {
+    scenarios.push_back(LoadNamed(files[i], distinct[i], setup));
     ApplyTunedGains(tuned, scenarios.back());
-    if (!seen.insert(scenarios.back().name).second) {
-      throw ScenarioError("two scenarios are named \"" + scenarios.back().name +
-                          "\"");
-    }
   }
   return scenarios;
 }

@@ -44,8 +44,9 @@ Scenario LoadRunScenario(const std::string& name_or_path,
                          const RunSetup& setup);
 
 // Several, in order: a named set (data_dir.h's ScenarioSet) stands for its
-// members; `tuned` goes over each one's own gains; two scenarios of one name
-// are refused.
+// members; `tuned` goes over each one's own gains; each named apart from the
+// others (data_dir.h's DistinctScenarioNames: two user files "nominal.toml"
+// become "a/nominal" and "b/nominal"); the same file twice is refused.
 std::vector<Scenario> LoadRunScenarios(const std::vector<std::string>& names,
                                        const RunSetup& setup,
                                        const TunedGains& tuned = {});

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <set>
 
 namespace rfpt {
 
@@ -81,6 +82,117 @@ std::filesystem::path ResolveDataFile(
 
 std::filesystem::path ResolveScenario(const std::string& name_or_path) {
   return ResolveDataFile("scenarios", "scenario", name_or_path);
+}
+
+std::optional<std::string> ShippedScenarioName(
+    const std::filesystem::path& file) {
+  if (file.extension() != ".toml") return std::nullopt;
+  std::error_code ec;
+  const std::filesystem::path dir =
+      std::filesystem::weakly_canonical(DataDir() / "scenarios", ec);
+  if (ec) return std::nullopt;
+  const std::filesystem::path full =
+      std::filesystem::weakly_canonical(file, ec);
+  if (ec) return std::nullopt;
+  const std::filesystem::path rel = full.lexically_relative(dir);
+  if (rel.empty() || *rel.begin() == "..") return std::nullopt;
+  return rel.parent_path().empty()
+             ? rel.stem().string()
+             : (rel.parent_path() / rel.stem()).generic_string();
+}
+
+std::string ScenarioNameOf(const std::filesystem::path& file) {
+  if (std::optional<std::string> shipped = ShippedScenarioName(file))
+    return *shipped;
+  const std::string stem = file.stem().string();
+  if (stem.empty() || stem == "." || stem == "..") {
+    throw ScenarioError(file.string() + ": its stem \"" + stem +
+                        "\" cannot name the scenario's results folder "
+                        "(runs/<scenario>/); rename the file");
+  }
+  return stem;
+}
+
+std::vector<std::string> DistinctScenarioNames(
+    const std::vector<std::filesystem::path>& files) {
+  // Per file: its name fixed (shipped), or the components of its absolute
+  // path (the last one's stem) and how many of them name it so far.
+  struct Naming {
+    std::optional<std::string> shipped;
+    std::vector<std::string> parts;
+    size_t used = 1;
+    std::string Name() const {
+      if (shipped) return *shipped;
+      std::string name;
+      for (size_t i = parts.size() - used; i < parts.size(); ++i)
+        name += (name.empty() ? "" : "/") + parts[i];
+      return name;
+    }
+  };
+  std::vector<Naming> namings;
+  for (const std::filesystem::path& file : files) {
+    Naming n;
+    n.shipped = ShippedScenarioName(file);
+    if (!n.shipped) {
+      const std::string stem = ScenarioNameOf(file);  // checks the stem
+      const std::filesystem::path full =
+          std::filesystem::absolute(file).lexically_normal();
+      for (const std::filesystem::path& part :
+           full.parent_path().relative_path())
+        n.parts.push_back(part.string());
+      n.parts.push_back(stem);
+    }
+    namings.push_back(std::move(n));
+  }
+  // The same file twice: one name whatever its length (today's message).
+  for (size_t i = 0; i < namings.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (namings[i].shipped == namings[j].shipped &&
+          namings[i].parts == namings[j].parts) {
+        throw ScenarioError("two scenarios are named \"" + namings[i].Name() +
+                            "\": " + files[i].string() + " is given twice");
+      }
+    }
+  }
+  // Two names clash when they are one or one's results folder would hold the
+  // other's (runs/arm6/ and runs/arm6/nominal/). The user files of every clash
+  // take one more folder, until none clashes; a clash where neither can is a
+  // file at the root beside a shipped name.
+  const auto nests = [](const std::string& outer, const std::string& inner) {
+    return inner.size() > outer.size() && inner.starts_with(outer) &&
+           inner[outer.size()] == '/';
+  };
+  for (;;) {
+    std::set<size_t> grow;
+    for (size_t j = 0; j < namings.size(); ++j) {
+      for (size_t i = 0; i < j; ++i) {
+        const std::string a = namings[i].Name(), b = namings[j].Name();
+        if (a != b && !nests(a, b) && !nests(b, a)) continue;
+        bool can = false;
+        for (const size_t k : {i, j}) {
+          if (!namings[k].shipped &&
+              namings[k].used < namings[k].parts.size()) {
+            grow.insert(k);
+            can = true;
+          }
+        }
+        if (can) continue;
+        if (a == b) {
+          throw ScenarioError("two scenarios are named \"" + a + "\" (" +
+                              files[i].string() + " and " + files[j].string() +
+                              ")");
+        }
+        throw ScenarioError("scenarios \"" + a + "\" (" + files[i].string() +
+                            ") and \"" + b + "\" (" + files[j].string() +
+                            ") would nest one's results folder in the other's");
+      }
+    }
+    if (grow.empty()) break;
+    for (const size_t k : grow) ++namings[k].used;
+  }
+  std::vector<std::string> names;
+  for (const Naming& n : namings) names.push_back(n.Name());
+  return names;
 }
 
 std::vector<std::string> ShippedScenarioFolders() {

@@ -35,6 +35,30 @@ std::filesystem::path ResolveDataFile(
 // ResolveDataFile for a scenario (DataDir()/scenarios).
 std::filesystem::path ResolveScenario(const std::string& name_or_path);
 
+// The name -s takes for a shipped scenario file (one under
+// DataDir()/scenarios, symbolic links resolved): its path relative to that
+// folder without ".toml", "nominal" for scenarios/nominal.toml,
+// "arm6/nominal" for scenarios/arm6/nominal.toml. nullopt for a file
+// elsewhere.
+std::optional<std::string> ShippedScenarioName(
+    const std::filesystem::path& file);
+
+// A scenario's own name (README "Scenario names"): a shipped one's
+// ShippedScenarioName, else the file's stem. Throws ScenarioError for a stem
+// that cannot name a folder ("", "." or "..": a file "...toml").
+std::string ScenarioNameOf(const std::filesystem::path& file);
+
+// The names of the scenarios of `files`, one command's, in order: each its
+// ScenarioNameOf, except that the files outside the shipped folder whose names
+// clash with another's (the same name, or one a folder of the other:
+// "arm6" and "arm6/nominal") are each named by as many trailing components of
+// their absolute path (without ".toml") as end the clash ("a/nominal",
+// "b/nominal"). Throws ScenarioError "two scenarios are named \"X\": F is
+// given twice" for the same file twice (a shipped one by name and by path
+// too), and one naming both files when no name can grow.
+std::vector<std::string> DistinctScenarioNames(
+    const std::vector<std::filesystem::path>& files);
+
 // The shipped scenarios' names: DataDir()/scenarios/*.toml (sorted), then
 // "<model>/<name>" for each DataDir()/scenarios/<model>/*.toml whose folder
 // names a model, DataDir()/models/<model>.xml (method §13's generic models;

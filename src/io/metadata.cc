@@ -56,11 +56,9 @@ void WritePlantFields(JsonWriter& w, const PlantModel& plant) {
   w.EndArray();
 }
 
-void WriteScenarioJson(JsonWriter& w, const Scenario& s,
-                       std::string_view shipped_as) {
+void WriteScenarioJson(JsonWriter& w, const Scenario& s) {
   w.BeginObject();
   w.Key("name").Value(s.name);
-  if (!shipped_as.empty()) w.Key("shipped_as").Value(shipped_as);
   w.Key("plant").Value(s.plant->type_name());
   w.Key("model").Value(s.plant->path().string());
   w.Key("description").Value(s.description);

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <span>
-#include <string_view>
 
 #include "io/json.h"
 #include "plant/plant.h"
@@ -21,14 +20,12 @@ namespace rfpt {
 // as it is), "trace_columns".
 void WritePlantFields(JsonWriter& w, const PlantModel& plant);
 
-// One scenario object: "name", "plant", "model", "description", "duration_s",
-// "scale" and "theta_true" (its plant's, after [plant] scale),
-// "initial_model_error", "disturbance" {enabled, start_s, end_s}, "windows"
-// (method §6); with `shipped_as` (describe's list of shipped scenarios) also
-// "shipped_as", the name -s takes ("arm6/nominal" for a generic model's
-// scenarios/arm6/nominal.toml, whose own "name" is "nominal").
-void WriteScenarioJson(JsonWriter& w, const Scenario& s,
-                       std::string_view shipped_as = {});
+// One scenario object: "name" (for a shipped one the name -s takes,
+// "arm6/nominal" for scenarios/arm6/nominal.toml), "plant", "model",
+// "description", "duration_s", "scale" and "theta_true" (its plant's, after
+// [plant] scale), "initial_model_error", "disturbance" {enabled, start_s,
+// end_s}, "windows" (method §6).
+void WriteScenarioJson(JsonWriter& w, const Scenario& s);
 
 // An array of controller names in registry order (the order of every table).
 void WriteControllerNames(JsonWriter& w);

@@ -45,7 +45,7 @@ ParsedScenario ReadScenarioText(
               "initial_model", "gains", "metrics"});
 
   Scenario s;
-  s.name = file.stem().string();
+  s.name = ScenarioNameOf(file);
   s.source = file;
   s.description = r.String(root, "description", "");
   const std::string model = r.String(root, "model", "");
