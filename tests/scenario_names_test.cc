@@ -220,6 +220,43 @@ TEST(ScenarioNames, TheSameFileTwiceIsOneLineExitTwoAndNothingWritten) {
   }
 }
 
+// A sweep's scenario axis holds the names and paths as given: two user files
+// of one stem are two cells, one file by two spellings is refused before a run.
+TEST(ScenarioNames, SweepTakesTwoFilesOfOneStemNotOneFileTwice) {
+  const auto dir = tu::ScratchDir("names_sweep");
+  const auto a = UserNominal(dir / "a" / "nominal.toml");
+  // Another text (the same text is the same run, whichever file holds it).
+  const auto b =
+      tu::WriteFile(dir / "b" / "nominal.toml",
+                    tu::ReplaceOnce(tu::ReadFile(a), "description = \"",
+                                    "description = \"b's "));
+  const auto sweep = [&](const std::string& name, const std::string& list) {
+    return tu::WriteFile(dir / (name + ".toml"),
+                         "scenario = [" + list +
+                             "]\ncontrollers = [\"pd\"]\nreplicates = 1\n"
+                             "duration = 0.05\n");
+  };
+  const auto two =
+      sweep("two", "\"" + a.string() + "\", \"" + b.string() + "\"");
+  const tu::CliResult ok =
+      tu::RunCli("sweep " + Arg(two) + " --db " + Arg(dir / "two.sqlite"));
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(SweepStore(dir / "two.sqlite").Runs().size(), 2u);
+  const auto twice =
+      sweep("twice",
+            "\"nominal\", \"" +
+                (tu::DataDir() / "scenarios" / "nominal.toml").string() + "\"");
+  const tu::CliResult refused =
+      tu::RunCli("sweep " + Arg(twice) + " --db " + Arg(dir / "twice.sqlite"));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.err,
+              AllOf(HasSubstr("twice.toml:1: scenario: two scenarios are named "
+                              "\"nominal\""),
+                    HasSubstr("is given twice")));
+  EXPECT_EQ(tu::CountLines(refused.err), 1) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "twice.sqlite"));
+}
+
 TEST(ScenarioNames, TuneNamesItsScenariosAsCompareDoes) {
   const auto dir = tu::ScratchDir("names_tune");
   const auto a = UserNominal(dir / "a" / "nominal.toml");

@@ -360,6 +360,13 @@ void ReadScenarios(const SchemaReader& r, const toml::node& node,
     }
     s.scenarios.push_back(e.name);
   }
+  try {  // one file by two spellings ("nominal", "../scenarios/nominal.toml")
+    DistinctScenarioNames(s.scenario_files);
+  } catch (const ScenarioError& err) {
+    r.Fail(
+        &node, "scenario",
+        std::string(err.what()) + ": two cells would be one run under one id");
+  }
   s.scenario_file = s.scenario_files.front();
   if (!s.scenario_axis) {
     s.scenario = s.scenarios.front();
