@@ -78,9 +78,16 @@ TEST(TuneCli, KilledThenResumedGivesTheUninterruptedGains) {
   }
   // On a loaded machine all three kills can come before the first run is
   // stored: kill later until one is, so that the last run has some to resume.
-  auto stored = [&] {
+  // A kill can also come between the store's creation and its header (an
+  // empty store, which the next tune fills in): that counts as none stored.
+  auto stored = [&]() -> size_t {
     const auto db = dir / "killed" / "tune.sqlite";
-    return std::filesystem::exists(db) ? SweepStore(db).Runs().size() : 0u;
+    if (!std::filesystem::exists(db)) return 0;
+    try {
+      return SweepStore(db).Runs().size();
+    } catch (const StoreError&) {
+      return 0;
+    }
   };
   for (int ms = 1000; ms <= 16000 && stored() == 0; ms *= 2) {
     tu::RunAndKill(args, std::chrono::milliseconds(ms));
