@@ -285,6 +285,41 @@ TEST(PluginCli, CreateAndComputeFailuresStopTheRunWithTheirMessage) {
   EXPECT_THAT(r.out + r.err, HasSubstr("diverged"));
 }
 
+// What a C++ plug-in lets escape from its functions (tests/plugins/
+// throwing.cc: a std::exception or an int) stops the run as its failure, in
+// one line with exit 2 and nothing written; so do messages of two lines and
+// a create that fills err without its NUL (read as its 511 bytes).
+TEST(PluginCli, WhatACxxPlugInThrowsStopsTheRunInOneLine) {
+  const auto dir = tu::ScratchDir("plugin_throwing");
+  const std::string args = Plugin(THROWING_PLUGIN) +
+                           "run -c throwing -s nominal --duration 0.01 --out " +
+                           tu::Arg(dir / "run");
+  const std::string other = "not a std::exception";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"create", {"\"throwing\" refused to start", "thrown from create"}},
+      {"create-int", {"\"throwing\" refused to start", other}},
+      {"create-lines", {"refused to start: first line second line"}},
+      {"reset", {"\"throwing\" failed in reset", "thrown from reset"}},
+      {"compute", {"\"throwing\" failed at cycle 5", "thrown from compute"}},
+      {"compute-int", {"\"throwing\" failed at cycle 5", other}},
+      {"compute-lines", {"failed at cycle 5", "failed over two lines"}},
+      {"advance",
+       {"\"throwing\" failed in advance at cycle 7", "thrown from advance"}},
+      {"advance-int", {"failed in advance at cycle 7", other}},
+      {"create-fill", {"refused to start: " + std::string(511, 'x')}}};
+  for (const auto& [mode, says] : cases) {
+    SCOPED_TRACE(mode);
+    ExpectRefused(args, "RFPT_TEST_THROW=" + mode, says);
+    EXPECT_TRUE(!std::filesystem::exists(dir / "run") ||
+                std::filesystem::is_empty(dir / "run"))
+        << mode;
+  }
+  const tu::CliResult r = tu::RunCli(args, "RFPT_TEST_THROW=create-fill");
+  EXPECT_THAT(r.err, Not(HasSubstr(std::string(512, 'x'))));
+  // Without misbehaviour it runs.
+  EXPECT_EQ(tu::RunCli(args).exit_code, 0);
+}
+
 TEST(PluginCli, ScenarioGainsOfAPlugInAreItsOwn) {
   const auto dir = tu::ScratchDir("plugin_gains");
   tu::CliResult r = tu::RunCli(

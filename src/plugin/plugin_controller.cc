@@ -2,6 +2,7 @@
 #include "plugin/plugin_controller.h"
 
 #include <algorithm>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 
@@ -18,6 +19,31 @@ void Regressor(void* ctx, const double* q, const double* qd, const double* v,
 void Inertia(void* ctx, const double* q, const double* theta, int clamp,
              double* m) {
   static_cast<const PlantEquations*>(ctx)->EvalInertia(q, theta, clamp != 0, m);
+}
+
+// A plug-in's text on one line (rfptbench's errors are one line each): line
+// breaks and other control characters become spaces, trailing ones go.
+std::string OneLine(const char* text) {
+  std::string s = text != nullptr ? text : "";
+  for (char& c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+// What a C++ plug-in let escape from one of its functions (called in a catch
+// block): rfptbench stops the run with it instead of ending the process or
+// calling it an internal error.
+std::string Escaped() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    const std::string what = OneLine(e.what());
+    return "threw an exception" + (what.empty() ? "" : ": " + what);
+  } catch (...) {
+    return "threw an exception that is not a std::exception";
+  }
 }
 
 }  // namespace
@@ -60,24 +86,48 @@ PluginController::PluginController(const rfpt_controller_def& def,
   out_.r_desired = record_.r_desired.data();
 
   char err[512] = "";
-  self_ = def.create(&view_, config.gains.values().data(), err,
-                     static_cast<int>(sizeof(err)));
-  if (self_ == nullptr) {
-    throw std::invalid_argument(
-        std::string("controller \"") + def.name + "\" refused to start" +
-        (err[0] != '\0' ? ": " + std::string(err) : " (no message)"));
+  const std::string who = std::string("controller \"") + def.name + "\"";
+  try {
+    self_ = def.create(&view_, config.gains.values().data(), err,
+                       static_cast<int>(sizeof(err)));
+  } catch (...) {
+    throw std::invalid_argument(who + " refused to start: create " + Escaped());
   }
-  Reset();
+  err[sizeof(err) - 1] = '\0';  // a message that filled err without its NUL
+  if (self_ == nullptr) {
+    const std::string why = OneLine(err);
+    throw std::invalid_argument(who + " refused to start" +
+                                (why.empty() ? " (no message)" : ": " + why));
+  }
+  try {
+    Reset();
+  } catch (...) {
+    Destroy();
+    throw;
+  }
 }
 
-PluginController::~PluginController() {
-  if (self_ != nullptr) def_.destroy(self_);
+PluginController::~PluginController() { Destroy(); }
+
+void PluginController::Destroy() noexcept {
+  if (self_ == nullptr) return;
+  try {
+    def_.destroy(self_);
+  } catch (...) {  // nothing to stop any more
+  }
+  self_ = nullptr;
 }
 
 void PluginController::Reset() {
-  def_.reset(self_);
+  try {
+    def_.reset(self_);
+  } catch (...) {
+    throw ControllerFailure("controller \"" + std::string(def_.name) +
+                            "\" failed in reset: " + Escaped());
+  }
   for (std::vector<double>& t : theta_) std::fill(t.begin(), t.end(), kNaN);
   committed_ = 0;
+  cycle_ = 0;
   record_.e.setZero();
   record_.ed.setZero();
   record_.force.setZero();
@@ -110,15 +160,28 @@ const CycleRecord& PluginController::Compute(const Observation& o) const {
   std::vector<double>& staged = theta_[static_cast<size_t>(committed_ ^ 1)];
   std::fill(staged.begin(), staged.end(), kNaN);
   out_.theta_hat = staged.data();
-  if (def_.compute(self_, &obs, &out_) != 0) {
-    const char* why = def_.last_error(self_);
-    failure_ = (why != nullptr && why[0] != '\0') ? why : "(no message)";
+  cycle_ = o.cycle;
+  // Nothing may cross MuJoCo's C frames (the episode computes inside its
+  // control callback): what a C++ plug-in throws becomes the failure.
+  try {
+    if (def_.compute(self_, &obs, &out_) != 0) {
+      const std::string why = OneLine(def_.last_error(self_));
+      failure_ = why.empty() ? "(no message)" : why;
+    }
+  } catch (...) {
+    failure_ = "compute " + Escaped();
   }
   return record_;
 }
 
 void PluginController::Advance() {
-  def_.advance(self_);
+  try {
+    def_.advance(self_);
+  } catch (...) {
+    throw ControllerFailure("controller \"" + std::string(def_.name) +
+                            "\" failed in advance at cycle " +
+                            std::to_string(cycle_) + ": " + Escaped());
+  }
   committed_ ^= 1;
 }
 

@@ -20,6 +20,10 @@ class PluginController final : public Controller {
   // Creates an instance of `def` for `plant` with the gains of `config` (in
   // the order of def's gains); throws std::invalid_argument with create's
   // message when it returns NULL. `def` and `plant` outlive the controller.
+  // An exception that a C++ plug-in lets escape from one of its functions
+  // stops the run as a failure with its message (create: invalid_argument;
+  // compute: failure(); reset, advance: ControllerFailure), never crossing
+  // MuJoCo's frames or ending the process.
   PluginController(const rfpt_controller_def& def, const PlantEquations& plant,
                    const ControllerConfig& config);
   ~PluginController() override;
@@ -34,6 +38,8 @@ class PluginController final : public Controller {
   const CycleRecord& last() const override { return record_; }
 
  private:
+  void Destroy() noexcept;  // destroy(self_) once
+
   const rfpt_controller_def& def_;
   int n_axes_, n_params_;
   // What rfpt_plant_view points into.
@@ -51,6 +57,7 @@ class PluginController final : public Controller {
   mutable rfpt_output out_{};
   mutable std::array<std::vector<double>, 2> theta_;
   int committed_ = 0;
+  mutable long cycle_ = 0;  // of the last Compute, for Advance's failure
 };
 
 }  // namespace rfpt

@@ -1,9 +1,12 @@
-# Test plug-ins (method §12), each a C99 shared library built against
-# include/rfptbench/plugin.h alone: nothing of rfptbench is included or linked.
+# Test plug-ins (method §12), each a C99 shared library (throwing: C++) built
+# against include/rfptbench/plugin.h alone: nothing of rfptbench is included
+# or linked.
 #   reference_controllers               ref-ct and ref-rfpt-maidcr, the built-in
 #                                       ct and rfpt-maidcr through the ABI
 #   reference_controllers_wrong_timing  the same with REF_PLUGIN_WRONG_TIMING:
 #                                       observations used a cycle late
+#   throwing                            C++ exceptions out of each function
+#                                       and messages of two lines
 #   the others                          one way each of being refused (or of
 #                                       diverging), around a valid test PD
 # RFPT_TEST_PLUGIN_DEFS (set in the parent scope) holds one compile definition
@@ -23,6 +26,7 @@ endfunction()
 rfpt_test_plugin(reference_controllers reference_controllers.c)
 rfpt_test_plugin(reference_controllers_wrong_timing reference_controllers.c)
 target_compile_definitions(reference_controllers_wrong_timing PRIVATE REF_PLUGIN_WRONG_TIMING)
+rfpt_test_plugin(throwing throwing.cc)
 
 # target → the definition naming its file
 set(_plugins
@@ -38,7 +42,8 @@ set(_plugins
   bad_gain_tune:BAD_GAIN_TUNE_PLUGIN
   create_null:CREATE_NULL_PLUGIN
   compute_fails:COMPUTE_FAILS_PLUGIN
-  nan_force:NAN_FORCE_PLUGIN)
+  nan_force:NAN_FORCE_PLUGIN
+  throwing:THROWING_PLUGIN)
 set(_defs NOT_A_LIBRARY_PLUGIN="${CMAKE_CURRENT_SOURCE_DIR}/not_a_library.so")
 set(_targets)
 foreach(_entry IN LISTS _plugins)
