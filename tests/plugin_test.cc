@@ -258,6 +258,8 @@ TEST(PluginCli, EveryBrokenLibraryIsRefusedInOneLine) {
                 {BAD_GAIN_DEFAULT_PLUGIN, "has a default"});
   ExpectRefused(Plugin(BAD_GAIN_TUNE_PLUGIN) + "list", "",
                 {BAD_GAIN_TUNE_PLUGIN, "outside its valid range"});
+  ExpectRefused(Plugin(BAD_GAIN_NAME_PLUGIN) + "list", "",
+                {BAD_GAIN_NAME_PLUGIN, "\"test.kd\"", "letters, digits"});
   // Through the environment, and on the subcommand.
   ExpectRefused("list", std::string("RFPTBENCH_PLUGINS=") + BAD_ABI_PLUGIN,
                 {BAD_ABI_PLUGIN, "ABI version 2"});

@@ -199,7 +199,12 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& file) {
     }
     for (size_t g = 0; g < def.gains.size(); ++g) {
       const GainSpec& spec = def.gains[g];
-      std::string problem = GainSpecProblem(spec);
+      // A gain's name goes where a controller's does (TOML keys, CSV
+      // columns), and --set gains.<controller>.<gain> must reach it.
+      std::string problem =
+          !spec.name.empty() && !IsValidName(spec.name.c_str())
+              ? "has a name that is not letters, digits, '-' and '_'"
+              : GainSpecProblem(spec);
       for (size_t k = 0; k < g && problem.empty(); ++k) {
         if (def.gains[k].name == spec.name) problem = "is declared twice";
       }

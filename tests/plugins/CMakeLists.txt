@@ -40,6 +40,7 @@ set(_plugins
   bad_gain_min_max:BAD_GAIN_MIN_MAX_PLUGIN
   bad_gain_default:BAD_GAIN_DEFAULT_PLUGIN
   bad_gain_tune:BAD_GAIN_TUNE_PLUGIN
+  bad_gain_name:BAD_GAIN_NAME_PLUGIN
   create_null:CREATE_NULL_PLUGIN
   compute_fails:COMPUTE_FAILS_PLUGIN
   nan_force:NAN_FORCE_PLUGIN
