@@ -21,6 +21,7 @@ import math
 import numbers
 import os
 import re
+from collections.abc import Mapping
 
 # An installed module (<prefix>/lib/python3/dist-packages/rfptbench) uses the
 # data of its own prefix (<prefix>/share/rfptbench), as the installed binary does.
@@ -175,11 +176,21 @@ def _toml(value):
     raise ValueError(f"cannot write {value!r} as a scenario value")
 
 
+def _mapping(value, what, expected):
+    """value as a dict (None: empty), or ValueError naming the argument."""
+    if value is None:
+        return {}
+    if not isinstance(value, Mapping):
+        raise ValueError(f"{what}: expected {expected}, got {type(value).__name__}")
+    return value
+
+
 def _sets(set_, gains_by_controller):
     sets = []
-    for key, value in (set_ or {}).items():
+    for key, value in _mapping(set_, "set", "a dict of --set keys").items():
         sets.append(f"{key}={_toml(value)}")
     for controller, gains in gains_by_controller.items():
+        gains = _mapping(gains, f"gains of {controller}", "a dict {gain: value}")
         for key, value in gains.items():
             sets.append(f"gains.{controller}.{key}={_toml(value)}")
     return sets
@@ -206,6 +217,7 @@ def _count(value, what, default, low=0, high=None):
 
 
 _MAX_CYCLES = 1_000_000_000  # the CLI's default --max-cycles
+_INT64_MAX = 2**63 - 1  # what the library's integers hold
 
 
 def _result(row):
@@ -226,10 +238,11 @@ def run(scenario, controller, duration=None, seed=None, replicate=None, set=None
     """
     name, python = _controller_name(controller, copy_per_run=False)
     row = _rfptbench.run(
-        os.fspath(scenario), name, _sets(set, {name: gains} if gains else {}),
-        _positive_seconds(duration), _count(seed, "seed", -1),
-        _count(replicate, "replicate", 0),
-        _count(max_cycles, "max_cycles", _MAX_CYCLES, low=1), bool(trace), python)
+        os.fspath(scenario), name, _sets(set, {name: gains} if gains is not None else {}),
+        _positive_seconds(duration), _count(seed, "seed", -1, high=_INT64_MAX),
+        _count(replicate, "replicate", 0, high=_INT64_MAX),
+        _count(max_cycles, "max_cycles", _MAX_CYCLES, low=1, high=_INT64_MAX),
+        bool(trace), python)
     result = _result(row)
     if result.diverged_at is not None:
         raise Diverged(f"run diverged at t = {result.diverged_at:.4f} s "
@@ -266,13 +279,16 @@ def compare(scenarios, controllers="all", jobs=None, duration=None, seed=None,
     gains_path, gains_by_controller = "", {}
     if isinstance(gains, (str, os.PathLike)):
         gains_path = os.fspath(gains)
-    elif gains:
-        gains_by_controller = dict(gains)
+    elif gains is not None:
+        gains_by_controller = dict(_mapping(
+            gains, "gains", "a tuned-gains file or folder, or a dict "
+            "{controller: {gain: value}}"))
     rows = _rfptbench.compare(
         scenarios, names, _sets(set, gains_by_controller),
-        _positive_seconds(duration), _count(seed, "seed", -1),
-        _count(replicate, "replicate", 0),
-        _count(max_cycles, "max_cycles", _MAX_CYCLES, low=1), gains_path,
+        _positive_seconds(duration), _count(seed, "seed", -1, high=_INT64_MAX),
+        _count(replicate, "replicate", 0, high=_INT64_MAX),
+        _count(max_cycles, "max_cycles", _MAX_CYCLES, low=1, high=_INT64_MAX),
+        gains_path,
         _count(jobs, "jobs", _rfptbench.default_jobs(), low=1, high=256),
         bool(trace), python)
     return [_result(r) for r in rows]
@@ -291,11 +307,14 @@ def sweep(file, db=None, jobs=None, shard=None, resume=False, max_cycles=None):
     if shard is None:
         shard = "0/1"
     elif isinstance(shard, tuple):
-        shard = f"{_count(shard[0], 'shard', 0)}/{_count(shard[1], 'shard', 1, low=1)}"
+        if len(shard) != 2:
+            raise ValueError(f"shard: expected \"K/N\" or (K, N), got {shard!r}")
+        shard = (f"{_count(shard[0], 'shard', 0, high=_INT64_MAX)}/"
+                 f"{_count(shard[1], 'shard', 1, low=1, high=_INT64_MAX)}")
     return _rfptbench.sweep(
         os.fspath(file), os.fspath(db) if db is not None else "",
         _count(jobs, "jobs", _rfptbench.default_jobs(), low=1, high=256), str(shard),
-        bool(resume), _count(max_cycles, "max_cycles", _MAX_CYCLES, low=1))
+        bool(resume), _count(max_cycles, "max_cycles", _MAX_CYCLES, low=1, high=_INT64_MAX))
 
 
 def runs(db):

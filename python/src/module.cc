@@ -115,14 +115,57 @@ std::unique_ptr<Controller> MakePythonController(
   return std::make_unique<PythonController>(name, instance, plant, config);
 }
 
-double Number(const py::dict& d, const char* key, double otherwise) {
-  return d.contains(key) ? d[key].cast<double>() : otherwise;
+// A gain's field of the wrong type: one line naming controller, gain, field.
+std::string TypeName(const py::handle value) {
+  return py::str(py::type::handle_of(value).attr("__name__"))
+      .cast<std::string>();
 }
-bool Flag(const py::dict& d, const char* key) {
-  return d.contains(key) && d[key].cast<bool>();
+[[noreturn]] void BadField(const std::string& where, const char* key,
+                           const char* expected, const py::handle value) {
+  throw std::invalid_argument(where + ": " + key + " must be " + expected +
+                              ", not " + TypeName(value));
 }
-std::string Text(const py::dict& d, const char* key) {
-  return d.contains(key) ? py::str(d[key]).cast<std::string>() : "";
+double Number(const py::dict& d, const char* key, double otherwise,
+              const std::string& where) {
+  if (!d.contains(key)) return otherwise;
+  const py::object v = d[key];
+  // A real number (int, float, NumPy's scalars); not a str float() parses.
+  if (py::isinstance<py::str>(v) || py::isinstance<py::bytes>(v) ||
+      !PyNumber_Check(v.ptr()) || PyComplex_Check(v.ptr())) {
+    BadField(where, key, "a number", v);
+  }
+  try {
+    return py::float_(v).cast<double>();
+  } catch (py::error_already_set&) {
+    BadField(where, key, "a number", v);
+  }
+}
+bool Flag(const py::dict& d, const char* key, const std::string& where) {
+  if (!d.contains(key)) return false;
+  const py::object v = d[key];
+  // bool, int (0 or 1 as C's int), NumPy's bool.
+  const std::string type = TypeName(v);
+  if (!py::isinstance<py::int_>(v) && type != "bool_" && type != "bool")
+    BadField(where, key, "True or False", v);
+  return PyObject_IsTrue(v.ptr()) == 1;
+}
+std::string Text(const py::dict& d, const char* key, const std::string& where) {
+  if (!d.contains(key)) return "";
+  const py::object v = d[key];
+  if (!py::isinstance<py::str>(v)) BadField(where, key, "a str", v);
+  return v.cast<std::string>();
+}
+
+// A gain's name goes into TOML keys and CSV columns, and --set
+// gains.<controller>.<gain> must reach it: letters, digits, '-' and '_'.
+bool IsPlainName(const std::string& s) {
+  if (s.empty()) return false;
+  for (const char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                    (c >= '0' && c <= '9') || c == '-' || c == '_';
+    if (!ok) return false;
+  }
+  return true;
 }
 
 // A Python controller (its name, description, origin and gains given by
@@ -160,17 +203,29 @@ void BindPythonController(const std::string& name,
                                   "default_value");
     }
     GainSpec s;
-    s.name = Text(d, "name");
-    s.unit = Text(d, "unit");
-    s.meaning = Text(d, "meaning");
-    s.default_value = Number(d, "default_value", 0);
-    s.min = Number(d, "min", -HUGE_VAL);
-    s.max = Number(d, "max", HUGE_VAL);
-    s.min_exclusive = Flag(d, "min_exclusive");
-    s.tunable = Flag(d, "tunable");
-    s.tune_min = Number(d, "tune_min", 0);
-    s.tune_max = Number(d, "tune_max", 0);
-    s.log_scale = Flag(d, "log_scale");
+    const std::string controller = "controller \"" + name + "\"";
+    if (!py::isinstance<py::str>(d["name"])) {
+      throw std::invalid_argument(controller +
+                                  ": a gain's name must be a str, not " +
+                                  TypeName(d["name"]));
+    }
+    s.name = d["name"].cast<std::string>();
+    if (!IsPlainName(s.name)) {
+      throw std::invalid_argument(controller + ": gain \"" + s.name +
+                                  "\": its name must be letters, digits, "
+                                  "'-' and '_'");
+    }
+    const std::string where = controller + ": gain \"" + s.name + "\"";
+    s.unit = Text(d, "unit", where);
+    s.meaning = Text(d, "meaning", where);
+    s.default_value = Number(d, "default_value", 0, where);
+    s.min = Number(d, "min", -HUGE_VAL, where);
+    s.max = Number(d, "max", HUGE_VAL, where);
+    s.min_exclusive = Flag(d, "min_exclusive", where);
+    s.tunable = Flag(d, "tunable", where);
+    s.tune_min = Number(d, "tune_min", 0, where);
+    s.tune_max = Number(d, "tune_max", 0, where);
+    s.log_scale = Flag(d, "log_scale", where);
     specs.push_back(std::move(s));
   }
   std::map<std::string, PythonBinding>& bindings = PythonBindings();

@@ -56,6 +56,64 @@ def test_bad_arguments():
         rfptbench.runs(os.path.abspath(__file__))  # not a store
 
 
+def test_arguments_of_the_wrong_type_or_size():
+    # Each a ValueError naming the argument, not an AttributeError from inside
+    # the module or pybind11's "incompatible function arguments".
+    for call, says in [
+            (lambda: rfptbench.run("nominal", "pd", set="gains.lambda=3"), "set: expected a dict"),
+            (lambda: rfptbench.run("nominal", "pd", set=[("gains.lambda", 3)]), "set: expected"),
+            (lambda: rfptbench.run("nominal", "pd", gains=[1, 2]), "gains of pd: expected a dict"),
+            (lambda: rfptbench.compare("nominal", ["pd"], gains={"pd": 3}),
+             "gains of pd: expected a dict"),
+            (lambda: rfptbench.compare("nominal", ["pd"], gains=[1, 2]),
+             "gains: expected a tuned-gains file"),
+            (lambda: rfptbench.run("nominal", "pd", seed=2**64), "seed: expected an integer"),
+            (lambda: rfptbench.run("nominal", "pd", replicate=2**63), "replicate: expected"),
+            (lambda: rfptbench.compare("nominal", ["pd"], max_cycles=2**63), "max_cycles"),
+            (lambda: rfptbench.sweep("noise-qd-quick", shard=(1,)), "shard: expected"),
+            (lambda: rfptbench.sweep("noise-qd-quick", shard=(0, 2**64)), "shard: expected")]:
+        with pytest.raises(ValueError, match=says):
+            call()
+    # the largest seed the library holds is a seed
+    r = rfptbench.run("nominal", "pd", duration=0.001, seed=2**63 - 1, trace=False)
+    assert r.summary["seed"] == 2**63 - 1
+
+
+def test_python_controller_gain_declarations_are_checked():
+    # A gain field of the wrong type is a ValueError naming controller, gain
+    # and field (it was pybind11's RuntimeError "Unable to cast"), and a gain's
+    # name is letters, digits, '-' and '_': "gains.<controller>.<gain>" must
+    # reach it (a dotted name could not be set at all).
+    class Declared(rfptbench.Controller):
+        def reset(self, plant, gains):
+            self.gains_seen = dict(gains)
+
+        def compute(self, obs, out):
+            out.force[:] = 0
+
+    for k, (gain, says) in enumerate([
+            ({"name": "k", "default_value": "1"}, 'gain "k": default_value must be a number, not str'),
+            ({"name": "k", "default_value": None}, "default_value must be a number, not NoneType"),
+            ({"name": "k", "default_value": 1, "max": "2"}, "max must be a number"),
+            ({"name": "k", "default_value": 1, "tunable": "no"}, "tunable must be True or False"),
+            ({"name": "k", "default_value": 1, "unit": 3}, "unit must be a str, not int"),
+            ({"name": 5, "default_value": 1}, "a gain's name must be a str, not int"),
+            ({"name": "k.p", "default_value": 1}, 'gain "k.p": its name must be letters'),
+            ({"name": "k p", "default_value": 1}, "letters, digits"),
+            ({"name": "", "default_value": 1}, "letters, digits")]):
+        Declared.name = f"py-declared-{k}"
+        Declared.gains = [gain]
+        with pytest.raises(ValueError, match=says):
+            rfptbench.run("nominal", Declared(), duration=0.01)
+    # NumPy's numbers and bools are numbers and flags
+    Declared.name = "py-declared-numpy"
+    Declared.gains = [{"name": "k", "default_value": np.float64(2), "min": np.int64(0),
+                       "min_exclusive": np.bool_(True)}]
+    c = Declared()
+    rfptbench.run("nominal", c, duration=0.01, gains={"k": 3})
+    assert c.gains_seen == {"k": 3.0}
+
+
 def test_python_controller_definitions_are_checked():
     class Bad(PythonPD):
         name = "pd"  # a built-in's
