@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "plants/registry.h"
 #include "test_util.h"
 
@@ -24,9 +26,10 @@ std::string LoadError(const std::filesystem::path& path) {
 }
 
 std::filesystem::path Variant(const std::string& name, const std::string& from,
-                              const std::string& to) {
+                              const std::string& to,
+                              const std::string& model = "coupled_vdp.xml") {
   const std::string xml =
-      tu::ReplaceOnce(tu::ReadFile(tu::ShippedModel()), from, to);
+      tu::ReplaceOnce(tu::ReadFile(tu::ShippedModel(model)), from, to);
   return tu::WriteFile(tu::ScratchDir("model_" + name) / (name + ".xml"), xml);
 }
 
@@ -212,6 +215,72 @@ TEST(ModelLoading, TermsEq1DoesNotModelAreRejected) {
         AllOf(HasSubstr(std::string(c.name) + ".xml"), HasSubstr(c.says)))
         << c.name;
   }
+}
+
+// MuJoCo compiles "nan" and "inf" (with a warning): every plant refuses a
+// model number that is not finite, in one line naming element and attribute,
+// instead of a run that diverges at t = 0.
+TEST(ModelLoading, NonFiniteNumbersAreRefusedByElementAndAttribute) {
+  struct Case {
+    const char* name;
+    const char* model;
+    const char* from;
+    const char* to;
+    const char* element;
+    const char* attribute;
+  };
+  const Case cases[] = {
+      {"nan_damping", "spatial_arm3.xml", R"(damping="0.5")",
+       R"(damping="nan")", R"(joint "shoulder")", "damping"},
+      {"nan_armature", "spatial_arm3.xml", R"(armature="0.02")",
+       R"(armature="nan")", R"(joint "shoulder")", "armature"},
+      {"nan_axis", "spatial_arm3.xml", R"(axis="0 1 0" damping="0.3")",
+       R"(axis="0 nan 0" damping="0.3")", R"(joint "elbow")", "axis"},
+      {"inf_pos", "spatial_arm3.xml", R"(body name="forearm" pos="0.6 0 0.1")",
+       R"(body name="forearm" pos="0.6 inf 0.1")", R"(body "forearm")", "pos"},
+      {"inf_gravity", "spatial_arm3.xml", R"(gravity="0 0 -9.81")",
+       R"(gravity="0 0 -inf")", "option", "gravity"},
+      {"nan_gravity_arm", "planar_arm2.xml", R"(gravity="0 0 -9.81")",
+       R"(gravity="nan 0 -9.81")", "option", "gravity"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = LoadError(Variant(c.name, c.from, c.to, c.model));
+    EXPECT_THAT(error, AllOf(HasSubstr(std::string(c.name) + ".xml"),
+                             HasSubstr(c.element), HasSubstr(c.attribute),
+                             HasSubstr("not a finite number")))
+        << c.name;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+}
+
+// Flags that silently take away what a plant's equations say: the
+// controller's force (actuation, with motors), the plant's passive forces,
+// the arm's gravity (its Θ holds it). The generic plant follows a model
+// without gravity, so it keeps that flag.
+TEST(ModelLoading, FlagsThatSilenceThePlantsEquationsAreRefused) {
+  const std::string contact = R"(<flag contact="disable"/>)";
+  auto with_flag = [&](const std::string& name, const std::string& flag,
+                       const std::string& model) {
+    return Variant(name, contact,
+                   R"(<flag contact="disable" )" + flag + R"(="disable"/>)",
+                   model);
+  };
+  for (const char* model :
+       {"coupled_vdp.xml", "planar_arm2.xml", "spatial_arm3.xml"}) {
+    const std::string stem(model, std::strlen(model) - 4);
+    EXPECT_THAT(LoadError(with_flag("actuation_" + stem, "actuation", model)),
+                AllOf(HasSubstr("actuation_" + stem + ".xml"),
+                      HasSubstr(R"(<flag actuation="disable"/>)")));
+    EXPECT_THAT(LoadError(with_flag("passive_" + stem, "passive", model)),
+                AllOf(HasSubstr("passive_" + stem + ".xml"),
+                      HasSubstr(R"(<flag passive="disable"/>)")));
+  }
+  EXPECT_THAT(LoadError(with_flag("gravity_arm", "gravity", "planar_arm2.xml")),
+              AllOf(HasSubstr("gravity_arm.xml"),
+                    HasSubstr(R"(<flag gravity="disable"/>)")));
+  EXPECT_EQ(
+      LoadError(with_flag("gravity_rigid", "gravity", "spatial_arm3.xml")),
+      "(loaded without error)");
 }
 
 }  // namespace

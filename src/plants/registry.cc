@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "plant/mujoco_errors.h"
@@ -130,6 +131,103 @@ void RefuseIrregularFiles(const std::filesystem::path& model,
   }
 }
 
+// `kind "name"`, or `kind #id` for an unnamed element.
+std::string Element(const mjModel* m, int type, int id, const char* kind) {
+  const char* name = mj_id2name(m, type, id);
+  if (name != nullptr && name[0] != '\0')
+    return std::string(kind) + " \"" + name + "\"";
+  return std::string(kind) + " #" + std::to_string(id);
+}
+
+// The first number of the compiled model that is not finite, named by its
+// element and attribute, or "". MuJoCo compiles "nan" and "inf" with at most
+// a warning; a run on such a model would only diverge at t = 0.
+std::string NonFiniteNumber(const mjModel* m) {
+  struct Field {
+    int type;
+    const char* kind;
+    int count;
+    const mjtNum* data;
+    int width;
+    const char* attribute;
+  };
+  const Field fields[] = {
+      {mjOBJ_BODY, "body", m->nbody, m->body_pos, 3, "pos"},
+      {mjOBJ_BODY, "body", m->nbody, m->body_quat, 4, "quat"},
+      {mjOBJ_BODY, "body", m->nbody, m->body_ipos, 3, "inertial pos"},
+      {mjOBJ_BODY, "body", m->nbody, m->body_iquat, 4, "inertial quat"},
+      {mjOBJ_BODY, "body", m->nbody, m->body_mass, 1, "mass"},
+      {mjOBJ_BODY, "body", m->nbody, m->body_inertia, 3, "inertia"},
+      {mjOBJ_JOINT, "joint", m->njnt, m->jnt_pos, 3, "pos"},
+      {mjOBJ_JOINT, "joint", m->njnt, m->jnt_axis, 3, "axis"},
+      {mjOBJ_JOINT, "joint", m->njnt, m->jnt_stiffness, 1, "stiffness"},
+      {mjOBJ_JOINT, "joint", m->njnt, m->jnt_range, 2, "range"},
+      {mjOBJ_GEOM, "geom", m->ngeom, m->geom_size, 3, "size"},
+      {mjOBJ_GEOM, "geom", m->ngeom, m->geom_pos, 3, "pos"},
+      {mjOBJ_GEOM, "geom", m->ngeom, m->geom_quat, 4, "quat"},
+      {mjOBJ_ACTUATOR, "actuator", m->nu, m->actuator_gear, 6, "gear"},
+      {mjOBJ_ACTUATOR, "actuator", m->nu, m->actuator_gainprm, mjNGAIN,
+       "gainprm"},
+      {mjOBJ_ACTUATOR, "actuator", m->nu, m->actuator_biasprm, mjNBIAS,
+       "biasprm"},
+      {mjOBJ_ACTUATOR, "actuator", m->nu, m->actuator_ctrlrange, 2,
+       "ctrlrange"},
+      {mjOBJ_ACTUATOR, "actuator", m->nu, m->actuator_forcerange, 2,
+       "forcerange"},
+  };
+  auto bad = [](const std::string& element, const char* attribute,
+                double value) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%g", value);
+    return element + ": " + attribute + " is not a finite number (" + text +
+           ")";
+  };
+  for (const Field& f : fields) {
+    for (int id = 0; id < f.count; ++id) {
+      for (int k = 0; k < f.width; ++k) {
+        const double v = f.data[id * f.width + k];
+        if (!std::isfinite(v))
+          return bad(Element(m, f.type, id, f.kind), f.attribute, v);
+      }
+    }
+  }
+  // Per degree of freedom, named by its joint.
+  const std::pair<const mjtNum*, const char*> dofs[] = {
+      {m->dof_damping, "damping"},
+      {m->dof_armature, "armature"},
+      {m->dof_frictionloss, "frictionloss"}};
+  for (const auto& [data, attribute] : dofs) {
+    for (int i = 0; i < m->nv; ++i) {
+      if (!std::isfinite(data[i]))
+        return bad(Element(m, mjOBJ_JOINT, m->dof_jntid[i], "joint"), attribute,
+                   data[i]);
+    }
+  }
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(m->qpos0[i])) {
+      int joint = 0;  // the joint whose coordinates hold qpos0[i]
+      for (int j = 0; j < m->njnt; ++j) {
+        if (m->jnt_qposadr[j] <= i) joint = j;
+      }
+      return bad(Element(m, mjOBJ_JOINT, joint, "joint"), "ref", m->qpos0[i]);
+    }
+  }
+  const std::pair<const mjtNum*, const char*> option[] = {
+      {m->opt.gravity, "gravity"},
+      {m->opt.wind, "wind"},
+      {m->opt.magnetic, "magnetic"}};
+  for (const auto& [data, attribute] : option) {
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(data[k])) return bad("option", attribute, data[k]);
+    }
+  }
+  if (!std::isfinite(m->opt.density))
+    return bad("option", "density", m->opt.density);
+  if (!std::isfinite(m->opt.viscosity))
+    return bad("option", "viscosity", m->opt.viscosity);
+  return "";
+}
+
 }  // namespace
 
 std::span<const PlantType> AllPlants() { return kPlants; }
@@ -166,6 +264,21 @@ std::shared_ptr<const PlantModel> LoadPlant(const std::filesystem::path& path) {
            (warnings.text().empty()
                 ? ""
                 : " (MuJoCo warned: " + OneLine(warnings.text()) + ")"));
+    }
+    // Refused before the warning is said: one line.
+    if (const std::string p = NonFiniteNumber(model.get()); !p.empty()) fail(p);
+    // Every plant's force enters through its motors, when it has any.
+    if (model->nu > 0 && (model->opt.disableflags & mjDSBL_ACTUATION)) {
+      fail(
+          "option: <flag actuation=\"disable\"/> (the controller's force "
+          "goes through the motors; remove the flag)");
+    }
+    // The plants' own forces (the generic plant's damping, the oscillators'
+    // and the arm's hooks) are passive ones.
+    if (model->opt.disableflags & mjDSBL_PASSIVE) {
+      fail(
+          "option: <flag passive=\"disable\"/> (the plant's passive forces "
+          "are part of its equations; remove the flag)");
     }
     // A model that compiles despite a warning is used; say it once.
     if (!warnings.text().empty()) {

@@ -156,6 +156,11 @@ class ArmPlant final : public PlantModel {
       Fail("the elbow must sit on the first link's +x axis");
     if (m->opt.gravity[0] != 0) Fail("gravity must act along z (method §8.2)");
     if (!std::isfinite(m->opt.gravity[2])) Fail("gravity must be finite");
+    if (m->opt.disableflags & mjDSBL_GRAVITY) {
+      Fail(
+          "<flag gravity=\"disable\"/>: Θ holds the model's gravity (method "
+          "§8.2); give gravity=\"0 0 0\" instead");
+    }
     if (m->opt.density != 0 || m->opt.viscosity != 0)
       Fail("fluid forces (density, viscosity) must be off");
     if (!(m->opt.disableflags & mjDSBL_CONTACT)) {
