@@ -340,6 +340,17 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
        "cannot write to"},
       {"run -c pd -s nominal --duration -1" + out, "--duration"},
       {"run -s nominal" + out, "--controller is required"},
+      // CLI11 read these as INT64_MAX: another seed, the same run
+      {"run -c pd -s nominal --duration 0.1 --seed 9223372036854775808" + out,
+       "--seed: expected an integer of at most 9223372036854775807"},
+      {"run -c pd -s nominal --duration 0.1 --replicate 1" +
+           std::string(20, '0') + out,
+       "--replicate: expected an integer"},
+      {"compare -c pd --duration 0.1 --max-cycles 1" + std::string(20, '0') +
+           out,
+       "--max-cycles: expected an integer"},
+      {"tune -c pd --budget 1 --seed 1" + std::string(20, '0') + out,
+       "--seed: expected an integer"},
       {"frobnicate", "unknown subcommand \"frobnicate\""},
       {"", "A subcommand is required"},
   };

@@ -45,6 +45,9 @@ Command AddLeaderboardCommand(CLI::App& app);
 
 // A duration option's check: a finite number > 0 (CLI11's own prints DBL_MAX).
 CLI::Validator PositiveSeconds();
+// An integer within int64 (CLI11 would take a larger one as INT64_MAX: two
+// seeds, one run).
+CLI::Validator FitsInt64();
 
 // ApplyDuration, SeedOptions and ApplySeed are experiment/run_setup.h's.
 // Adds --max-cycles (default kDefaultMaxCycles) to `sub`.

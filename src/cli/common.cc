@@ -1,7 +1,9 @@
 // The options and checks several subcommands share (--duration, --seed, lists).
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 
@@ -24,12 +26,28 @@ CLI::Validator PositiveSeconds() {
       "SECONDS>0");
 }
 
+CLI::Validator FitsInt64() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        errno = 0;
+        char* end = nullptr;
+        (void)std::strtoll(text.c_str(), &end, 10);
+        if (errno == ERANGE) {
+          return "expected an integer of at most 9223372036854775807, got " +
+                 text;
+        }
+        return {};
+      },
+      "");
+}
+
 void AddMaxCyclesOption(CLI::App* sub, long& max_cycles) {
   max_cycles = kDefaultMaxCycles;
   sub->add_option("--max-cycles", max_cycles,
                   "Refuse a run of more control cycles than this (the trace "
                   "takes about 75 bytes a cycle on coupled_vdp)")
       ->check(CLI::PositiveNumber)
+      ->check(FitsInt64())
       ->capture_default_str();
 }
 
@@ -37,11 +55,13 @@ void AddSeedOptions(CLI::App* sub, SeedOptions& seeds) {
   sub->add_option("--seed", seeds.seed,
                   "Seed of the random streams (default: the scenario's "
                   "`seed`, else 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->check(FitsInt64());
   sub->add_option("--replicate", seeds.replicate,
                   "Replicate number: another independent draw of every "
                   "random stream for the same seed")
       ->check(CLI::NonNegativeNumber)
+      ->check(FitsInt64())
       ->capture_default_str();
 }
 

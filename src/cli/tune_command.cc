@@ -303,7 +303,8 @@ Command AddTuneCommand(CLI::App& app) {
       ->check(PositiveSeconds());
   sub->add_option("--seed", opt->seed, "The search's seed")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->check(FitsInt64());
   sub->add_option("-j,--jobs", opt->jobs, "Episodes run in parallel")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
