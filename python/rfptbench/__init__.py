@@ -149,7 +149,16 @@ def _controller_name(controller, copy_per_run):
     if not isinstance(name, str) or not _NAME.match(name):
         raise ValueError(f"Python controller {cls.__qualname__}: its name {name!r} "
                          f"must be letters, digits, '-' and '_'")
-    gains = list(controller.gains)
+    if isinstance(controller.gains, (str, bytes, Mapping)):
+        gains = None
+    else:
+        try:
+            gains = list(controller.gains)
+        except TypeError:
+            gains = None
+    if gains is None:
+        raise ValueError(f"Python controller {cls.__qualname__}: gains must be a list of "
+                         f"dicts, not {type(controller.gains).__name__}")
     description = controller.description or (cls.__doc__ or "").strip().split("\n")[0]
     _rfptbench.bind_python_controller(
         name, description, f"python:{cls.__module__}.{cls.__qualname__}", gains,

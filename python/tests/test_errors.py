@@ -105,6 +105,11 @@ def test_python_controller_gain_declarations_are_checked():
         Declared.gains = [gain]
         with pytest.raises(ValueError, match=says):
             rfptbench.run("nominal", Declared(), duration=0.01)
+    for gains in (5, {"name": "k", "default_value": 1}, "k"):
+        Declared.name = "py-declared-not-a-list"
+        Declared.gains = gains
+        with pytest.raises(ValueError, match="gains must be a list of dicts"):
+            rfptbench.run("nominal", Declared(), duration=0.01)
     # NumPy's numbers and bools are numbers and flags
     Declared.name = "py-declared-numpy"
     Declared.gains = [{"name": "k", "default_value": np.float64(2), "min": np.int64(0),
