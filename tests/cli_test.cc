@@ -219,6 +219,36 @@ TEST(Cli, RunWritesSummaryAndTrace) {
             (std::vector<std::string>{"summary.json", "trace.csv"}));
 }
 
+// run's printed summary in the plant's units: the arms' hinges in rad and
+// N m (they were printed in m and N), the oscillators' slides in m and N.
+TEST(Cli, RunPrintsThePlantsUnits) {
+  const auto dir = tu::ScratchDir("cli_run_units");
+  struct Case {
+    std::string scenario, position, force;
+  } cases[] = {{"arm-nominal", "rad", "N m"},
+               {"spatial_arm3/nominal", "rad", "N m"},
+               {"nominal", "m", "N"}};
+  for (const Case& c : cases) {
+    const tu::CliResult r =
+        tu::RunCli("run -c pd --duration 0.01 -s " + c.scenario + " --out " +
+                   tu::Arg(dir / "out"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto line = [&r](const std::string& metric) {
+      const size_t at = r.out.find("  " + metric + " ");
+      return at == std::string::npos
+                 ? std::string()
+                 : r.out.substr(at, r.out.find('\n', at) - at);
+    };
+    EXPECT_THAT(line("rms_e"), testing::EndsWith(" " + c.position))
+        << c.scenario;
+    EXPECT_THAT(line("rms_e_early"), HasSubstr(" " + c.position + " "))
+        << c.scenario;
+    EXPECT_THAT(line("rms_def_late"), HasSubstr(" " + c.position + "/s² "))
+        << c.scenario;
+    EXPECT_THAT(line("rms_F"), testing::EndsWith(" " + c.force)) << c.scenario;
+  }
+}
+
 TEST(Cli, RunAcceptsAScenarioPathAndSet) {
   const auto dir = tu::ScratchDir("cli_run_path");
   const std::string scenario =

@@ -283,17 +283,24 @@ std::string RunSummaryText(const EpisodeResult& r) {
   }
   out += "\n";
   const Metrics& m = r.metrics;
-  out += "  rms_e          " + Sci3OrDash(m.rms_e) + " m\n";
-  out += "  max_e          " + Sci3OrDash(m.max_e) + " m\n";
-  out += "  rms_e_early    " + Sci3OrDash(m.rms_e_early) + " m    (t < 2 s)\n";
-  out += "  rms_e_late     " + Sci3OrDash(m.rms_e_late) + " m    (last 25 %)\n";
-  out += "  rms_e_window   " + Sci3OrDash(m.rms_e_window) +
-         " m    (4 ≤ t < 8 s)\n";
-  out += "  rms_def_early  " + Sci3OrDash(m.rms_def_early) +
-         " m/s² (RMS ‖r − r_d‖, t < 2 s)\n";
+  // In the plant's units (its first axis', as compare's table): m and N on
+  // slides, rad and N m on hinges.
+  const std::string u = " " + r.position_unit;
+  const std::string acc = u + "/s²";
+  const std::string force = r.position_unit == "rad" ? " N m" : " N";
+  out += "  rms_e          " + Sci3OrDash(m.rms_e) + u + "\n";
+  out += "  max_e          " + Sci3OrDash(m.max_e) + u + "\n";
   out +=
-      "  rms_def_late   " + Sci3OrDash(m.rms_def_late) + " m/s² (last 2 s)\n";
-  out += "  rms_F          " + Format("%.3f", m.rms_F) + " N\n";
+      "  rms_e_early    " + Sci3OrDash(m.rms_e_early) + u + "    (t < 2 s)\n";
+  out +=
+      "  rms_e_late     " + Sci3OrDash(m.rms_e_late) + u + "    (last 25 %)\n";
+  out += "  rms_e_window   " + Sci3OrDash(m.rms_e_window) + u +
+         "    (4 ≤ t < 8 s)\n";
+  out += "  rms_def_early  " + Sci3OrDash(m.rms_def_early) + acc +
+         " (RMS ‖r − r_d‖, t < 2 s)\n";
+  out +=
+      "  rms_def_late   " + Sci3OrDash(m.rms_def_late) + acc + " (last 2 s)\n";
+  out += "  rms_F          " + Format("%.3f", m.rms_F) + force + "\n";
   out += "  theta_err      " + Format("%.4f", m.theta_err) +
          "      (‖Θ̂_end − Θ_true‖)\n";
   out += "  model_err      " + Format("%.4f", m.model_err) +
