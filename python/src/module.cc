@@ -14,6 +14,8 @@
 #include <signal.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -42,14 +44,31 @@
 namespace rfpt::python {
 namespace {
 
+// Rows of a run's trace: one every trace_every cycles.
+long TraceRows(const Scenario& s) {
+  return (s.cycles() + s.trace_every - 1) / s.trace_every;
+}
+
+// Bytes the system can still give without swapping (MemAvailable), or
+// infinity when it does not say.
+double AvailableMemory() {
+  std::ifstream in("/proc/meminfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    double kb = 0;
+    if (std::sscanf(line.c_str(), "MemAvailable: %lf kB", &kb) == 1)
+      return kb * 1024;
+  }
+  return HUGE_VAL;
+}
+
 // The trace of one run in float64 arrays, one per column, made before the
 // run (with the GIL) and filled while it runs (without).
 class TraceArrays final : public CycleSink {
  public:
   explicit TraceArrays(const Scenario& s)
       : names_(TraceColumns(*s.plant)), row_(names_.size()) {
-    const long n = s.cycles();
-    const long rows = (n + s.trace_every - 1) / s.trace_every;
+    const long rows = TraceRows(s);
     for (size_t c = 0; c < names_.size(); ++c) {
       columns_.emplace_back(rows);
       data_.push_back(columns_.back().mutable_data());
@@ -393,8 +412,32 @@ py::list Compare(const std::vector<std::string>& scenarios,
     loaded = LoadRunScenarios(
         scenarios, SetupOf(sets, duration, seed, replicate, max_cycles), tuned);
     for (const std::string& c : controllers) {
+      for (const Scenario& s : loaded) s.GainsFor(c);  // before any run
+    }
+    // The traces are made whole before the runs (and filled as they go): a
+    // size beyond the memory at hand is refused now, not by the kernel's
+    // out-of-memory killer in the middle of the runs.
+    double bytes = 0;
+    for (const Scenario& s : loaded) {
+      bytes += 8.0 * static_cast<double>(TraceRows(s)) *
+               static_cast<double>(TraceColumns(*s.plant).size()) *
+               static_cast<double>(controllers.size());
+    }
+    if (const double available = 0.8 * AvailableMemory();
+        trace && bytes > available) {
+      char text[200];
+      std::snprintf(text, sizeof(text),
+                    "the %s would take %.3g GB of memory, more than the %.3g "
+                    "GB available; pass trace=False, a shorter duration or a "
+                    "larger trace_every",
+                    controllers.size() * loaded.size() == 1
+                        ? "trace of this run"
+                        : "traces of these runs",
+                    bytes / 1e9, available / 1e9);
+      RaisePython(PyExc_MemoryError, text);
+    }
+    for (const std::string& c : controllers) {
       for (const Scenario& s : loaded) {
-        s.GainsFor(c);  // a bad gain before any run starts
         traces.push_back(trace ? std::make_unique<TraceArrays>(s) : nullptr);
         specs.push_back({c, &s, {}, traces.back().get()});
       }

@@ -253,3 +253,19 @@ def test_keyboard_interrupt_stops_a_builtin_run_and_a_sweep(tmp_path):
     kept = rfptbench.runs(db)
     assert len(kept) < 100 and set(kept["status"]) <= {"finished"}
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_a_trace_beyond_the_memory_at_hand_is_refused_before_the_run():
+    # The trace arrays are made whole before a run; a trace larger than the
+    # memory available was allocated column by column (each within what the
+    # kernel lends) and the run then died of the out-of-memory killer. Here
+    # twice the physical memory, which is refused before any array is made.
+    ram = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    cycles = 2 * ram // 8
+    with pytest.raises(MemoryError, match=r"the trace of this run would take .* GB of "
+                       r"memory, more than .* available; pass trace=False"):
+        rfptbench.run("nominal", "pd", set={"duration": cycles * 1e-4, "trace_every": 1},
+                      max_cycles=10 * cycles)
+    with pytest.raises(MemoryError, match="the traces of these runs"):
+        rfptbench.compare("nominal", ["pd", "ct"], max_cycles=10 * cycles,
+                          set={"duration": cycles * 1e-4 / 2, "trace_every": 1})
