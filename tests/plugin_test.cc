@@ -322,6 +322,24 @@ TEST(PluginCli, WhatACxxPlugInThrowsStopsTheRunInOneLine) {
   EXPECT_EQ(tu::RunCli(args).exit_code, 0);
 }
 
+// plugin.hpp's Define<T>(name, description) for a controller without gains;
+// what its Reset throws (plugin.hpp does not catch there) stops the run.
+TEST(PluginCli, AnSdkControllerWithoutGains) {
+  const auto dir = tu::ScratchDir("plugin_sdk_no_gains");
+  tu::CliResult r = tu::RunCli(Plugin(SDK_NO_GAINS_PLUGIN) + "describe");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("sdk-zero"));
+  const std::string run = Plugin(SDK_NO_GAINS_PLUGIN) +
+                          "run -c sdk-zero -s arm-nominal --duration 0.01 "
+                          "--out " +
+                          tu::Arg(dir / "run");
+  r = tu::RunCli(run);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "summary.json"));
+  ExpectRefused(run, "RFPT_TEST_THROW=reset",
+                {"\"sdk-zero\" failed in reset", "sdk reset throws"});
+}
+
 TEST(PluginCli, ScenarioGainsOfAPlugInAreItsOwn) {
   const auto dir = tu::ScratchDir("plugin_gains");
   tu::CliResult r = tu::RunCli(

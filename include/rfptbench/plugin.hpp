@@ -11,10 +11,12 @@
 //   RFPT_PLUGIN_CONTROLLERS(
 //       rfptbench::Define<MyController>("my-ctrl", "what it is", kMyGains));
 //
+// (Define<MyController>("my-ctrl", "what it is") for one without gains.)
 // A constructor that throws refuses the gains or the plant: create returns
 // NULL with the exception's message. Compute may return Fail("why") to stop
 // the run. An exception must not escape Compute (the trampoline turns one into
-// a failure with its message).
+// a failure with its message); one out of Reset or Advance stops the run with
+// its message too (rfptbench catches it).
 #ifndef RFPTBENCH_PLUGIN_HPP_
 #define RFPTBENCH_PLUGIN_HPP_
 
@@ -102,6 +104,24 @@ constexpr rfpt_controller_def Define(const char* name, const char* description,
                              description,
                              gains,
                              static_cast<int>(NGains),
+                             &detail::Create<T>,
+                             &detail::Destroy,
+                             &detail::Reset,
+                             &detail::Compute,
+                             &detail::Advance,
+                             &detail::LastError};
+}
+
+// The definition of a controller class T without gains (an array of none
+// cannot be written in C++).
+template <class T>
+constexpr rfpt_controller_def Define(const char* name,
+                                     const char* description) {
+  return rfpt_controller_def{RFPT_PLUGIN_ABI_VERSION,
+                             name,
+                             description,
+                             nullptr,
+                             0,
                              &detail::Create<T>,
                              &detail::Destroy,
                              &detail::Reset,

@@ -1,12 +1,13 @@
-# Test plug-ins (method §12), each a C99 shared library (throwing: C++) built
-# against include/rfptbench/plugin.h alone: nothing of rfptbench is included
-# or linked.
+# Test plug-ins (method §12), each a C99 shared library (throwing,
+# sdk_no_gains: C++) built against include/rfptbench/ alone: nothing of
+# rfptbench is included or linked.
 #   reference_controllers               ref-ct and ref-rfpt-maidcr, the built-in
 #                                       ct and rfpt-maidcr through the ABI
 #   reference_controllers_wrong_timing  the same with REF_PLUGIN_WRONG_TIMING:
 #                                       observations used a cycle late
 #   throwing                            C++ exceptions out of each function
 #                                       and messages of two lines
+#   sdk_no_gains                        C++ through plugin.hpp, no gains
 #   the others                          one way each of being refused (or of
 #                                       diverging), around a valid test PD
 # RFPT_TEST_PLUGIN_DEFS (set in the parent scope) holds one compile definition
@@ -27,6 +28,7 @@ rfpt_test_plugin(reference_controllers reference_controllers.c)
 rfpt_test_plugin(reference_controllers_wrong_timing reference_controllers.c)
 target_compile_definitions(reference_controllers_wrong_timing PRIVATE REF_PLUGIN_WRONG_TIMING)
 rfpt_test_plugin(throwing throwing.cc)
+rfpt_test_plugin(sdk_no_gains sdk_no_gains.cc)
 
 # target → the definition naming its file
 set(_plugins
@@ -44,7 +46,8 @@ set(_plugins
   create_null:CREATE_NULL_PLUGIN
   compute_fails:COMPUTE_FAILS_PLUGIN
   nan_force:NAN_FORCE_PLUGIN
-  throwing:THROWING_PLUGIN)
+  throwing:THROWING_PLUGIN
+  sdk_no_gains:SDK_NO_GAINS_PLUGIN)
 set(_defs NOT_A_LIBRARY_PLUGIN="${CMAKE_CURRENT_SOURCE_DIR}/not_a_library.so")
 set(_targets)
 foreach(_entry IN LISTS _plugins)
