@@ -249,6 +249,36 @@ TEST(Cli, RunPrintsThePlantsUnits) {
   }
 }
 
+// The metrics' windows labelled as the scenario sets them (run printed
+// method §6's defaults, compare's window column "4–8 s", whatever the
+// scenario said).
+TEST(Cli, RunAndCompareLabelTheScenariosWindows) {
+  const auto dir = tu::ScratchDir("cli_windows");
+  const std::string sets =
+      " --duration 3 --set metrics.window=[1.0,2.0] --set "
+      "metrics.early_end=0.5 --set metrics.late_fraction=0.5 --set "
+      "metrics.def_late_span=1 --out ";
+  tu::CliResult r =
+      tu::RunCli("run -c pd -s nominal" + sets + tu::Arg(dir / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(
+      r.out, AllOf(HasSubstr("m    (t < 0.5 s)"), HasSubstr("m    (last 50 %)"),
+                   HasSubstr("m    (1 ≤ t < 2 s)"),
+                   HasSubstr("(RMS ‖r − r_d‖, t < 0.5 s)"),
+                   HasSubstr("m/s² (last 1 s)")));
+  EXPECT_THAT(r.out, Not(HasSubstr("4 ≤ t < 8 s")));
+  r = tu::RunCli("compare -c pd -s nominal" + sets + tu::Arg(dir / "cmp"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("RMS‖e‖ 1–2 s [m]"));
+  EXPECT_THAT(tu::ReadFile(dir / "cmp" / "summary.md"),
+              HasSubstr("RMS‖e‖ 1–2 s [m]"));
+  // The defaults as before.
+  r = tu::RunCli("compare -c pd -s nominal --duration 0.1 --out " +
+                 tu::Arg(dir / "cmp0"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("RMS‖e‖ 4–8 s [m]"));
+}
+
 TEST(Cli, RunAcceptsAScenarioPathAndSet) {
   const auto dir = tu::ScratchDir("cli_run_path");
   const std::string scenario =

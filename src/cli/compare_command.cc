@@ -77,8 +77,9 @@ int Compare(const CompareOptions& opt) {
   WriteFileAtomically(out / "summary.json",
                       CompareSummaryJson(results, scenarios));
   WriteFileAtomically(out / "summary.csv", CompareSummaryCsv(results));
-  WriteFileAtomically(out / "summary.md", CompareTable(results, true));
-  const std::string table = CompareTable(results, false);
+  WriteFileAtomically(out / "summary.md",
+                      CompareTable(results, true, scenarios));
+  const std::string table = CompareTable(results, false, scenarios);
   std::fputs(table.c_str(), stdout);
   std::printf(
       "wrote %s/summary.{json,csv,md} and %zu run folders under %s/runs/\n",

@@ -69,7 +69,7 @@ Command AddRunCommand(CLI::App& app) {
         EnsureWritableDirectory(out);
         const DirectoryLock lock(out);
         const EpisodeResult r = RunOne({opt->controller, &scenario, out});
-        std::fputs(RunSummaryText(r).c_str(), stdout);
+        std::fputs(RunSummaryText(r, scenario.windows).c_str(), stdout);
         const std::string trace_file = TraceFileName(scenario.trace);
         std::printf("  wrote          %s%s%s\n", (out / "summary.json").c_str(),
                     trace_file.empty() ? "" : ", ",

@@ -169,8 +169,15 @@ std::string CompareSummaryCsv(const std::vector<EpisodeResult>& runs) {
   return out;
 }
 
-std::string CompareTable(const std::vector<EpisodeResult>& runs,
-                         bool markdown) {
+namespace {
+
+// A window's bound in a label: "2", "0.5", "1e+03".
+std::string Bound(double t) { return Format("%g", t); }
+
+}  // namespace
+
+std::string CompareTable(const std::vector<EpisodeResult>& runs, bool markdown,
+                         std::span<const Scenario> scenario_files) {
   // Row and column order as the runs came (controllers, then scenarios, first
   // seen first).
   std::vector<std::string> controllers, scenarios;
@@ -188,12 +195,21 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
     cell[{r.controller, r.scenario}] = &r;
     unit_of.emplace(r.scenario, r.position_unit);
   }
-  // The column heads of one scenario, in its plant's unit of position.
-  auto sub_of = [&unit_of](const std::string& scenario) {
+  // The column heads of one scenario, in its plant's unit of position and
+  // with its own window.
+  auto sub_of = [&unit_of, scenario_files](const std::string& scenario) {
+    MetricWindows w;
+    for (const Scenario& s : scenario_files) {
+      if (s.name == scenario) w = s.windows;
+    }
     const std::string u = " [" + unit_of[scenario] + "]";
-    return std::vector<std::string>{"RMS‖e‖" + u,       "max|e|" + u,
-                                    "RMS‖e‖ 4–8 s" + u, "‖Θ̂−Θ‖",
-                                    "model_err",        "ns/step"};
+    return std::vector<std::string>{"RMS‖e‖" + u,
+                                    "max|e|" + u,
+                                    "RMS‖e‖ " + Bound(w.window_start) + "–" +
+                                        Bound(w.window_end) + " s" + u,
+                                    "‖Θ̂−Θ‖",
+                                    "model_err",
+                                    "ns/step"};
   };
   const size_t columns = sub_of(scenarios.empty() ? "" : scenarios[0]).size();
   std::vector<std::vector<std::string>> rows;
@@ -273,7 +289,7 @@ std::string CompareTable(const std::vector<EpisodeResult>& runs,
   return out;
 }
 
-std::string RunSummaryText(const EpisodeResult& r) {
+std::string RunSummaryText(const EpisodeResult& r, const MetricWindows& w) {
   std::string out = r.controller + " on " + r.scenario + ": " +
                     std::to_string(r.cycles_run) + " of " +
                     std::to_string(r.cycles) + " cycles";
@@ -290,16 +306,17 @@ std::string RunSummaryText(const EpisodeResult& r) {
   const std::string force = r.position_unit == "rad" ? " N m" : " N";
   out += "  rms_e          " + Sci3OrDash(m.rms_e) + u + "\n";
   out += "  max_e          " + Sci3OrDash(m.max_e) + u + "\n";
-  out +=
-      "  rms_e_early    " + Sci3OrDash(m.rms_e_early) + u + "    (t < 2 s)\n";
-  out +=
-      "  rms_e_late     " + Sci3OrDash(m.rms_e_late) + u + "    (last 25 %)\n";
-  out += "  rms_e_window   " + Sci3OrDash(m.rms_e_window) + u +
-         "    (4 ≤ t < 8 s)\n";
+  const std::string early = "t < " + Bound(w.early_end) + " s";
+  out += "  rms_e_early    " + Sci3OrDash(m.rms_e_early) + u + "    (" + early +
+         ")\n";
+  out += "  rms_e_late     " + Sci3OrDash(m.rms_e_late) + u + "    (last " +
+         Bound(100 * w.late_fraction) + " %)\n";
+  out += "  rms_e_window   " + Sci3OrDash(m.rms_e_window) + u + "    (" +
+         Bound(w.window_start) + " ≤ t < " + Bound(w.window_end) + " s)\n";
   out += "  rms_def_early  " + Sci3OrDash(m.rms_def_early) + acc +
-         " (RMS ‖r − r_d‖, t < 2 s)\n";
-  out +=
-      "  rms_def_late   " + Sci3OrDash(m.rms_def_late) + acc + " (last 2 s)\n";
+         " (RMS ‖r − r_d‖, " + early + ")\n";
+  out += "  rms_def_late   " + Sci3OrDash(m.rms_def_late) + acc + " (last " +
+         Bound(w.def_late_span) + " s)\n";
   out += "  rms_F          " + Format("%.3f", m.rms_F) + force + "\n";
   out += "  theta_err      " + Format("%.4f", m.theta_err) +
          "      (‖Θ̂_end − Θ_true‖)\n";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/episode.h"
+#include "sim/scenario.h"
 
 namespace rfpt {
 
@@ -33,10 +34,15 @@ std::string CompareSummaryJson(const std::vector<EpisodeResult>& runs,
 std::string CompareSummaryCsv(const std::vector<EpisodeResult>& runs);
 
 // The compare table: one row per controller, a group of columns per scenario.
-// `markdown` selects a Markdown table instead of aligned plain text.
-std::string CompareTable(const std::vector<EpisodeResult>& runs, bool markdown);
+// `markdown` selects a Markdown table instead of aligned plain text. The
+// window column is labelled by the scenario's own window (of `scenarios`, by
+// name; method §6's default for one not among them).
+std::string CompareTable(const std::vector<EpisodeResult>& runs, bool markdown,
+                         std::span<const Scenario> scenarios = {});
 
-// A few lines for `rfptbench run`.
-std::string RunSummaryText(const EpisodeResult& r);
+// A few lines for `rfptbench run`, the metrics' windows labelled as
+// `windows` has them.
+std::string RunSummaryText(const EpisodeResult& r,
+                           const MetricWindows& windows = {});
 
 }  // namespace rfpt
