@@ -221,6 +221,66 @@ TEST(Cli, RunWritesSummaryAndTrace) {
             (std::vector<std::string>{"summary.json", "trace.csv"}));
 }
 
+// run's printed summary in the plant's units: the arms' hinges in rad and
+// N m (they were printed in m and N), the oscillators' slides in m and N.
+TEST(Cli, RunPrintsThePlantsUnits) {
+  const auto dir = tu::ScratchDir("cli_run_units");
+  struct Case {
+    std::string scenario, position, force;
+  } cases[] = {{"arm-nominal", "rad", "N m"},
+               {"spatial_arm3/nominal", "rad", "N m"},
+               {"nominal", "m", "N"}};
+  for (const Case& c : cases) {
+    const tu::CliResult r =
+        tu::RunCli("run -c pd --duration 0.01 -s " + c.scenario + " --out " +
+                   tu::Arg(dir / "out"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto line = [&r](const std::string& metric) {
+      const size_t at = r.out.find("  " + metric + " ");
+      return at == std::string::npos
+                 ? std::string()
+                 : r.out.substr(at, r.out.find('\n', at) - at);
+    };
+    EXPECT_THAT(line("rms_e"), testing::EndsWith(" " + c.position))
+        << c.scenario;
+    EXPECT_THAT(line("rms_e_early"), HasSubstr(" " + c.position + " "))
+        << c.scenario;
+    EXPECT_THAT(line("rms_def_late"), HasSubstr(" " + c.position + "/s² "))
+        << c.scenario;
+    EXPECT_THAT(line("rms_F"), testing::EndsWith(" " + c.force)) << c.scenario;
+  }
+}
+
+// The metrics' windows labelled as the scenario sets them (run printed
+// method §6's defaults, compare's window column "4–8 s", whatever the
+// scenario said).
+TEST(Cli, RunAndCompareLabelTheScenariosWindows) {
+  const auto dir = tu::ScratchDir("cli_windows");
+  const std::string sets =
+      " --duration 3 --set metrics.window=[1.0,2.0] --set "
+      "metrics.early_end=0.5 --set metrics.late_fraction=0.5 --set "
+      "metrics.def_late_span=1 --out ";
+  tu::CliResult r =
+      tu::RunCli("run -c pd -s nominal" + sets + tu::Arg(dir / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(
+      r.out, AllOf(HasSubstr("m    (t < 0.5 s)"), HasSubstr("m    (last 50 %)"),
+                   HasSubstr("m    (1 ≤ t < 2 s)"),
+                   HasSubstr("(RMS ‖r − r_d‖, t < 0.5 s)"),
+                   HasSubstr("m/s² (last 1 s)")));
+  EXPECT_THAT(r.out, Not(HasSubstr("4 ≤ t < 8 s")));
+  r = tu::RunCli("compare -c pd -s nominal" + sets + tu::Arg(dir / "cmp"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("RMS‖e‖ 1–2 s [m]"));
+  EXPECT_THAT(tu::ReadFile(dir / "cmp" / "summary.md"),
+              HasSubstr("RMS‖e‖ 1–2 s [m]"));
+  // The defaults as before.
+  r = tu::RunCli("compare -c pd -s nominal --duration 0.1 --out " +
+                 tu::Arg(dir / "cmp0"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("RMS‖e‖ 4–8 s [m]"));
+}
+
 TEST(Cli, RunAcceptsAScenarioPathAndSet) {
   const auto dir = tu::ScratchDir("cli_run_path");
   const std::string scenario =
@@ -342,6 +402,17 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
        "cannot write to"},
       {"run -c pd -s nominal --duration -1" + out, "--duration"},
       {"run -s nominal" + out, "--controller is required"},
+      // CLI11 read these as INT64_MAX: another seed, the same run
+      {"run -c pd -s nominal --duration 0.1 --seed 9223372036854775808" + out,
+       "--seed: expected an integer of at most 9223372036854775807"},
+      {"run -c pd -s nominal --duration 0.1 --replicate 1" +
+           std::string(20, '0') + out,
+       "--replicate: expected an integer"},
+      {"compare -c pd --duration 0.1 --max-cycles 1" + std::string(20, '0') +
+           out,
+       "--max-cycles: expected an integer"},
+      {"tune -c pd --budget 1 --seed 1" + std::string(20, '0') + out,
+       "--seed: expected an integer"},
       {"frobnicate", "unknown subcommand \"frobnicate\""},
       {"", "A subcommand is required"},
   };
