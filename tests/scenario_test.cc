@@ -433,6 +433,30 @@ TEST(ScenarioResolve, UnknownNameListsTheShippedOnes) {
   EXPECT_EQ(ResolveScenario("nominal"), Shipped("nominal"));
 }
 
+// A name with a '/' that is neither shipped nor a file ("arm7/nominal", a
+// typo of a generic model's) is an unknown name, listed like any other; with
+// .toml it is a path, and a missing one says so.
+TEST(ScenarioResolve, AnUnknownNameWithAFolderListsTheShippedOnes) {
+  for (const char* name : {"arm7/nominal", "arm6/nominal7"}) {
+    try {
+      ResolveScenario(name);
+      FAIL() << name;
+    } catch (const ScenarioError& e) {
+      EXPECT_THAT(e.what(), AllOf(HasSubstr("unknown scenario \"" +
+                                            std::string(name) + "\""),
+                                  HasSubstr("arm6/disturbed, arm6/nominal")));
+    }
+  }
+  EXPECT_EQ(ResolveScenario("arm6/nominal"), Shipped("arm6/nominal"));
+  try {
+    ResolveScenario("arm7/nominal.toml");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("arm7/nominal.toml: no such scenario file"));
+  }
+}
+
 TEST(ScenarioOverrides, SetGlobalAndPerControllerGains) {
   const Scenario s = LoadScenarioFile(
       Shipped("nominal"), {ParseOverride("gains.lambda=12"),

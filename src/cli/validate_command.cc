@@ -184,7 +184,7 @@ Command AddPlantCheckCommand(CLI::App& app) {
   auto duration = std::make_shared<double>(kPlantCheckDuration);
   CLI::App* sub = app.add_subcommand(
       "plant-check",
-      "Run a plant model's own independent check (P0, method §7 and §8)");
+      "Run a plant model's own independent check (P0, method §7, §8 and §13)");
   sub->add_option("-m,--model", *model, "MJCF model file")
       ->capture_default_str();
   sub->add_option("--duration", *duration, "Simulated seconds")

@@ -48,18 +48,15 @@ std::filesystem::path ResolveDataFile(
     const std::optional<std::filesystem::path>& relative_to) {
   std::filesystem::path p(name_or_path);
   std::error_code ec;
-  // "arm6/nominal": a shipped file in a subfolder (scenarios/<model>/), unless
-  // a file of that path exists.
-  const bool shipped_in_folder =
-      p.extension() != ".toml" && !std::filesystem::exists(p, ec) &&
-      std::filesystem::is_regular_file(
-          DataDir() / folder / (name_or_path + ".toml"), ec);
-  const bool is_path =
-      p.extension() == ".toml" ||
-      (name_or_path.find('/') != std::string::npos && !shipped_in_folder);
+  // A name with a '/' ("arm6/nominal": a shipped file in a subfolder,
+  // scenarios/<model>/) is a path only when it ends in .toml or a file of
+  // that path exists; otherwise it is looked up, and an unknown one is
+  // reported with the known names.
+  if (relative_to && p.is_relative()) p = (*relative_to / p).lexically_normal();
+  const bool is_path = p.extension() == ".toml" ||
+                       (name_or_path.find('/') != std::string::npos &&
+                        std::filesystem::is_regular_file(p, ec));
   if (is_path) {
-    if (relative_to && p.is_relative())
-      p = (*relative_to / p).lexically_normal();
     if (!std::filesystem::is_regular_file(p, ec)) {
       throw ScenarioError(p.string() + ": no such " + std::string(what) +
                           " file");
