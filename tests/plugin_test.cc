@@ -322,6 +322,15 @@ TEST(PluginCli, WhatACxxPlugInThrowsStopsTheRunInOneLine) {
   EXPECT_EQ(tu::RunCli(args).exit_code, 0);
 }
 
+// `list` gives each controller one line, even when a plug-in's description
+// has line breaks (the throwing plug-in's has two).
+TEST(PluginCli, ListShowsAPlugInsDescriptionOnOneLine) {
+  const tu::CliResult r = tu::RunCli(Plugin(THROWING_PLUGIN) + "list");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("test plug-in: a zero force, throwing as "
+                               "$RFPT_TEST_THROW says"));
+}
+
 // plugin.hpp's Define<T>(name, description) for a controller without gains;
 // what its Reset throws (plugin.hpp does not catch there) stops the run.
 TEST(PluginCli, AnSdkControllerWithoutGains) {

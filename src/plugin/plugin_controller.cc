@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "plugin/one_line.h"
+
 namespace rfpt {
 namespace {
 
@@ -19,17 +21,6 @@ void Regressor(void* ctx, const double* q, const double* qd, const double* v,
 void Inertia(void* ctx, const double* q, const double* theta, int clamp,
              double* m) {
   static_cast<const PlantEquations*>(ctx)->EvalInertia(q, theta, clamp != 0, m);
-}
-
-// A plug-in's text on one line (rfptbench's errors are one line each): line
-// breaks and other control characters become spaces, trailing ones go.
-std::string OneLine(const char* text) {
-  std::string s = text != nullptr ? text : "";
-  for (char& c : s) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
-  }
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
 }
 
 // What a C++ plug-in let escape from one of its functions (called in a catch

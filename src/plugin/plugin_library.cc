@@ -13,6 +13,7 @@
 
 #include "control/registry.h"
 #include "experiment/hash.h"
+#include "plugin/one_line.h"
 #include "plugin/plugin_controller.h"
 #include "rfptbench/plugin.h"
 
@@ -57,8 +58,8 @@ std::string Text(const char* s) { return s == nullptr ? "" : s; }
 GainSpec FromAbi(const rfpt_gain_spec& g) {
   GainSpec s;
   s.name = Text(g.name);
-  s.unit = Text(g.unit);
-  s.meaning = Text(g.meaning);
+  s.unit = OneLine(g.unit);
+  s.meaning = OneLine(g.meaning);
   s.default_value = g.default_value;
   s.min = g.min;
   s.max = g.max;
@@ -172,7 +173,7 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& file) {
     }
     ControllerDefinition def;
     def.name = d.name;
-    def.description = Text(d.description);
+    def.description = OneLine(d.description);
     for (int g = 0; g < d.n_gains; ++g)
       def.gains.push_back(FromAbi(d.gains[g]));
     def.library = file;

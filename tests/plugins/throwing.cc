@@ -1,6 +1,7 @@
 // A misbehaving C++ test plug-in (plugin.h alone, no plugin.hpp: nothing
 // catches for it): controller "throwing", a zero force, misbehaving in the
-// one way $RFPT_TEST_THROW names:
+// one way $RFPT_TEST_THROW names (its description is of two lines, which
+// `list` shows on one):
 //   create, reset, compute, advance       throws std::runtime_error("thrown
 //                                         from <function>") (compute at cycle
 //                                         5, advance at cycle 7)
@@ -77,8 +78,8 @@ const char* LastError(void*) { return "failed\nover two lines"; }
 
 const rfpt_controller_def kDefinitions[] = {
     {RFPT_PLUGIN_ABI_VERSION, "throwing",
-     "test plug-in: a zero force, throwing as $RFPT_TEST_THROW says", nullptr,
-     0, Create, Destroy, Reset, Compute, Advance, LastError},
+     "test plug-in: a zero force,\nthrowing as $RFPT_TEST_THROW says\n",
+     nullptr, 0, Create, Destroy, Reset, Compute, Advance, LastError},
 };
 
 }  // namespace
