@@ -12,7 +12,6 @@
 #include "io/metadata.h"
 #include "io/report.h"
 #include "io/robustness_keys.h"
-#include "io/trace.h"
 #include "plants/registry.h"
 
 namespace rfpt {
@@ -47,13 +46,6 @@ std::string DescribeJson() {
     w.Key("description").Value(type.description);
     w.Key("method").Value(type.method);
     w.Key("scenario_prefix").Value(type.scenario_prefix);
-    w.Key("trace_column_groups").BeginObject();  // trace_columns by quantity
-    for (const TraceColumnGroup& g : TraceColumnGroups(*plant)) {
-      w.Key(g.name).BeginArray();
-      for (const std::string& c : g.columns) w.Value(c);
-      w.EndArray();
-    }
-    w.EndObject();
     w.EndObject();
   }
   w.EndArray();

@@ -54,6 +54,15 @@ void WritePlantFields(JsonWriter& w, const PlantModel& plant) {
   w.Key("trace_columns").BeginArray();
   for (const std::string& c : TraceColumns(plant)) w.Value(c);
   w.EndArray();
+  // The same columns by quantity: a generic plant's (method §13) depend on its
+  // model file, so a results folder names them itself.
+  w.Key("trace_column_groups").BeginObject();
+  for (const TraceColumnGroup& g : TraceColumnGroups(plant)) {
+    w.Key(g.name).BeginArray();
+    for (const std::string& c : g.columns) w.Value(c);
+    w.EndArray();
+  }
+  w.EndObject();
 }
 
 void WriteScenarioJson(JsonWriter& w, const Scenario& s) {

@@ -17,7 +17,8 @@ namespace rfpt {
 // "model" (the MJCF it was loaded from), "timestep_s", "axes", "parameters",
 // "theta_true", "theta_initial", "initial_theta_err", "physical_parameters"
 // (the names [plant] scale takes), "scale" (its factors; {} for a model file
-// as it is), "trace_columns".
+// as it is), "trace_columns" and "trace_column_groups" (the same columns by
+// quantity, TraceColumnGroups: {"t": ["t_s"], "qN": [...], ..., "theta": [...]}).
 void WritePlantFields(JsonWriter& w, const PlantModel& plant);
 
 // One scenario object: "name" (for a shipped one the name -s takes,
