@@ -113,7 +113,7 @@ install(DIRECTORY models scenarios sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/r
 install(PROGRAMS tools/figures.py tools/make_page.py tools/sweep_figures.py tools/tune_figures.py
         tools/leaderboard_figures.py tools/pareto_figure.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/tools)
-install(FILES tools/rfpt_describe.py tools/figure_style.py
+install(FILES tools/rfpt_describe.py tools/figure_style.py tools/plant_labels.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/tools)
 install(DIRECTORY scripts/slurm DESTINATION ${CMAKE_INSTALL_DATADIR}/rfptbench/scripts
         USE_SOURCE_PERMISSIONS OPTIONAL)

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Draw the counterparts of the paper's Figs. 1-11 (and an overview) from `rfptbench compare`.
 
-Reads RESULTS_DIR/summary.json and RESULTS_DIR/runs/<scenario>/<controller>/trace.csv, and
-the trace's column names by quantity from `rfptbench describe --json` (tools/rfpt_describe.py
-says where it finds it), and writes RESULTS_DIR/figures/figNN.{png,svg}, overview.{png,svg} and captions.json (used by
-tools/make_page.py).  Restyle freely: colours, line styles and sizes are set in STYLE below,
+Reads RESULTS_DIR/summary.json (each plant's trace columns by quantity among its metadata;
+for a summary.json written before it had them, from `rfptbench describe --json`, which
+tools/rfpt_describe.py finds) and RESULTS_DIR/runs/<scenario>/<controller>/trace.csv, and
+writes RESULTS_DIR/figures/figNN.{png,svg}, overview.{png,svg} and captions.json (used by
+tools/make_page.py); with several plants (model files) in one folder each figure's name
+starts with its model's label (tools/plant_labels.py: "arm6-fig01").  Restyle freely: colours, line styles and sizes are set in STYLE below,
 and each figure is one short function.
 """
 import argparse
@@ -20,6 +22,7 @@ import numpy as np
 
 import rfpt_describe
 import figure_style
+import plant_labels
 from figure_style import plt, write_json
 
 MAX_POINTS = 4000        # long traces are thinned to about this many points per curve
@@ -79,6 +82,8 @@ class Results:
             for s in self.scenarios.values():
                 if s["model"] not in self.plants:
                     raise ValueError(f"scenario {s['name']!r} names an unlisted plant model")
+            for p in self.plants.values():
+                check_groups(p)
         except FileNotFoundError:
             raise InputError(f"missing {path} (run `rfptbench compare` first)")
         except (ValueError, KeyError, TypeError) as e:
@@ -87,9 +92,15 @@ class Results:
         ran = {c for c, _ in self.runs}
         order = [c for c in doc.get("controllers", []) if c in ran]
         self.controllers = order + sorted(ran - set(order))
+        self.labels = plant_labels.model_labels(self.plants)  # by model
 
     def plant(self, scenario):
         return self.plants[self.scenarios[scenario]["model"]]
+
+    def plant_text(self, scenario):
+        """The scenario's plant as captions name it: "coupled_vdp", "rigid: arm6"."""
+        model = self.scenarios[scenario]["model"]
+        return plant_labels.plant_text(self.plants[model], self.labels[model])
 
 
 def read_trace(path):
@@ -136,13 +147,33 @@ class Trace:
         return self.col[name]
 
 
-def column_groups(desc, plant):
-    """The trace columns of summary.json's `plant` by quantity, from describe --json: {"t":
-    ["t_s"], "qN": ["qN1_m", …], …, "theta": [one per entry of Θ]}."""
+def check_groups(plant):
+    """summary.json's `plant` entry's trace_column_groups, when it has them: lists of column
+    names that are its trace_columns in order (ValueError otherwise)."""
+    groups = plant.get("trace_column_groups")
+    if groups is None:
+        return
+    if not (isinstance(groups, dict) and all(isinstance(g, list) and
+                                             all(isinstance(c, str) for c in g)
+                                             for g in groups.values())):
+        raise ValueError(f"trace_column_groups of {plant['model']} is not lists of names")
+    if [c for g in groups.values() for c in g] != plant["trace_columns"]:
+        raise ValueError(f"trace_column_groups of {plant['model']} are not its trace_columns")
+
+
+def column_groups(plant, describe):
+    """The trace columns of summary.json's `plant` by quantity: {"t": ["t_s"], "qN":
+    ["qN1_m", …], …, "theta": [one per entry of Θ]}, from its own trace_column_groups, else
+    (a summary.json written before it had them) from describe --json's plant of its type:
+    `describe()` gives that description."""
+    if "trace_column_groups" in plant:
+        return plant["trace_column_groups"]
     try:
-        groups = rfpt_describe.plant(desc, plant["name"])["trace_column_groups"]
+        groups = rfpt_describe.plant(describe(), plant["name"])["trace_column_groups"]
     except (rfpt_describe.DescribeError, KeyError) as e:
-        raise InputError(f"rfptbench describe --json: {e}")
+        raise InputError(f"summary.json's plant {plant['model']} has no trace_column_groups "
+                         f"(written by an older rfptbench: run `rfptbench compare` again) "
+                         f"and rfptbench describe --json cannot give them: {e}")
     if [c for g in groups.values() for c in g] != plant["trace_columns"]:
         raise InputError(f"summary.json's trace columns of {plant['name']} are not those of "
                          "rfptbench describe --json (results of another rfptbench?)")
@@ -151,7 +182,7 @@ def column_groups(desc, plant):
 
 class Context:
     """What a figure needs besides the trace: the plant's axes and parameters, the trace's
-    columns by quantity (describe --json), and the scenario's disturbance window."""
+    columns by quantity (column_groups), and the scenario's disturbance window."""
 
     def __init__(self, plant, scenario, groups):
         self.plant = plant
@@ -240,9 +271,15 @@ def plot_forces(ax, tr, stem, what, ctx):
               f"force {what} [{ctx.common_unit('force_unit')}]", ctx)
 
 
-def phase_row(fig, gs, ctx):
-    """The bottom row of a 2-row grid: one phase portrait per axis."""
-    return [fig.add_subplot(gs[1, i]) for i in range(ctx.n)]
+def phase_grid(ctx):
+    """A figure of one wide panel above the phase portraits, one per axis, in one row (up
+    to 3 axes) or in rows of at most 3: (figure, top panel, [phase panel per axis])."""
+    cols = ctx.n if ctx.n <= 3 else math.ceil(ctx.n / math.ceil(ctx.n / 3))
+    rows = math.ceil(ctx.n / cols)
+    fig = plt.figure(figsize=(max(10, 4.5 * cols), 3.5 * (1 + rows)))
+    gs = fig.add_gridspec(1 + rows, cols)
+    return (fig, fig.add_subplot(gs[0, :]),
+            [fig.add_subplot(gs[1 + i // cols, i % cols]) for i in range(ctx.n)])
 
 
 # ------------------------------------------------------------------ the figures
@@ -255,36 +292,77 @@ def fig_tracking(tr, ctx):
     return fig
 
 
-def fig_theta(tr, ctx):
-    """Figs. 2, 5, 8, 11: Θ̂, one row per axis when Θ splits evenly over the axes (the
-    oscillators), true values dotted."""
-    params = ctx.plant["parameters"]
-    per_axis = ctx.n > 1 and len(params) % ctx.n == 0
-    if per_axis:
-        rows, cols = ctx.n, len(params) // ctx.n
-    else:  # e.g. the arm's 7 lumped parameters: rows of at most 6, evenly filled
+MAX_THETA_COLUMNS = 12  # a group of more parameters is split over rows of at most this
+
+
+def theta_rows(params, axis_names):
+    """The Θ figures' layout: ([[parameter index, …] per row], [row label or None], columns).
+    Parameters keyed "<part>.<name>" (the oscillators' "osc1.m", a generic model's
+    "forearm.I_xx" and "elbow.damping") are grouped by part: a group is never split over
+    rows (unless longer than MAX_THETA_COLUMNS), short ones share a row (a generic model's
+    joints' damping and armature), and a row of one group is labelled with its part, or
+    with its axis's name when the groups are the axes' (one per axis, all of one size: the
+    oscillators). Any other Θ (the arm's lumped a1…a7): rows of at most 6, evenly filled."""
+    parts = [p["key"].split(".", 1)[0] if "." in p["key"] else None for p in params]
+    if None in parts or len(set(parts)) < 2:
         rows = math.ceil(len(params) / 6)
         cols = math.ceil(len(params) / rows)
-    fig, axes = plt.subplots(rows, cols, figsize=(2.5 * cols, 2.75 * rows), sharex=True,
-                             squeeze=False)
+        return ([list(range(r * cols, min((r + 1) * cols, len(params)))) for r in range(rows)],
+                [None] * rows, cols)
+    groups = []  # (part, [index, …]) of consecutive parameters of one part
+    for k, part in enumerate(parts):
+        if groups and groups[-1][0] == part:
+            groups[-1][1].append(k)
+        else:
+            groups.append((part, [k]))
+    per_axis = (len(groups) == len(axis_names) and
+                len({len(ks) for _, ks in groups}) == 1)
+    chunks = []  # (label, [index, …]) of at most MAX_THETA_COLUMNS
+    for i, (part, ks) in enumerate(groups):
+        label = axis_names[i] if per_axis else part
+        pieces = math.ceil(len(ks) / MAX_THETA_COLUMNS)
+        size = math.ceil(len(ks) / pieces)
+        chunks += [(label, ks[a:a + size]) for a in range(0, len(ks), size)]
+    cols = max(len(ks) for _, ks in chunks)
+    rows, labels = [], []
+    for label, ks in chunks:
+        if rows and len(rows[-1]) + len(ks) <= cols:
+            rows[-1] += ks
+            labels[-1] = None  # several parts: their panels' titles name them
+        else:
+            rows.append(list(ks))
+            labels.append(label)
+    return rows, labels, cols
+
+
+def fig_theta(tr, ctx):
+    """Figs. 2, 5, 8, 11: Θ̂ by the rows of theta_rows (one per axis for the oscillators),
+    true values dotted."""
+    params = ctx.plant["parameters"]
+    rows, labels, cols = theta_rows(params, [a["name"] for a in ctx.plant["axes"]])
+    fig, axes = plt.subplots(len(rows), cols, figsize=(2.5 * cols, 2.75 * len(rows)),
+                             sharex=True, squeeze=False)
     s = slice(None, None, thin(len(tr.t)))
-    for k, p in enumerate(params):
-        ax = axes[k // cols, k % cols]
-        ax.plot(tr.t[s], tr[ctx.col("theta", k)][s], label="estimate", **STYLE["estimate"])
-        ax.axhline(p["true"], label="true", **STYLE["true"])
-        shade_disturbance(ax, tr, ctx)
-        ax.set_title(f"{p['symbol']} [{p['unit']}]")
-        ax.ticklabel_format(axis="y", useOffset=False)
-    for ax in axes[-1]:
-        ax.set_xlabel("t [s]")
-    for k in range(len(params), rows * cols):
-        axes[k // cols, k % cols].set_visible(False)
-        above = axes[k // cols - 1, k % cols]  # the bottom of its column now
-        above.xaxis.set_tick_params(labelbottom=True)
-        above.set_xlabel("t [s]")
-    if per_axis:
-        for i in range(rows):
-            axes[i, 0].set_ylabel(ctx.plant["axes"][i]["name"])
+    for r, ks in enumerate(rows):
+        for j, k in enumerate(ks):
+            p = params[k]
+            ax = axes[r, j]
+            ax.plot(tr.t[s], tr[ctx.col("theta", k)][s], label="estimate",
+                    **STYLE["estimate"])
+            ax.axhline(p["true"], label="true", **STYLE["true"])
+            shade_disturbance(ax, tr, ctx)
+            # a long symbol (a generic model's "wrist_pitch.damping") over its unit
+            gap = " " if len(p["symbol"]) <= 12 else "\n"
+            ax.set_title(f"{p['symbol']}{gap}[{p['unit']}]")
+            ax.ticklabel_format(axis="y", useOffset=False)
+        for j in range(len(ks), cols):
+            axes[r, j].set_visible(False)
+        if labels[r] is not None:
+            axes[r, 0].set_ylabel(labels[r])
+    for j in range(cols):  # the time axis under the lowest panel of each column
+        bottom = max(r for r, ks in enumerate(rows) if j < len(ks))
+        axes[bottom, j].xaxis.set_tick_params(labelbottom=True)
+        axes[bottom, j].set_xlabel("t [s]")
     axes[0, 0].legend(loc="best")
     return fig
 
@@ -310,19 +388,17 @@ def fig_deformation(tr, ctx):
 
 def fig_errors_phase(tr, ctx):
     """Fig. 4: tracking errors (top) and phase portraits (bottom)."""
-    fig = plt.figure(figsize=(max(10, 4.5 * ctx.n), 7))
-    gs = fig.add_gridspec(2, ctx.n)
-    plot_errors(fig.add_subplot(gs[0, :]), tr, ctx)
-    plot_phase(phase_row(fig, gs, ctx), tr, ctx)
+    fig, top, phase = phase_grid(ctx)
+    plot_errors(top, tr, ctx)
+    plot_phase(phase, tr, ctx)
     return fig
 
 
 def fig_traj_phase(tr, ctx):
     """Figs. 7, 10: trajectories (top) and phase portraits (bottom)."""
-    fig = plt.figure(figsize=(max(10, 4.5 * ctx.n), 7))
-    gs = fig.add_gridspec(2, ctx.n)
-    plot_trajectories(fig.add_subplot(gs[0, :]), tr, ctx)
-    plot_phase(phase_row(fig, gs, ctx), tr, ctx)
+    fig, top, phase = phase_grid(ctx)
+    plot_trajectories(top, tr, ctx)
+    plot_phase(phase, tr, ctx)
     return fig
 
 
@@ -405,8 +481,8 @@ FIGURES = [
 
 def figure_plan(res):
     """[(stem, paper, controller, scenario, draw, quantity)] for every plant in the summary
-    whose role scenario was run; stems get a "<plant>-" prefix when several plants are in
-    one results folder."""
+    whose role scenario was run; stems get a "<label>-" prefix (the model's label,
+    plant_labels.py) when several plants (model files) are in one results folder."""
     by_plant = {}
     for name, sc in res.scenarios.items():
         by_plant.setdefault(sc["model"], []).append(sc)
@@ -416,7 +492,7 @@ def figure_plan(res):
         for sc in scs:
             roles.setdefault("disturbed" if sc["disturbance"]["enabled"] else "nominal",
                              sc["name"])
-        prefix = f"{res.plants[model]['name']}-" if len(by_plant) > 1 else ""
+        prefix = f"{res.labels[model]}-" if len(by_plant) > 1 else ""
         for stem, paper, c, role, draw, quantity in FIGURES:
             s = roles.get(role)
             if s is not None and (c, s) in res.runs:
@@ -428,8 +504,15 @@ def save(fig, out_dir, stem, title):
     """stem.png and stem.svg under `title`, via temporary names (figure_style.save)."""
     # Long titles (a long scenario or plant name) wrap instead of running off the figure.
     width = max(40, int(fig.get_figwidth() * 12))
-    fig.suptitle(mpl("\n".join(textwrap.wrap(title, width))), fontsize=11)
+    text = fig.suptitle(mpl("\n".join(textwrap.wrap(title, width))), fontsize=11)
     fig.tight_layout()
+    # tight_layout can let a tall figure's (many axes') top panels reach into the title:
+    # move their top edge down by the overlap.
+    renderer = fig.canvas.get_renderer()
+    below = text.get_window_extent(renderer).y0 - 6  # px
+    top = max(ax.get_tightbbox(renderer).y1 for ax in fig.axes if ax.get_visible())
+    if top > below:
+        fig.subplots_adjust(top=fig.subplotpars.top - (top - below) / fig.bbox.height)
     figure_style.save(fig, out_dir, stem, tight_bbox=False)
 
 
@@ -437,10 +520,13 @@ def main():
     ap = argparse.ArgumentParser(
         description="Draw the counterparts of the paper's Figs. 1-11 and an overview figure "
                     "from the results folder of `rfptbench compare`, for each plant in it "
-                    "(names, units and true Θ come from summary.json, the trace columns from "
-                    "rfptbench describe --json). Writes "
-                    "RESULTS_DIR/figures/{fig01..fig11,overview}.{png,svg} and captions.json; "
-                    "with several plants the stems start with the plant's name; with "
+                    "(names, units, true Θ and the trace columns come from summary.json; "
+                    "from rfptbench describe --json the trace columns of a summary.json "
+                    "written before it had them). Writes "
+                    "RESULTS_DIR/figures/{fig01..fig11,overview}.{png,svg} and captions.json "
+                    "(the Figs. 1-11 of the controllers that ran); with several plants "
+                    "(model files) the stems start with the model's label (its file's stem, "
+                    "with folders when two share it: arm6-fig01); with "
                     "RESULTS_DIR/robustness/summary.json (compare -s robustness) also "
                     "robustness.{png,svg}.")
     ap.add_argument("results_dir", metavar="RESULTS_DIR",
@@ -449,17 +535,20 @@ def main():
     args = ap.parse_args()
     results = args.results_dir
     prog = os.path.basename(sys.argv[0])
+    described = []
+
+    def describe():
+        """describe --json, run once and only for a plant without trace_column_groups."""
+        if not described:
+            described.append(rfpt_describe.load(args))
+        return described[0]
+
     try:
-        try:
-            desc = rfpt_describe.load(args)
-        except rfpt_describe.DescribeError as e:
-            raise InputError(str(e))
         res = Results(results)
-        groups = {model: column_groups(desc, p) for model, p in res.plants.items()}
+        if not res.runs:
+            raise InputError(f"{results}/summary.json has no runs")
+        groups = {model: column_groups(p, describe) for model, p in res.plants.items()}
         plan = figure_plan(res)
-        if not plan:
-            raise InputError(f"{results}/summary.json has no run of rfpt-maidcr or maidcr "
-                             "to draw the paper's figures from")
         # method §9's set, when compare -s robustness wrote RESULTS_DIR/robustness/
         robust = (Results(os.path.join(results, "robustness"))
                   if os.path.exists(os.path.join(results, "robustness", "summary.json"))
@@ -474,19 +563,24 @@ def main():
         print(f"{prog}: error: {e}", file=sys.stderr)
         return 2
 
+    if not plan:
+        print(f"{prog}: note: no run of rfpt-maidcr or maidcr in {results}: no counterpart "
+              "of the paper's Figs. 1-11, the overview only", file=sys.stderr)
     out_dir = os.path.join(results, "figures")
     os.makedirs(out_dir, exist_ok=True)
     captions = []
     for stem, paper, c, s, draw, quantity in plan:
         plant = res.plant(s)
-        title = f"{paper} counterpart — {c}, {s} scenario ({plant['name']}): {quantity}"
+        title = f"{paper} counterpart — {c}, {s} scenario ({res.plant_text(s)}): {quantity}"
         diverged = res.runs[(c, s)].get("diverged_at")
         if diverged is not None:
             title += f" (diverged at t = {diverged} s)"
         ctx = Context(plant, res.scenarios[s], groups[res.scenarios[s]["model"]])
         save(draw(traces[(c, s)], ctx), out_dir, stem, title)
+        model = res.scenarios[s]["model"]
         captions.append({"file": stem, "paper": paper, "controller": c, "scenario": s,
-                         "plant": plant["name"], "quantity": quantity, "caption": title})
+                         "plant": plant["name"], "model": res.labels[model],
+                         "quantity": quantity, "caption": title})
     scenarios = list(res.scenarios)
     title = ("Overview — all controllers, scenarios " + ", ".join(scenarios) +
              ": RMS tracking error and final parameter error (log scale)")

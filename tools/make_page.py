@@ -20,6 +20,7 @@ import re
 import sys
 from urllib.parse import quote
 
+import plant_labels
 import rfpt_describe
 
 # The page's choice of columns: (summary key, column heading, unit, format); "{window}" is the
@@ -632,9 +633,12 @@ def build_page(results):
     steps = sorted({p["timestep_s"] for p in plants.values()})
     about = (f"{len(runs)} runs of {', '.join(format(d, 'g') for d in durations) or '?'} s"
              f" (control cycles of h = {', '.join(format(h, 'g') for h in steps)} s)")
+    labels = plant_labels.model_labels(plants)  # two generic models share the name "rigid"
+    named = [plant_labels.plant_text(p, labels[m]) for m, p in plants.items()]
     plant_text = "; ".join(
-        f"{p['name']}: N = {len(p['axes'])} axes, P = {len(p['parameters'])} parameters, "
-        f"initial ‖Θ̂ − Θ‖ = {p['initial_theta_err']:.4g}" for p in plants.values())
+        f"{name} — N = {len(p['axes'])} axes, P = {len(p['parameters'])} parameters, "
+        f"initial ‖Θ̂ − Θ‖ = {p['initial_theta_err']:.4g}"
+        for name, p in zip(named, plants.values()))
     stamp = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
     sections = [
         ("leaderboard", "Leaderboard across scenarios (method §10.1)",
@@ -661,7 +665,7 @@ def build_page(results):
 <style>{CSS}</style></head>
 <body>
 <h1>rfptbench results</h1>
-<p>RFPT / AIDCR controllers on {esc(", ".join(p["name"] for p in plants.values()))}
+<p>RFPT / AIDCR controllers on {esc(", ".join(named))}
 (MuJoCo; plants described in docs/method.md). Page written
 {esc(stamp)} by <code>tools/make_page.py</code>. {raw_links(results)}</p>
 <nav>{nav}</nav>
