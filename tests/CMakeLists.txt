@@ -114,7 +114,8 @@ if(RFPT_WITH_RENDER)  # the page shows videos
   set_tests_properties(page_results_setup PROPERTIES FIXTURES_SETUP page_results)
   add_test(NAME figures_test
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page/test_figures.py ${PAGE_RESULTS}
-                   --chain ${PAGE_RESULTS}-chain3 --arm ${PAGE_RESULTS}-arm)
+                   --chain ${PAGE_RESULTS}-chain3 --arm ${PAGE_RESULTS}-arm
+                   --rigid ${PAGE_RESULTS})
   set_tests_properties(figures_test PROPERTIES FIXTURES_REQUIRED page_results FIXTURES_SETUP figures
                        ENVIRONMENT RFPTBENCH=$<TARGET_FILE:rfptbench>)
   add_test(NAME page_test
