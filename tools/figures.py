@@ -6,8 +6,8 @@ for a summary.json written before it had them, from `rfptbench describe --json`,
 tools/rfpt_describe.py finds) and RESULTS_DIR/runs/<scenario>/<controller>/trace.csv, and
 writes RESULTS_DIR/figures/figNN.{png,svg}, overview.{png,svg} and captions.json (used by
 tools/make_page.py); with several plants (model files) in one folder each figure's name
-starts with its model's label (tools/plant_labels.py: "arm6-fig01").  Restyle freely: colours, line styles and sizes are set in STYLE below,
-and each figure is one short function.
+starts with its model's label (tools/plant_labels.py: "arm6-fig01").  Restyle freely:
+colours, line styles and sizes are set in STYLE below, and each figure is one short function.
 """
 import argparse
 import json
@@ -597,7 +597,8 @@ def main():
                          "scenario": ", ".join(scen), "quantity": "RMS ‖e‖ and ‖Θ̂ − Θ‖",
                          "caption": title})
     write_json(os.path.join(out_dir, "captions.json"), {"figures": captions})
-    print(f"{prog}: wrote {len(captions)} figures (PNG and SVG) to {out_dir}")
+    n = len(captions)
+    print(f"{prog}: wrote {n} figure{'' if n == 1 else 's'} (PNG and SVG) to {out_dir}")
     return 0
 
 
