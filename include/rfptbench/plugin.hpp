@@ -92,6 +92,25 @@ inline int Compute(void* self, const rfpt_observation* obs, rfpt_output* out) {
   }
 }
 
+// Controller class T's definition (what both Define overloads return).
+template <class T>
+constexpr rfpt_controller_def Definition(const char* name,
+                                         const char* description,
+                                         const rfpt_gain_spec* gains,
+                                         int n_gains) {
+  return rfpt_controller_def{RFPT_PLUGIN_ABI_VERSION,
+                             name,
+                             description,
+                             gains,
+                             n_gains,
+                             &Create<T>,
+                             &Destroy,
+                             &Reset,
+                             &Compute,
+                             &Advance,
+                             &LastError};
+}
+
 }  // namespace detail
 
 // The definition of controller class T: T(const rfpt_plant_view&, const
@@ -99,17 +118,8 @@ inline int Compute(void* self, const rfpt_observation* obs, rfpt_output* out) {
 template <class T, std::size_t NGains>
 constexpr rfpt_controller_def Define(const char* name, const char* description,
                                      const rfpt_gain_spec (&gains)[NGains]) {
-  return rfpt_controller_def{RFPT_PLUGIN_ABI_VERSION,
-                             name,
-                             description,
-                             gains,
-                             static_cast<int>(NGains),
-                             &detail::Create<T>,
-                             &detail::Destroy,
-                             &detail::Reset,
-                             &detail::Compute,
-                             &detail::Advance,
-                             &detail::LastError};
+  return detail::Definition<T>(name, description, gains,
+                               static_cast<int>(NGains));
 }
 
 // The definition of a controller class T without gains (an array of none
@@ -117,17 +127,7 @@ constexpr rfpt_controller_def Define(const char* name, const char* description,
 template <class T>
 constexpr rfpt_controller_def Define(const char* name,
                                      const char* description) {
-  return rfpt_controller_def{RFPT_PLUGIN_ABI_VERSION,
-                             name,
-                             description,
-                             nullptr,
-                             0,
-                             &detail::Create<T>,
-                             &detail::Destroy,
-                             &detail::Reset,
-                             &detail::Compute,
-                             &detail::Advance,
-                             &detail::LastError};
+  return detail::Definition<T>(name, description, nullptr, 0);
 }
 
 }  // namespace rfptbench

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "plants/rigid/rigid_model_checks.h"
+#include "plants/state_sampler.h"
 
 namespace rfpt {
 namespace {
@@ -379,24 +380,15 @@ int IdentifiableRank(const RigidTree& tree, int states) {
   const mjModel* m = tree.model();
   const int n = tree.dof_count(), p = tree.param_count();
   RigidRegressor y(tree);
-  // splitmix64: the same states on every platform.
-  uint64_t seed = 0x1dea5eedULL;
-  auto uniform = [&seed](double lo, double hi) {
-    seed += 0x9e3779b97f4a7c15ULL;
-    uint64_t z = seed;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
-  };
+  StateSampler sample(0x1dea5eedULL);  // the same states on every platform
   Eigen::MatrixXd stacked(states * n, p);
   Eigen::VectorXd q(n), qd(n), qdd(n);
   for (int k = 0; k < states; ++k) {
     for (int i = 0; i < n; ++i) {
       const bool hinge = m->jnt_type[m->dof_jntid[i]] == mjJNT_HINGE;
-      q(i) = hinge ? uniform(-M_PI, M_PI) : uniform(-0.5, 0.5);
-      qd(i) = uniform(-3, 3);
-      qdd(i) = uniform(-10, 10);
+      q(i) = hinge ? sample.Uniform(-M_PI, M_PI) : sample.Uniform(-0.5, 0.5);
+      qd(i) = sample.Uniform(-3, 3);
+      qdd(i) = sample.Uniform(-10, 10);
     }
     stacked.middleRows(k * n, n) =
         y.Evaluate(q.data(), qd.data(), qd.data(), qdd.data());
