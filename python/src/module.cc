@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "control/gains.h"
 #include "control/registry.h"
 #include "experiment/batch.h"
 #include "experiment/describe.h"
@@ -173,18 +174,6 @@ std::string Text(const py::dict& d, const char* key, const std::string& where) {
   const py::object v = d[key];
   if (!py::isinstance<py::str>(v)) BadField(where, key, "a str", v);
   return v.cast<std::string>();
-}
-
-// A gain's name goes into TOML keys and CSV columns, and --set
-// gains.<controller>.<gain> must reach it: letters, digits, '-' and '_'.
-bool IsPlainName(const std::string& s) {
-  if (s.empty()) return false;
-  for (const char c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                    (c >= '0' && c <= '9') || c == '-' || c == '_';
-    if (!ok) return false;
-  }
-  return true;
 }
 
 // A Python controller (its name, description, origin and gains given by

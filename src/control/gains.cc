@@ -20,8 +20,20 @@ std::string GainProblem(const GainSpec& spec, double value) {
   return "";
 }
 
+bool IsPlainName(std::string_view name) {
+  if (name.empty()) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                    (c >= '0' && c <= '9') || c == '-' || c == '_';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 std::string GainSpecProblem(const GainSpec& spec) {
   if (spec.name.empty()) return "has no name";
+  if (!IsPlainName(spec.name))
+    return "has a name that is not letters, digits, '-' and '_'";
   if (std::isnan(spec.min) || std::isnan(spec.max) || spec.min > spec.max) {
     return "has min " + Short(spec.min) + " > max " + Short(spec.max);
   }

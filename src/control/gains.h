@@ -32,8 +32,13 @@ struct GainSpec {
 
 // "" when `value` is valid for `spec`, else the problem ("must be positive").
 std::string GainProblem(const GainSpec& spec, double value);
-// "" when the spec itself is sound: a name, min ≤ max, the default valid, a
-// tuning interval that is ordered and valid (and of one sign when log).
+// Whether `name` can name a controller or a gain: it goes into TOML keys
+// ([gains.<controller>], --set gains.<controller>.<gain>), CSV columns and
+// folder names, so letters, digits, '-' and '_' only, and not empty.
+bool IsPlainName(std::string_view name);
+// "" when the spec itself is sound: a plain name, min ≤ max, the default
+// valid, a tuning interval that is ordered and valid (and of one sign when
+// log).
 std::string GainSpecProblem(const GainSpec& spec);
 
 // One controller's gains, every one at its default unless set, with a copy of

@@ -16,6 +16,7 @@
 #include "plants/planar_arm2/arm_plant.h"
 #include "plants/rigid/rigid_plant.h"
 #include "plants/vdp/vdp_plant.h"
+#include "util/one_line.h"
 
 namespace rfpt {
 namespace {
@@ -50,15 +51,6 @@ std::string KnownPlants() {
     known += (known.empty() ? "" : ", ") + std::string(t.name);
   }
   return known;
-}
-
-// MuJoCo's messages can span lines; ours are one line.
-std::string OneLine(std::string s) {
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
 }
 
 [[noreturn]] void FailModel(const std::filesystem::path& path,

@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "plugin/one_line.h"
+#include "util/one_line.h"
 
 namespace rfpt {
 namespace {

@@ -13,9 +13,9 @@
 
 #include "control/registry.h"
 #include "experiment/hash.h"
-#include "plugin/one_line.h"
 #include "plugin/plugin_controller.h"
 #include "rfptbench/plugin.h"
+#include "util/one_line.h"
 
 namespace rfpt {
 namespace {
@@ -42,15 +42,9 @@ std::string Quoted(const std::filesystem::path& p) {
 }
 
 // A controller's name goes into TOML keys ([gains.<name>]), CSV cells and
-// folder names: letters, digits, '-' and '_' only.
+// folder names (control/gains.h's IsPlainName).
 bool IsValidName(const char* name) {
-  if (name == nullptr || name[0] == '\0') return false;
-  for (const char* c = name; *c != '\0'; ++c) {
-    const bool ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') ||
-                    (*c >= '0' && *c <= '9') || *c == '-' || *c == '_';
-    if (!ok) return false;
-  }
-  return true;
+  return name != nullptr && IsPlainName(name);
 }
 
 std::string Text(const char* s) { return s == nullptr ? "" : s; }
@@ -200,12 +194,7 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& file) {
     }
     for (size_t g = 0; g < def.gains.size(); ++g) {
       const GainSpec& spec = def.gains[g];
-      // A gain's name goes where a controller's does (TOML keys, CSV
-      // columns), and --set gains.<controller>.<gain> must reach it.
-      std::string problem =
-          !spec.name.empty() && !IsValidName(spec.name.c_str())
-              ? "has a name that is not letters, digits, '-' and '_'"
-              : GainSpecProblem(spec);
+      std::string problem = GainSpecProblem(spec);
       for (size_t k = 0; k < g && problem.empty(); ++k) {
         if (def.gains[k].name == spec.name) problem = "is declared twice";
       }
