@@ -27,11 +27,10 @@ void ApplySeed(Scenario& scenario, const SeedOptions& seeds) {
 
 namespace {
 
-// `file` loaded under `name` with `setup` applied.
-Scenario LoadNamed(const std::filesystem::path& file, const std::string& name,
-                   const RunSetup& setup) {
+// `file` loaded (named by its ScenarioNameOf) with `setup` applied.
+Scenario LoadWithSetup(const std::filesystem::path& file,
+                       const RunSetup& setup) {
   Scenario scenario = LoadScenarioFile(file, setup.overrides);
-  scenario.name = name;
   ApplyDuration(scenario, setup.duration, setup.max_cycles);
   ApplySeed(scenario, setup.seeds);
   if (setup.trace) scenario.trace = *setup.trace;
@@ -42,8 +41,7 @@ Scenario LoadNamed(const std::filesystem::path& file, const std::string& name,
 
 Scenario LoadRunScenario(const std::string& name_or_path,
                          const RunSetup& setup) {
-  const std::filesystem::path file = ResolveScenario(name_or_path);
-  return LoadNamed(file, ScenarioNameOf(file), setup);
+  return LoadWithSetup(ResolveScenario(name_or_path), setup);
 }
 
 std::vector<Scenario> LoadRunScenarios(const std::vector<std::string>& names,
@@ -63,7 +61,8 @@ std::vector<Scenario> LoadRunScenarios(const std::vector<std::string>& names,
   const std::vector<std::string> distinct = DistinctScenarioNames(files);
   std::vector<Scenario> scenarios;
   for (size_t i = 0; i < files.size(); ++i) {
-    scenarios.push_back(LoadNamed(files[i], distinct[i], setup));
+    scenarios.push_back(LoadWithSetup(files[i], setup));
+    scenarios.back().name = distinct[i];
     ApplyTunedGains(tuned, scenarios.back());
   }
   return scenarios;

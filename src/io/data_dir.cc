@@ -98,9 +98,11 @@ std::optional<std::string> ShippedScenarioName(
              : (rel.parent_path() / rel.stem()).generic_string();
 }
 
-std::string ScenarioNameOf(const std::filesystem::path& file) {
-  if (std::optional<std::string> shipped = ShippedScenarioName(file))
-    return *shipped;
+namespace {
+
+// A file's stem as a scenario's name; ScenarioError for one that cannot name
+// a folder.
+std::string StemName(const std::filesystem::path& file) {
   const std::string stem = file.stem().string();
   if (stem.empty() || stem == "." || stem == "..") {
     throw ScenarioError(file.string() + ": its stem \"" + stem +
@@ -108,6 +110,14 @@ std::string ScenarioNameOf(const std::filesystem::path& file) {
                         "(runs/<scenario>/); rename the file");
   }
   return stem;
+}
+
+}  // namespace
+
+std::string ScenarioNameOf(const std::filesystem::path& file) {
+  if (std::optional<std::string> shipped = ShippedScenarioName(file))
+    return *shipped;
+  return StemName(file);
 }
 
 std::vector<std::string> DistinctScenarioNames(
@@ -131,7 +141,7 @@ std::vector<std::string> DistinctScenarioNames(
     Naming n;
     n.shipped = ShippedScenarioName(file);
     if (!n.shipped) {
-      const std::string stem = ScenarioNameOf(file);  // checks the stem
+      const std::string stem = StemName(file);
       const std::filesystem::path full =
           std::filesystem::absolute(file).lexically_normal();
       for (const std::filesystem::path& part :
